@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(SamuelStudio VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Learning robot behaviours with SAMUEL's genetic algorithm")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SAMUEL_WITH_QT "Build the Qt parts (GUI, Qt tests); OFF builds and tests the core alone" ON)
+option(SAMUEL_WERROR "Treat compiler warnings as errors" OFF)
+option(SAMUEL_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+add_library(samuel_warnings INTERFACE)
+target_compile_options(samuel_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow $<$<BOOL:${SAMUEL_WERROR}>:-Werror>)
+
+# Where the shipped resources (profiles, seeds, experiments) live in the source tree;
+# installed programs look next to themselves first (see core/resources.cpp).
+set(SAMUEL_RESOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/resources")
+
+find_package(box2d REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(TBB REQUIRED)
+
+if(SAMUEL_WITH_QT)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts WebSockets Svg Test)
+  set(CMAKE_AUTOMOC ON)
+endif()
+
+enable_testing()
+add_subdirectory(core)
+if(SAMUEL_WITH_QT)
+  add_subdirectory(simview)
+  add_subdirectory(editor)
+endif()
+add_subdirectory(app)
+add_subdirectory(tests)
+add_subdirectory(installer)

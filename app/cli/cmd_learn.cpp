@@ -1,0 +1,100 @@
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "cli/commands.h"
+#include "learn/run_directory.h"
+#include "rules/rule_text.h"
+
+namespace samuel::app::cli {
+
+namespace {
+std::string clock(double s) {
+    char buf[32];
+    const int t = static_cast<int>(s + 0.5);
+    if (t >= 3600)
+        std::snprintf(buf, sizeof buf, "%d:%02d:%02d", t / 3600, t / 60 % 60, t % 60);
+    else
+        std::snprintf(buf, sizeof buf, "%d:%02d", t / 60, t % 60);
+    return buf;
+}
+}  // namespace
+
+Action addLearn(CLI::App& app) {
+    auto* cmd = app.add_subcommand("learn", "Run an experiment headless and write a run directory");
+    struct Opts {
+        std::string experiment;
+        std::string out;
+        std::vector<std::string> seeds;
+        std::optional<std::uint64_t> seed;
+        int threads = 0;
+        std::optional<int> generations;
+        bool resume = false;
+        bool quiet = false;
+    };
+    auto o = std::make_shared<Opts>();
+    cmd->add_option("--experiment", o->experiment, "Experiment file (*.experiment.json)");
+    cmd->add_option("--out", o->out, "Run directory")->required();
+    cmd->add_option("--seeds", o->seeds, "Seed rule files (replace the experiment's)");
+    cmd->add_option("--seed", o->seed, "Master seed (overrides the experiment's)");
+    cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)");
+    cmd->add_option("--generations", o->generations, "Generations (overrides the experiment's)");
+    cmd->add_flag("--resume", o->resume, "Continue the run in --out from its checkpoint");
+    cmd->add_flag("-q,--quiet", o->quiet, "No progress lines");
+    return [=]() {
+        using namespace core;
+        std::optional<Learner> learner;
+        RunDirectory dir(o->out, o->resume);
+        if (o->resume) {
+            learner.emplace(RunDirectory::resume(o->out, o->threads));
+            dir.log("resumed at generation " + std::to_string(learner->generation()));
+        } else {
+            if (o->experiment.empty())
+                throw std::runtime_error("--experiment is required (or --resume)");
+            Experiment e = loadExperiment(o->experiment);
+            if (o->seed) e.masterSeed = *o->seed;
+            if (o->generations) e.ga.generations = *o->generations;
+            if (!o->seeds.empty()) e.seedFiles = o->seeds;
+            learner.emplace(std::move(e), std::vector<RuleSet>{}, o->threads);
+            dir.start(*learner);
+        }
+        const bool tty = isatty(fileno(stderr)) && !o->quiet;
+        const auto t0 = std::chrono::steady_clock::now();
+        const int first = learner->generation();
+        const int last = learner->experiment().ga.generations;
+        double lastPoint = -1;
+        for (const auto& r : learner->curve())
+            if (r.checkpoint) lastPoint = r.test200SuccessRate;
+        while (!learner->finished()) {
+            const auto rec = learner->step();
+            const double elapsed =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            dir.record(*learner, *rec, elapsed);
+            if (rec->checkpoint) lastPoint = rec->test200SuccessRate;
+            if (!o->quiet) {
+                const int done = rec->generation - first + 1;
+                const double left = elapsed / done * (last - rec->generation);
+                char line[256];
+                std::snprintf(
+                    line, sizeof line,
+                    "gen %3d/%d  best %.3f  mean %.3f  rules %5.1f  fig2 %s  elapsed %s  left %s",
+                    rec->generation, last, rec->bestFitness, rec->meanFitness, rec->meanRules,
+                    lastPoint < 0 ? "  -  "
+                                  : (std::to_string(int(100 * lastPoint + 0.5)) + " %").c_str(),
+                    clock(elapsed).c_str(), clock(left).c_str());
+                std::cerr << line << (tty ? "\n" : "\n");
+            }
+        }
+        const Champion& c = learner->champion();
+        std::cout << "champion: generation " << c.generation << ", "
+                  << formatNumber(100 * c.successRate) << " % on "
+                  << learner->experiment().protocol.finalTrials << " test trials -> "
+                  << (dir.path() / "champion.rules").string() << "\n";
+        dir.log("run finished");
+        return 0;
+    };
+}
+
+}  // namespace samuel::app::cli

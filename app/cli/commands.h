@@ -1,0 +1,25 @@
+#pragma once
+/// Sub-commands of the `samuel` command-line program.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace samuel::app::cli {
+
+/// Each sub-command registers its options and returns the action to run when chosen.
+using Action = std::function<int()>;
+
+/// `samuel layout`: print the layout of a seed.
+Action addLayout(CLI::App& app);
+/// `samuel check`: validate rule files.
+Action addCheck(CLI::App& app);
+/// `samuel test`: test a rule set on random trials.
+Action addTest(CLI::App& app);
+/// `samuel replay`: run one trial and print its trace.
+Action addReplay(CLI::App& app);
+/// `samuel learn`: run an experiment headless.
+Action addLearn(CLI::App& app);
+/// `samuel bench`: measure throughput on this machine.
+Action addBench(CLI::App& app);
+
+}  // namespace samuel::app::cli

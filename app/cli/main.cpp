@@ -1,0 +1,39 @@
+// samuel: the command-line face of Samuel Studio (learn, test, check, layout, bench).
+#include <exception>
+#include <iostream>
+#include <map>
+
+#include "cli/commands.h"
+
+int main(int argc, char** argv) {
+    using namespace samuel::app::cli;
+    CLI::App app{"samuel: learn robot behaviours with SAMUEL's genetic algorithm"};
+    app.require_subcommand(1);
+    std::map<CLI::App*, Action> actions;
+    auto add = [&](Action (*reg)(CLI::App&)) {
+        Action a = reg(app);
+        actions[app.get_subcommands({}).back()] = std::move(a);
+    };
+    add(addLearn);
+    add(addCheck);
+    add(addTest);
+    add(addReplay);
+    add(addLayout);
+    add(addBench);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    }
+    for (auto& [sub, action] : actions) {
+        if (sub->parsed()) {
+            try {
+                return action();
+            } catch (const std::exception& e) {
+                std::cerr << "samuel " << sub->get_name() << ": " << e.what() << "\n";
+                return 1;
+            }
+        }
+    }
+    return 2;
+}

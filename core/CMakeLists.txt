@@ -1,0 +1,27 @@
+# samuel_core: the simulator, rule language and learner. No Qt here, ever.
+add_library(samuel_core STATIC
+  config_reader.cpp
+  resources.cpp
+  parallel.cpp
+  rules/rule_set.cpp
+  rules/rule_text.cpp
+  learn/interpreter.cpp
+  learn/trials.cpp
+  learn/experiment.cpp
+  learn/operators.cpp
+  learn/selection.cpp
+  learn/population.cpp
+  learn/learner.cpp
+  learn/run_directory.cpp
+  rules/attributes.cpp
+  sim/layout.cpp
+  sim/profile.cpp
+  sim/sensors.cpp
+  sim/world.cpp
+  sim/episode.cpp
+)
+target_include_directories(samuel_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(samuel_core PRIVATE SAMUEL_SOURCE_RESOURCES="${SAMUEL_RESOURCE_DIR}")
+target_link_libraries(samuel_core
+  PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE box2d::box2d Eigen3::Eigen TBB::tbb samuel_warnings)

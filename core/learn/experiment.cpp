@@ -1,0 +1,223 @@
+#include "learn/experiment.h"
+
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "resources.h"
+
+namespace samuel::core {
+
+namespace {
+
+void readTask(ConfigReader& parent, Task& t) {
+    ConfigReader r(parent.object("task"), "task", parent.errors());
+    r.number("room_width_in", t.roomWidth, 60, 10000);
+    r.number("room_height_in", t.roomHeight, 60, 10000);
+    r.number("start_x_in", t.startX, 0, 10000);
+    r.number("start_y_in", t.startY, 0, 10000);
+    r.number("start_heading_deg", t.startHeading, -180, 180);
+    r.number("goal_x_in", t.goalX, 0, 10000);
+    r.number("goal_y_in", t.goalY, 0, 10000);
+    r.number("goal_radius_in", t.goalRadius, 1, 1000);
+    r.integer("max_steps", t.maxSteps, 1, 10000);
+    r.number("robot_radius_in", t.robotRadius, 1, 100);
+    ConfigReader o(r.object("obstacles"), "task.obstacles", parent.errors());
+    o.integer("min_per_region", t.obstacles.minPerRegion, 0, 10);
+    o.integer("max_per_region", t.obstacles.maxPerRegion, 0, 10);
+    o.number("small_side_in", t.obstacles.smallSide, 1, 1000);
+    o.number("large_side_in", t.obstacles.largeSide, 1, 1000);
+    o.number("large_chance", t.obstacles.largeChance, 0, 1);
+    o.number("clearance_in", t.obstacles.clearance, 0, 1000);
+    ConfigReader p(r.object("payoff"), "task.payoff", parent.errors());
+    p.number("success_base", t.payoff.successBase, 0, 10);
+    p.number("success_step_weight", t.payoff.successStepWeight, 0, 10);
+    p.number("timeout_weight", t.payoff.timeoutWeight, 0, 10);
+    p.number("collision_payoff", t.payoff.collisionPayoff, -10, 10);
+    auto inside = [&](double x, double y, const char* what) {
+        if (x < 0 || y < 0 || x > t.roomWidth || y > t.roomHeight)
+            parent.errors().messages.push_back(std::string("key 'task.") + what +
+                                               "': must lie inside the room");
+    };
+    inside(t.startX, t.startY, "start_x_in");
+    inside(t.goalX, t.goalY, "goal_x_in");
+    if (t.obstacles.minPerRegion > t.obstacles.maxPerRegion)
+        parent.errors().messages.push_back(
+            "key 'task.obstacles.min_per_region': must not exceed max_per_region");
+}
+
+void readGa(ConfigReader& parent, GaSettings& g) {
+    ConfigReader r(parent.object("ga"), "ga", parent.errors());
+    r.integer("population_size", g.populationSize, 2, 100000);
+    r.integer("trials_per_evaluation", g.trialsPerEvaluation, 1, 100000);
+    r.integer("generations", g.generations, 0, 100000);
+    r.choice("selection", g.selection, {"proportional", "ranking"});
+    r.number("baseline_rate", g.baselineRate, 0, 1);
+    r.number("ranking_pressure", g.rankingPressure, 1, 2);
+    r.integer("elitism", g.elitism, 0, 1000);
+    r.number("crossover_rate", g.crossoverRate, 0, 1);
+    r.integer("new_rules_per_generation", g.newRulesPerGeneration, 0, 100);
+    ConfigReader o(r.object("operator_rates"), "ga.operator_rates", parent.errors());
+    o.number("mutate", g.mutateRate, 0, 100);
+    o.number("creep", g.creepRate, 0, 100);
+    o.number("specialize", g.specializeRate, 0, 100);
+    o.number("generalize", g.generalizeRate, 0, 100);
+    o.number("cover", g.coverRate, 0, 100);
+    o.number("avoid", g.avoidRate, 0, 100);
+    o.number("merge", g.mergeRate, 0, 100);
+    r.integer("incubation", g.incubation, 0, 1000);
+    r.number("min_activity", g.minActivity, 0, 1);
+    r.number("min_strength", g.minStrength, -10, 10);
+    r.number("activity_rate", g.activityRate, 0, 1);
+    r.integer("max_rules", g.maxRules, 1, 100000);
+    r.integer("seed_variant_mutations", g.seedVariantMutations, 0, 100);
+    r.choice("generation_mode", g.generationMode, {"single", "four_phase"});
+    r.number("alpha", g.credit.alpha, 0, 1);
+    r.number("beta", g.credit.beta, 0, 100);
+    r.number("roulette_bias", g.interpreter.rouletteBias, 0, 100);
+    if (g.elitism >= g.populationSize)
+        parent.errors().messages.push_back("key 'ga.elitism': must be below population_size");
+}
+
+void readProtocol(ConfigReader& parent, ProtocolSettings& p) {
+    ConfigReader r(parent.object("protocol"), "protocol", parent.errors());
+    r.integer("every", p.every, 1, 100000);
+    r.integer("candidates", p.candidates, 1, 100000);
+    r.integer("screen_trials", p.screenTrials, 1, 1000000);
+    r.integer("final_trials", p.finalTrials, 1, 1000000);
+}
+
+}  // namespace
+
+Experiment experimentFromJson(const nlohmann::json& j, const std::filesystem::path& baseDir,
+                              ConfigErrors& errors) {
+    Experiment e;
+    ConfigReader r(j, "", errors);
+    r.string("name", e.name);
+    r.seed("master_seed", e.masterSeed);
+    readTask(r, e.task);
+    readGa(r, e.ga);
+    readProtocol(r, e.protocol);
+    if (e.protocol.candidates > e.ga.populationSize)
+        errors.messages.push_back("key 'protocol.candidates': must not exceed ga.population_size");
+    // Profiles: a shipped name, a path relative to the experiment, or an inline object.
+    auto profile = [&](const char* key, std::string& name, Profile& out) {
+        if (r.has(key)) {
+            const nlohmann::json& pj = j.at(key);
+            if (pj.is_object()) {
+                ConfigErrors pe;
+                out = profileFromJson(pj, pe);
+                for (auto& m : pe.messages) errors.messages.push_back(std::string(key) + "." + m);
+                name = out.name;
+                return;
+            }
+            if (!pj.is_string()) {
+                errors.messages.push_back(std::string("key '") + key +
+                                          "': expected a profile name, path or object");
+                return;
+            }
+            name = pj.get<std::string>();
+        }
+        try {
+            const auto rel = baseDir / name;
+            out = loadProfile(std::filesystem::exists(rel) && !name.empty() &&
+                                      name.find('/') != std::string::npos
+                                  ? rel.string()
+                                  : name);
+        } catch (const std::exception& ex) {
+            errors.messages.push_back(std::string("key '") + key + "': " + ex.what());
+        }
+    };
+    profile("training_profile", e.trainingProfileName, e.trainingProfile);
+    profile("test_profile", e.testProfileName, e.testProfile);
+    std::vector<std::string> seeds;
+    r.strings("seeds", seeds);
+    for (const auto& s : seeds) {
+        std::filesystem::path p(s);
+        if (p.is_relative()) {
+            if (std::filesystem::exists(baseDir / p))
+                p = baseDir / p;
+            else
+                p = resourcePath(s);
+        }
+        if (!std::filesystem::exists(p))
+            errors.messages.push_back("key 'seeds': rule file '" + s + "' not found");
+        e.seedFiles.push_back(p.lexically_normal().string());
+    }
+    r.finish();
+    return e;
+}
+
+nlohmann::json experimentToJson(const Experiment& e) {
+    const Task& t = e.task;
+    const GaSettings& g = e.ga;
+    nlohmann::json j;
+    j["name"] = e.name;
+    j["master_seed"] = e.masterSeed;
+    j["task"] = {{"room_width_in", t.roomWidth},
+                 {"room_height_in", t.roomHeight},
+                 {"start_x_in", t.startX},
+                 {"start_y_in", t.startY},
+                 {"start_heading_deg", t.startHeading},
+                 {"goal_x_in", t.goalX},
+                 {"goal_y_in", t.goalY},
+                 {"goal_radius_in", t.goalRadius},
+                 {"max_steps", t.maxSteps},
+                 {"robot_radius_in", t.robotRadius},
+                 {"obstacles",
+                  {{"min_per_region", t.obstacles.minPerRegion},
+                   {"max_per_region", t.obstacles.maxPerRegion},
+                   {"small_side_in", t.obstacles.smallSide},
+                   {"large_side_in", t.obstacles.largeSide},
+                   {"large_chance", t.obstacles.largeChance},
+                   {"clearance_in", t.obstacles.clearance}}},
+                 {"payoff",
+                  {{"success_base", t.payoff.successBase},
+                   {"success_step_weight", t.payoff.successStepWeight},
+                   {"timeout_weight", t.payoff.timeoutWeight},
+                   {"collision_payoff", t.payoff.collisionPayoff}}}};
+    j["training_profile"] = profileToJson(e.trainingProfile);
+    j["test_profile"] = profileToJson(e.testProfile);
+    j["ga"] = {{"population_size", g.populationSize},
+               {"trials_per_evaluation", g.trialsPerEvaluation},
+               {"generations", g.generations},
+               {"selection", g.selection},
+               {"baseline_rate", g.baselineRate},
+               {"ranking_pressure", g.rankingPressure},
+               {"elitism", g.elitism},
+               {"crossover_rate", g.crossoverRate},
+               {"new_rules_per_generation", g.newRulesPerGeneration},
+               {"operator_rates",
+                {{"mutate", g.mutateRate},
+                 {"creep", g.creepRate},
+                 {"specialize", g.specializeRate},
+                 {"generalize", g.generalizeRate},
+                 {"cover", g.coverRate},
+                 {"avoid", g.avoidRate},
+                 {"merge", g.mergeRate}}},
+               {"incubation", g.incubation},
+               {"min_activity", g.minActivity},
+               {"min_strength", g.minStrength},
+               {"activity_rate", g.activityRate},
+               {"max_rules", g.maxRules},
+               {"seed_variant_mutations", g.seedVariantMutations},
+               {"generation_mode", g.generationMode},
+               {"alpha", g.credit.alpha},
+               {"beta", g.credit.beta},
+               {"roulette_bias", g.interpreter.rouletteBias}};
+    j["protocol"] = {{"every", e.protocol.every},
+                     {"candidates", e.protocol.candidates},
+                     {"screen_trials", e.protocol.screenTrials},
+                     {"final_trials", e.protocol.finalTrials}};
+    j["seeds"] = e.seedFiles;
+    return j;
+}
+
+Experiment loadExperiment(const std::filesystem::path& path) {
+    const nlohmann::json j = readJsonFile(path);
+    ConfigErrors errors;
+    Experiment e = experimentFromJson(j, path.parent_path(), errors);
+    if (!errors.empty()) throw std::runtime_error(errors.join(path.string()));
+    return e;
+}
+
+}  // namespace samuel::core

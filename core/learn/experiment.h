@@ -1,0 +1,73 @@
+#pragma once
+/// An experiment: every parameter of a run (task, profiles, GA, protocol, master seed),
+/// read from `*.experiment.json` with the spec's defaults for omitted keys.
+
+#include <cstdint>
+#include <filesystem>
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+#include <vector>
+
+#include "config_reader.h"
+#include "learn/interpreter.h"
+#include "sim/profile.h"
+#include "sim/task.h"
+
+namespace samuel::core {
+
+/// Genetic-algorithm settings (spec §6).
+struct GaSettings {
+    int populationSize = 50;
+    int trialsPerEvaluation = 20;
+    int generations = 50;
+    std::string selection = "proportional";  ///< "proportional" (SUS) or "ranking"
+    double baselineRate = 0.1;               ///< moving baseline's rate
+    double rankingPressure = 1.5;            ///< expected offspring of the best (ranking)
+    int elitism = 0;                         ///< rule sets copied unchanged (0 = SAMUEL)
+    double crossoverRate = 1.0;
+    int newRulesPerGeneration = 2;  ///< rule-operator applications per rule set
+    double mutateRate = 1, creepRate = 1, specializeRate = 1, generalizeRate = 1, coverRate = 1,
+           avoidRate = 1, mergeRate = 1;
+    int incubation = 5;         ///< generations before a rule may be deleted as weak
+    double minActivity = 0.1;   ///< below this activity an old rule is deleted
+    double minStrength = 0.1;   ///< below this strength an old rule is deleted
+    double activityRate = 0.5;  ///< smoothing of the activity level per generation
+    int maxRules = 256;
+    int seedVariantMutations = 3;  ///< mutations/creeps per automatically made seed variant
+    std::string generationMode = "single";  ///< "single" (the paper) or "four_phase" (SAMUEL-97)
+    CreditOptions credit;
+    InterpreterOptions interpreter;
+};
+
+/// The Figure-2 measurement protocol (spec §7).
+struct ProtocolSettings {
+    int every = 5;          ///< checkpoint period in generations
+    int candidates = 5;     ///< best rule sets tested at a checkpoint
+    int screenTrials = 50;  ///< trials for each candidate
+    int finalTrials = 200;  ///< trials for the best candidate
+};
+
+/// A whole experiment.
+struct Experiment {
+    std::string name = "experiment";
+    std::uint64_t masterSeed = 1;
+    Task task;
+    std::string trainingProfileName = "paper";
+    std::string testProfileName = "paper";
+    Profile trainingProfile;
+    Profile testProfile;
+    GaSettings ga;
+    ProtocolSettings protocol;
+    std::vector<std::string> seedFiles;  ///< resolved paths of the seed rule sets
+};
+
+/// Reads an experiment from JSON; relative seed paths resolve against baseDir, then the
+/// resources folder. Problems go to errors with key paths.
+Experiment experimentFromJson(const nlohmann::json& j, const std::filesystem::path& baseDir,
+                              ConfigErrors& errors);
+/// The fully resolved experiment as JSON (every key, profiles inline).
+nlohmann::json experimentToJson(const Experiment& e);
+/// Loads an experiment file; throws std::runtime_error naming the file and every bad key.
+Experiment loadExperiment(const std::filesystem::path& path);
+
+}  // namespace samuel::core

@@ -1,0 +1,149 @@
+#include "learn/interpreter.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace samuel::core {
+
+Interpreter::Interpreter(const RuleSet& rs, InterpreterOptions options)
+    : rs_(rs), options_(options) {
+    begin_.reserve(rs.rules.size() + 1);
+    for (const Rule& r : rs.rules) {
+        begin_.push_back(static_cast<std::uint32_t>(conds_.size()));
+        for (const Condition& c : r.conditions)
+            conds_.push_back({static_cast<std::uint8_t>(c.attr), c.loOpen, c.hiOpen, c.lo, c.hi});
+    }
+    begin_.push_back(static_cast<std::uint32_t>(conds_.size()));
+    active_.assign(rs.rules.size(), 0);
+    matched_.assign(rs.rules.size(), 0);
+    count_.assign(rs.rules.size(), 0);
+    matchSet_.reserve(rs.rules.size());
+}
+
+void Interpreter::beginEpisode(std::uint64_t seed) {
+    rng_.emplace(seed);
+    std::fill(active_.begin(), active_.end(), 0);
+    std::fill(matched_.begin(), matched_.end(), 0);
+    firings_.clear();
+    step_ = 0;
+}
+
+Decision Interpreter::decide(const SensorState& s, const Action& previous) {
+    const int n = static_cast<int>(rs_.rules.size());
+    // Match: count satisfied conditions; full matches win, else the best partial matches.
+    matchSet_.clear();
+    int best = -1;
+    for (int r = 0; r < n; ++r) {
+        int ok = 0;
+        const std::uint32_t b = begin_[r], e = begin_[r + 1];
+        for (std::uint32_t i = b; i < e; ++i) {
+            const Flat& c = conds_[i];
+            const double v = s[c.attr];
+            const bool above = c.loOpen ? v > c.lo : v >= c.lo;
+            const bool below = c.hiOpen ? v < c.hi : v <= c.hi;
+            ok += c.lo <= c.hi ? (above && below) : (above || below);
+        }
+        count_[r] = static_cast<int>(e - b) - ok;  // violated conditions
+        if (count_[r] == 0) matchSet_.push_back(r);
+    }
+    const bool partial = matchSet_.empty() && n > 0;
+    if (partial) {
+        for (int r = 0; r < n; ++r)
+            best = std::max(best, static_cast<int>(begin_[r + 1] - begin_[r]) - count_[r]);
+        for (int r = 0; r < n; ++r)
+            if (static_cast<int>(begin_[r + 1] - begin_[r]) - count_[r] == best)
+                matchSet_.push_back(r);
+    }
+    for (int r : matchSet_) matched_[r] = 1;
+
+    Decision d;
+    d.action = previous;
+    d.match = matchSet_.empty() ? MatchKind::None : partial ? MatchKind::Partial : MatchKind::Full;
+    for (std::size_t a = 0; a < kActCount; ++a) {
+        // Each distinct recommended value bids the highest strength among its rules.
+        double vals[64];
+        double bids[64];
+        int nv = 0;
+        for (int r : matchSet_) {
+            const Rule& rule = rs_.rules[r];
+            if (!rule.sets[a]) continue;
+            const double v = rule.value[a];
+            const double st = rule.stats[a].strength;
+            int k = 0;
+            while (k < nv && vals[k] != v) ++k;
+            if (k == nv) {
+                if (nv == 64) continue;
+                vals[nv] = v, bids[nv] = st, ++nv;
+            } else {
+                bids[k] = std::max(bids[k], st);
+            }
+        }
+        if (nv == 0) continue;  // no rule sets this action: it keeps its previous value
+        int win = 0;
+        if (options_.rouletteBias > 0) {
+            double total = 0;
+            for (int k = 0; k < nv; ++k)
+                total += std::pow(std::max(bids[k], 0.0), options_.rouletteBias);
+            double x = rng_->uniform() * total;
+            win = nv - 1;
+            for (int k = 0; k < nv && total > 0; ++k) {
+                x -= std::pow(std::max(bids[k], 0.0), options_.rouletteBias);
+                if (x < 0) {
+                    win = k;
+                    break;
+                }
+            }
+            if (total <= 0) win = static_cast<int>(rng_->below(static_cast<std::uint64_t>(nv)));
+        } else {
+            int ties = 0;
+            for (int k = 0; k < nv; ++k) {
+                if (bids[k] > bids[win])
+                    win = k, ties = 1;
+                else if (bids[k] == bids[win] && ++ties > 1 &&
+                         rng_->below(static_cast<std::uint64_t>(ties)) == 0)
+                    win = k;
+            }
+        }
+        const double chosen = vals[win];
+        int firedRule = -1;
+        double firedStrength = 0;
+        for (int r : matchSet_) {
+            const Rule& rule = rs_.rules[r];
+            if (!rule.sets[a] || rule.value[a] != chosen) continue;
+            active_[r] |= static_cast<std::uint8_t>(1u << a);
+            if (firedRule < 0 || rule.stats[a].strength > firedStrength)
+                firedRule = r, firedStrength = rule.stats[a].strength;
+        }
+        if (a == static_cast<std::size_t>(Act::Speed)) {
+            d.action.speed = chosen;
+            d.speedRule = firedRule;
+        } else {
+            d.action.turn = chosen;
+            d.turnRule = firedRule;
+        }
+    }
+    if (options_.recordFirings) {
+        const int rule = d.turnRule >= 0 ? d.turnRule : d.speedRule;
+        firings_.push_back({step_, rule, partial, s});
+    }
+    ++step_;
+    return d;
+}
+
+void updateStats(ActionStats& s, double payoff, double alpha, double beta) {
+    const double old = s.mu;
+    s.mu = (1 - alpha) * s.mu + alpha * payoff;
+    s.var = (1 - alpha) * s.var + alpha * (old - payoff) * (old - payoff);
+    s.strength = s.mu - beta * std::sqrt(s.var);
+}
+
+void shareProfit(RuleSet& rs, const std::vector<std::uint8_t>& active, double payoff,
+                 const CreditOptions& options) {
+    if (!options.learn) return;
+    for (std::size_t r = 0; r < rs.rules.size() && r < active.size(); ++r)
+        for (std::size_t a = 0; a < kActCount; ++a)
+            if (active[r] & (1u << a))
+                updateStats(rs.rules[r].stats[a], payoff, options.alpha, options.beta);
+}
+
+}  // namespace samuel::core

@@ -1,0 +1,81 @@
+#pragma once
+/// SAMUEL's production-system interpreter (spec §5): matching, partial matching, per-action
+/// conflict resolution, active rules, and the profit-sharing update.
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "random.h"
+#include "rules/rule_set.h"
+#include "sim/episode.h"
+
+namespace samuel::core {
+
+/// Interpreter settings.
+struct InterpreterOptions {
+    /// 0: greedy on the highest bid with a random tie-break (SAMUEL-97's default);
+    /// k > 0: roulette on bid^k.
+    double rouletteBias = 0.0;
+    bool recordFirings = false;  ///< keep a Firing per step (for the rule operators)
+};
+
+/// One decision of an episode, as the rule operators need it.
+struct Firing {
+    int step = 0;
+    int rule = -1;  ///< the rule that set the first action decided this step
+    bool partial = false;
+    SensorState sensors{};
+};
+
+/// Runs one rule set as a Controller. Reads the rule set, never changes it, so many
+/// interpreters can share one rule set across threads.
+class Interpreter : public Controller {
+public:
+    Interpreter(const RuleSet& rs, InterpreterOptions options = {});
+
+    void beginEpisode(std::uint64_t seed) override;
+    Decision decide(const SensorState& sensors, const Action& previous) override;
+
+    /// Per rule: bit a set when the rule was active for action a this episode.
+    const std::vector<std::uint8_t>& active() const { return active_; }
+    /// Per rule: true when the rule was in a match set this episode.
+    const std::vector<std::uint8_t>& matched() const { return matched_; }
+    /// The steps of this episode (when recordFirings).
+    const std::vector<Firing>& firings() const { return firings_; }
+
+private:
+    struct Flat {
+        std::uint8_t attr;
+        bool loOpen, hiOpen;
+        double lo, hi;
+    };
+    const RuleSet& rs_;
+    InterpreterOptions options_;
+    std::vector<Flat> conds_;
+    std::vector<std::uint32_t> begin_;  // rule r's conditions are conds_[begin_[r], begin_[r+1])
+    std::vector<std::uint8_t> active_;
+    std::vector<std::uint8_t> matched_;
+    std::vector<int> matchSet_;
+    std::vector<int> count_;
+    std::vector<Firing> firings_;
+    std::optional<Rng> rng_;
+    int step_ = 0;
+};
+
+/// Profit-sharing parameters (spec §5).
+struct CreditOptions {
+    double alpha = 0.01;
+    double beta = 0.1;
+    bool learn = true;  ///< false freezes strengths
+};
+
+/// SAMUEL's profit-sharing update at the end of an episode with payoff r: every rule active
+/// for action a has a's μ, σ² and strength updated once.
+void shareProfit(RuleSet& rs, const std::vector<std::uint8_t>& active, double payoff,
+                 const CreditOptions& options);
+
+/// One statistic update: μ ← (1−α)μ + αr, σ² ← (1−α)σ² + α(μ_old−r)², strength = μ − β·σ.
+void updateStats(ActionStats& s, double payoff, double alpha, double beta);
+
+}  // namespace samuel::core

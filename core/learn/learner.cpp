@@ -1,0 +1,255 @@
+#include "learn/learner.h"
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <stdexcept>
+
+#include "parallel.h"
+#include "rules/rule_text.h"
+
+namespace samuel::core {
+
+Learner::Learner(Experiment experiment, std::vector<RuleSet> seeds, int threads)
+    : experiment_(std::move(experiment)), threads_(threads) {
+    if (seeds.empty())
+        for (const auto& f : experiment_.seedFiles) seeds.push_back(loadRuleSet(f));
+    if (seeds.empty()) throw std::runtime_error("an experiment needs at least one seed rule set");
+    for (auto& s : seeds)
+        if (s.name.empty()) s.name = "seed";
+    Rng rng(deriveSeed(experiment_.masterSeed, Stream::Initial));
+    population_ = initialPopulation(seeds, experiment_.ga, defaultAttributes(), rng);
+}
+
+bool Learner::evaluate(int phase, bool learn, bool record, const std::atomic<bool>* cancel) {
+    const int n = static_cast<int>(population_.size());
+    const int trials = experiment_.ga.trialsPerEvaluation;
+    InterpreterOptions opts = experiment_.ga.interpreter;
+    opts.recordFirings = record;
+    std::vector<TrialRecord> records(static_cast<std::size_t>(n) * trials);
+    std::atomic<bool> cancelled{false};
+    // One parallel loop over (rule set, trial) pairs. Strengths are read-only during the
+    // loop; profit sharing is applied afterwards in trial order, so threads never matter.
+    parallelFor(records.size(), threads_, [&](std::size_t k) {
+        if (cancel && cancel->load()) {
+            cancelled = true;
+            return;
+        }
+        const auto i = k / trials, t = k % trials;
+        const TrialSeeds seeds = trialSeeds(
+            experiment_.masterSeed, Stream::TrainLayout,
+            {std::uint64_t(generation_), std::uint64_t(phase), std::uint64_t(i), std::uint64_t(t)});
+        records[k] = runTrial(population_[i].rules, experiment_.task, experiment_.trainingProfile,
+                              seeds, opts);
+    });
+    if (cancelled) return false;
+    for (int i = 0; i < n; ++i) {
+        Rng rng(
+            deriveSeed(experiment_.masterSeed, Stream::Breeding,
+                       {std::uint64_t(generation_), std::uint64_t(phase), std::uint64_t(i), 7}));
+        std::vector<TrialRecord> mine(std::make_move_iterator(records.begin() + i * trials),
+                                      std::make_move_iterator(records.begin() + (i + 1) * trials));
+        // Evidence is only replaced by a recording phase; fitness always.
+        EvaluationLog kept = population_[i].log;
+        absorbTrials(population_[i], mine, experiment_.ga, learn, rng);
+        if (!record) population_[i].log = std::move(kept);
+    }
+    return true;
+}
+
+TrialSummary Learner::test(const RuleSet& rs, Stream stream, int n,
+                           const std::atomic<bool>* cancel) const {
+    std::vector<EpisodeResult> results(n);
+    parallelFor(results.size(), threads_, [&](std::size_t t) {
+        if (cancel && cancel->load()) return;
+        const TrialSeeds seeds = trialSeeds(experiment_.masterSeed, stream, {std::uint64_t(t)});
+        results[t] = runTrial(rs, experiment_.task, experiment_.testProfile, seeds,
+                              experiment_.ga.interpreter)
+                         .result;
+    });
+    TrialSummary s;
+    for (const auto& r : results) s.add(r);
+    return s;
+}
+
+std::optional<GenerationRecord> Learner::step(const std::atomic<bool>* cancel) {
+    if (finished()) return std::nullopt;
+    const std::vector<Member> before = population_;
+    auto abort = [&]() {
+        population_ = before;
+        return std::nullopt;
+    };
+    if (experiment_.ga.generationMode == "four_phase") {
+        // SAMUEL-97: gather experience, re-evaluate, cluster, then fitness with strengths frozen.
+        if (!evaluate(0, true, false, cancel) || !evaluate(1, true, false, cancel) ||
+            !evaluate(2, true, true, cancel))
+            return abort();
+        std::vector<EvaluationLog> logs;
+        for (auto& m : population_) logs.push_back(m.log);
+        if (!evaluate(3, false, false, cancel)) return abort();
+        for (std::size_t i = 0; i < population_.size(); ++i) population_[i].log = logs[i];
+    } else if (!evaluate(0, true, true, cancel)) {
+        return abort();
+    }
+
+    GenerationRecord rec;
+    rec.generation = generation_;
+    std::vector<double> fitness;
+    std::vector<int> sizes;
+    for (const Member& m : population_) {
+        fitness.push_back(m.fitness);
+        sizes.push_back(static_cast<int>(m.rules.rules.size()));
+    }
+    std::vector<int> order(population_.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int a, int b) { return fitness[a] > fitness[b]; });
+    rec.bestFitness = fitness[order.front()];
+    rec.worstFitness = fitness[order.back()];
+    rec.meanFitness = std::accumulate(fitness.begin(), fitness.end(), 0.0) / fitness.size();
+    rec.meanRules = std::accumulate(sizes.begin(), sizes.end(), 0.0) / sizes.size();
+    rec.minRules = *std::min_element(sizes.begin(), sizes.end());
+    rec.maxRules = *std::max_element(sizes.begin(), sizes.end());
+    rec.bestSuccesses = population_[order.front()].successes;
+    lastBest_ = population_[order.front()].rules;
+    summaries_.clear();
+    for (int i : order) {
+        const Member& m = population_[i];
+        summaries_.push_back({m.rules.name, m.rules.origin, m.born, m.fitness, m.successes,
+                              m.trials, static_cast<int>(m.rules.rules.size())});
+    }
+
+    const ProtocolSettings& p = experiment_.protocol;
+    if (generation_ % p.every == 0 || generation_ == experiment_.ga.generations) {
+        // Figure 2: the top candidates on the screening trials, the best of them on more.
+        rec.checkpoint = true;
+        int bestIdx = -1, bestSucc = -1;
+        for (int c = 0; c < p.candidates && c < static_cast<int>(order.size()); ++c) {
+            const TrialSummary s =
+                test(population_[order[c]].rules, Stream::TestLayout50, p.screenTrials, cancel);
+            if (s.successes > bestSucc) bestSucc = s.successes, bestIdx = order[c];
+        }
+        const TrialSummary fin =
+            test(population_[bestIdx].rules, Stream::TestLayout200, p.finalTrials, cancel);
+        if (cancel && cancel->load()) return abort();
+        rec.test50BestSuccesses = bestSucc;
+        rec.test200SuccessRate = fin.successRate();
+        rec.testedRuleSet = population_[bestIdx].rules.name;
+        if (rec.test200SuccessRate > champion_.successRate) {
+            champion_.rules = population_[bestIdx].rules;
+            champion_.generation = generation_;
+            champion_.successRate = rec.test200SuccessRate;
+        }
+    }
+
+    if (generation_ < experiment_.ga.generations) {
+        Rng rng(deriveSeed(experiment_.masterSeed, Stream::Breeding, {std::uint64_t(generation_)}));
+        population_ = breed(population_, experiment_.ga, defaultAttributes(), generation_ + 1,
+                            baseline_, rng);
+    }
+    rec.baseline = baseline_;
+    curve_.push_back(rec);
+    ++generation_;
+    return rec;
+}
+
+void Learner::injectRuleSet(std::size_t i, RuleSet rs) {
+    if (i >= population_.size()) throw std::out_of_range("no such member");
+    rs.origin = "injected";
+    population_[i].rules = std::move(rs);
+    population_[i].log = EvaluationLog{};
+}
+
+namespace {
+
+nlohmann::json recordToJson(const GenerationRecord& r) {
+    return {{"generation", r.generation},
+            {"best_fitness", r.bestFitness},
+            {"mean_fitness", r.meanFitness},
+            {"worst_fitness", r.worstFitness},
+            {"mean_rules", r.meanRules},
+            {"min_rules", r.minRules},
+            {"max_rules", r.maxRules},
+            {"baseline", r.baseline},
+            {"best_successes", r.bestSuccesses},
+            {"checkpoint", r.checkpoint},
+            {"test50_best_successes", r.test50BestSuccesses},
+            {"test200_success_rate", r.test200SuccessRate},
+            {"tested_rule_set", r.testedRuleSet}};
+}
+
+GenerationRecord recordFromJson(const nlohmann::json& j) {
+    GenerationRecord r;
+    r.generation = j.at("generation");
+    r.bestFitness = j.at("best_fitness");
+    r.meanFitness = j.at("mean_fitness");
+    r.worstFitness = j.at("worst_fitness");
+    r.meanRules = j.at("mean_rules");
+    r.minRules = j.at("min_rules");
+    r.maxRules = j.at("max_rules");
+    r.baseline = j.at("baseline");
+    r.bestSuccesses = j.at("best_successes");
+    r.checkpoint = j.at("checkpoint");
+    r.test50BestSuccesses = j.at("test50_best_successes");
+    r.test200SuccessRate = j.at("test200_success_rate");
+    r.testedRuleSet = j.at("tested_rule_set");
+    return r;
+}
+
+RuleSet parseOrThrow(const std::string& text, const std::string& what) {
+    ParseResult r = parseRuleSet(text);
+    if (!r.ok())
+        throw std::runtime_error("checkpoint: " + what + ": " +
+                                 r.diagnostics.front().format("rules"));
+    return std::move(r.ruleSet);
+}
+
+}  // namespace
+
+nlohmann::json Learner::checkpointJson() const {
+    nlohmann::json pop = nlohmann::json::array();
+    for (const Member& m : population_)
+        pop.push_back({{"born", m.born}, {"rules", printRuleSet(m.rules)}});
+    nlohmann::json curve = nlohmann::json::array();
+    for (const auto& r : curve_) curve.push_back(recordToJson(r));
+    return {{"format", "samuel-checkpoint-1"},
+            {"experiment", experimentToJson(experiment_)},
+            {"generation", generation_},
+            {"baseline", baseline_},
+            {"population", pop},
+            {"curve", curve},
+            {"champion",
+             {{"generation", champion_.generation},
+              {"success_rate", champion_.successRate},
+              {"rules", printRuleSet(champion_.rules)}}}};
+}
+
+Learner Learner::fromCheckpoint(const nlohmann::json& j, int threads) {
+    try {
+        if (j.value("format", "") != "samuel-checkpoint-1")
+            throw std::runtime_error("not a Samuel Studio checkpoint");
+        Learner l;
+        ConfigErrors errors;
+        l.experiment_ = experimentFromJson(j.at("experiment"), ".", errors);
+        if (!errors.empty()) throw std::runtime_error(errors.join("experiment"));
+        l.threads_ = threads;
+        l.generation_ = j.at("generation");
+        l.baseline_ = j.at("baseline");
+        for (const auto& m : j.at("population")) {
+            Member mem;
+            mem.born = m.at("born");
+            mem.rules = parseOrThrow(m.at("rules"), "population");
+            l.population_.push_back(std::move(mem));
+        }
+        for (const auto& r : j.at("curve")) l.curve_.push_back(recordFromJson(r));
+        const auto& c = j.at("champion");
+        l.champion_.generation = c.at("generation");
+        l.champion_.successRate = c.at("success_rate");
+        l.champion_.rules = parseOrThrow(c.at("rules"), "champion");
+        return l;
+    } catch (const nlohmann::json::exception& e) {
+        throw std::runtime_error(std::string("checkpoint: ") + e.what());
+    }
+}
+
+}  // namespace samuel::core

@@ -1,0 +1,107 @@
+#pragma once
+/// The learner: SAMUEL's generation loop with the Figure-2 protocol (spec §6-7).
+/// Synchronous and deterministic: the same master seed gives the same records for any
+/// thread count and after a resume from a checkpoint. Not thread-safe: one owner at a time
+/// (the GUI's worker thread or the CLI's main thread).
+
+#include <atomic>
+#include <cstdint>
+#include <nlohmann/json_fwd.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "learn/experiment.h"
+#include "learn/population.h"
+
+namespace samuel::core {
+
+/// One row of the learning curve (values only, for files, charts and the CLI).
+struct GenerationRecord {
+    int generation = 0;
+    double bestFitness = 0;
+    double meanFitness = 0;
+    double worstFitness = 0;
+    double meanRules = 0;
+    int minRules = 0;
+    int maxRules = 0;
+    double baseline = 0;            ///< the selection baseline after this generation
+    int bestSuccesses = 0;          ///< training successes of the fittest rule set
+    bool checkpoint = false;        ///< a Figure-2 point was measured
+    int test50BestSuccesses = 0;    ///< most successes of the candidates, out of screenTrials
+    double test200SuccessRate = 0;  ///< the Figure-2 point, fraction
+    std::string testedRuleSet;      ///< name of the rule set behind the point
+    bool operator==(const GenerationRecord&) const = default;
+};
+
+/// The best rule set measured so far.
+struct Champion {
+    RuleSet rules;
+    int generation = -1;
+    double successRate = -1;  ///< on the final trials
+    bool operator==(const Champion&) const = default;
+};
+
+/// A snapshot of one member for views (value copy).
+struct MemberSummary {
+    std::string name;
+    std::string origin;
+    int born = 0;
+    double fitness = 0;
+    int successes = 0;
+    int trials = 0;
+    int rules = 0;
+};
+
+/// Runs an experiment generation by generation.
+class Learner {
+public:
+    /// Starts a run from seed rule sets (the experiment's, or those given).
+    Learner(Experiment experiment, std::vector<RuleSet> seeds, int threads = 0);
+    /// Resumes from a checkpoint written by checkpointJson().
+    static Learner fromCheckpoint(const nlohmann::json& checkpoint, int threads = 0);
+
+    /// Evaluates the current generation, measures it when due, and breeds the next.
+    /// Returns its record. Stops early (returning nullopt) when cancel becomes true between
+    /// episodes; the learner is then unchanged.
+    std::optional<GenerationRecord> step(const std::atomic<bool>* cancel = nullptr);
+    /// True when every generation has run.
+    bool finished() const { return generation_ > experiment_.ga.generations; }
+
+    /// The generation evaluated by the next step().
+    int generation() const { return generation_; }
+    const Experiment& experiment() const { return experiment_; }
+    const std::vector<GenerationRecord>& curve() const { return curve_; }
+    const Champion& champion() const { return champion_; }
+    const std::vector<Member>& population() const { return population_; }
+    /// Summaries of the population as last evaluated, best first.
+    const std::vector<MemberSummary>& lastSummaries() const { return summaries_; }
+    /// The fittest rule set of the last evaluated generation.
+    const RuleSet& lastBest() const { return lastBest_; }
+    /// Replaces member i's rule set between generations (e.g. an edited one from the GUI).
+    void injectRuleSet(std::size_t i, RuleSet rs);
+    void setThreads(int threads) { threads_ = threads; }
+
+    /// Everything needed to resume, as JSON (rule sets in the text format).
+    nlohmann::json checkpointJson() const;
+
+    /// Measures rule set rs on n test trials of the given stream (strengths frozen).
+    TrialSummary test(const RuleSet& rs, Stream stream, int n,
+                      const std::atomic<bool>* cancel = nullptr) const;
+
+private:
+    Learner() = default;
+    bool evaluate(int phaseSeed, bool learn, bool record, const std::atomic<bool>* cancel);
+
+    Experiment experiment_;
+    int threads_ = 0;
+    int generation_ = 0;
+    double baseline_ = 0;
+    std::vector<Member> population_;
+    std::vector<GenerationRecord> curve_;
+    Champion champion_;
+    std::vector<MemberSummary> summaries_;
+    RuleSet lastBest_;
+};
+
+}  // namespace samuel::core

@@ -1,0 +1,340 @@
+#include "learn/operators.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace samuel::core {
+
+namespace {
+
+// A condition in unwrapped coordinates: [lo, hi] with hi >= lo; for cyclic attributes hi may
+// exceed max, and a width of the whole circle means "anything".
+struct Span {
+    double lo, hi;
+};
+
+Span unwrap(const Condition& c, const AttributeInfo& info) {
+    if (c.lo <= c.hi) return {c.lo, c.hi};
+    return {c.lo, c.hi + (info.max - info.min)};
+}
+
+double unwrapValue(double v, double lo, const AttributeInfo& info) {
+    if (!info.cyclic) return v;
+    const double period = info.max - info.min;
+    while (v < lo) v += period;
+    while (v >= lo + period) v -= period;
+    return v;
+}
+
+double wrapValue(double v, const AttributeInfo& info) {
+    const double period = info.max - info.min;
+    while (v > info.max) v -= period;
+    while (v < info.min) v += period;
+    return v;
+}
+
+// Writes span s back into rule r's condition on attribute a; drops it when it covers all.
+void store(Rule& r, Attr a, Span s, const AttributeTable& t) {
+    const AttributeInfo& info = t[a];
+    if (info.cyclic) {
+        if (s.hi - s.lo >= info.max - info.min) return r.removeCondition(a);
+        Condition c{a, wrapValue(s.lo, info), wrapValue(s.hi, info)};
+        if (c.lo == info.max && c.hi != info.max) c.lo = info.min;  // +180 == -180
+        if (c.hi == info.min && c.lo != info.min) c.hi = info.max;
+        if (c.lo == info.min && c.hi == info.max) return r.removeCondition(a);
+        return r.setCondition(c);
+    }
+    s.lo = std::clamp(s.lo, info.min, info.max);
+    s.hi = std::clamp(s.hi, info.min, info.max);
+    if (s.lo > s.hi) std::swap(s.lo, s.hi);
+    Condition c{a, s.lo, s.hi};
+    if (c.isFull(t)) return r.removeCondition(a);
+    r.setCondition(c);
+}
+
+double randomGrid(const AttributeInfo& info, Rng& rng, double lo, double hi) {
+    // A random grid value in [lo, hi].
+    std::vector<double> v;
+    const int n = AttributeTable::gridCount(info);
+    for (int k = 0; k < n; ++k) {
+        const double g = AttributeTable::gridValue(info, k);
+        if (g >= lo && g <= hi) v.push_back(g);
+    }
+    if (v.empty()) return AttributeTable::snapTo(info, lo);
+    return v[rng.below(v.size())];
+}
+
+// A gene: a bound of a condition (index, lower?) or an action.
+struct Gene {
+    int cond = -1;  // -1: action
+    bool lower = false;
+    std::size_t act = 0;
+};
+
+std::vector<Gene> genes(const Rule& r) {
+    std::vector<Gene> g;
+    for (int i = 0; i < static_cast<int>(r.conditions.size()); ++i) {
+        g.push_back({i, true, 0});
+        g.push_back({i, false, 0});
+    }
+    for (std::size_t a = 0; a < kActCount; ++a)
+        if (r.sets[a]) g.push_back({-1, false, a});
+    return g;
+}
+
+Rule offspring(const Rule& parent, const char* op) {
+    Rule child = parent;
+    child.op = op;
+    child.matches = child.fires = 0;
+    child.activity = 1.0;
+    return child;
+}
+
+}  // namespace
+
+double snapOutward(const AttributeInfo& info, double v, bool lower) {
+    if (v <= info.min) return info.min;
+    if (v >= info.max) return info.max;
+    const double k = (v - info.min) / info.step;
+    const double g = info.min + (lower ? std::floor(k + 1e-9) : std::ceil(k - 1e-9)) * info.step;
+    return std::clamp(g, info.min, info.max);
+}
+
+std::optional<Rule> mutateRule(const Rule& r, const AttributeTable& t, Rng& rng) {
+    Rule c = offspring(r, "mutate");
+    const auto gs = genes(r);
+    if (gs.empty()) return std::nullopt;
+    const Gene g = gs[rng.below(gs.size())];
+    if (g.cond < 0) {
+        const AttributeInfo& info = t.acts[g.act];
+        c.value[g.act] = randomGrid(info, rng, info.min, info.max);
+        c.stats[g.act] = ActionStats{};
+    } else {
+        const Condition& cond = r.conditions[g.cond];
+        const AttributeInfo& info = t[cond.attr];
+        Condition n = cond;
+        if (info.cyclic) {
+            (g.lower ? n.lo : n.hi) = randomGrid(info, rng, info.min, info.max);
+        } else if (g.lower) {
+            n.lo = randomGrid(info, rng, info.min, cond.hi);
+        } else {
+            n.hi = randomGrid(info, rng, cond.lo, info.max);
+        }
+        (g.lower ? n.loOpen : n.hiOpen) = false;
+        if (n.isFull(t) || (info.cyclic && n.lo == n.hi && cond.lo != cond.hi))
+            c.removeCondition(n.attr);
+        else
+            c.setCondition(n);
+    }
+    if (c.sameBehaviour(r)) return std::nullopt;
+    return c;
+}
+
+std::optional<Rule> creepRule(const Rule& r, const AttributeTable& t, Rng& rng) {
+    Rule c = offspring(r, "creep");
+    const auto gs = genes(r);
+    if (gs.empty()) return std::nullopt;
+    const Gene g = gs[rng.below(gs.size())];
+    const bool widen = rng.chance(0.5);
+    if (g.cond < 0) {
+        const AttributeInfo& info = t.acts[g.act];
+        c.value[g.act] =
+            std::clamp(r.value[g.act] + (widen ? info.step : -info.step), info.min, info.max);
+    } else {
+        const Condition& cond = r.conditions[g.cond];
+        const AttributeInfo& info = t[cond.attr];
+        Span s = unwrap(cond, info);
+        const double d = info.step * (widen ? 1 : -1);
+        if (g.lower)
+            s.lo = std::min(s.lo - d, s.hi);
+        else
+            s.hi = std::max(s.hi + d, s.lo);
+        if (!info.cyclic) {
+            // Keep the moved bound on the grid (it may sit at an off-grid range end).
+            if (g.lower)
+                s.lo = AttributeTable::snapTo(info, s.lo);
+            else
+                s.hi = AttributeTable::snapTo(info, s.hi);
+        }
+        store(c, cond.attr, s, t);
+        // An untouched open bound stays open.
+        for (auto& nc : c.conditions)
+            if (nc.attr == cond.attr) {
+                if (g.lower)
+                    nc.hiOpen = cond.hiOpen && nc.hi == cond.hi;
+                else
+                    nc.loOpen = cond.loOpen && nc.lo == cond.lo;
+            }
+    }
+    if (c.sameBehaviour(r)) return std::nullopt;
+    return c;
+}
+
+std::optional<Rule> specializeRule(const Rule& r, const SensorState& x, const AttributeTable& t,
+                                   Rng& rng) {
+    Rule c = offspring(r, "specialize");
+    if (r.conditions.empty()) {
+        // Nothing to narrow: condition on a random attribute, half the range around the reading.
+        const auto a = static_cast<Attr>(rng.below(kAttrCount));
+        const AttributeInfo& info = t[a];
+        const double v = x[static_cast<std::size_t>(a)];
+        const double half = (info.max - info.min) / 4;
+        store(c, a, {snapOutward(info, v - half, true), snapOutward(info, v + half, false)}, t);
+    }
+    for (const Condition& cond : r.conditions) {
+        const AttributeInfo& info = t[cond.attr];
+        Span s = unwrap(cond, info);
+        const double v = unwrapValue(x[static_cast<std::size_t>(cond.attr)], s.lo, info);
+        if (v < s.lo || v > s.hi) continue;  // fired by partial match on this attribute
+        s.lo = snapOutward(info, s.lo + (v - s.lo) / 2, true);
+        s.hi =
+            info.cyclic ? s.hi - (s.hi - v) / 2 : snapOutward(info, s.hi - (s.hi - v) / 2, false);
+        if (info.cyclic) {
+            s.lo = std::floor((s.lo - info.min) / info.step) * info.step + info.min;
+            s.hi = std::ceil((s.hi - info.min) / info.step) * info.step + info.min;
+        }
+        store(c, cond.attr, s, t);
+    }
+    if (c.sameBehaviour(r)) return std::nullopt;
+    return c;
+}
+
+std::optional<Rule> generalizeRule(const Rule& r, const SensorState& x, const AttributeTable& t) {
+    Rule c = offspring(r, "generalize");
+    for (const Condition& cond : r.conditions) {
+        const AttributeInfo& info = t[cond.attr];
+        Span s = unwrap(cond, info);
+        double v = unwrapValue(x[static_cast<std::size_t>(cond.attr)], s.lo, info);
+        v = std::clamp(v, s.lo, s.hi);
+        s.lo = v - 2 * (v - s.lo) - (v == s.lo ? info.step : 0);
+        s.hi = v + 2 * (s.hi - v) + (v == s.hi ? info.step : 0);
+        if (!info.cyclic) {
+            s.lo = snapOutward(info, s.lo, true);
+            s.hi = snapOutward(info, s.hi, false);
+        }
+        store(c, cond.attr, s, t);
+    }
+    if (c.sameBehaviour(r)) return std::nullopt;
+    return c;
+}
+
+std::optional<Rule> coverRule(const Rule& r, const SensorState& x, const AttributeTable& t) {
+    Rule c = offspring(r, "cover");
+    for (const Condition& cond : r.conditions) {
+        const double v = x[static_cast<std::size_t>(cond.attr)];
+        if (cond.matches(v)) continue;
+        const AttributeInfo& info = t[cond.attr];
+        Span s = unwrap(cond, info);
+        if (info.cyclic) {
+            // Move whichever bound is nearer around the circle.
+            const double period = info.max - info.min;
+            const double vu = unwrapValue(v, s.lo, info);
+            const double up = vu - s.hi, down = s.lo + period - vu;
+            if (up <= down)
+                s.hi = std::ceil((vu - info.min) / info.step) * info.step + info.min;
+            else
+                s.lo = std::floor((vu - period - info.min) / info.step) * info.step + info.min;
+        } else if (v < s.lo || (cond.loOpen && v == s.lo)) {
+            s.lo = snapOutward(info, v, true);
+            if (s.lo == v && cond.loOpen && v > info.min)
+                s.lo = snapOutward(info, v - info.step, true);
+        } else {
+            s.hi = snapOutward(info, v, false);
+            if (s.hi == v && cond.hiOpen && v < info.max)
+                s.hi = snapOutward(info, v + info.step, false);
+        }
+        store(c, cond.attr, s, t);
+    }
+    if (c.sameBehaviour(r)) return std::nullopt;
+    return c;
+}
+
+std::optional<Rule> avoidRule(const Rule& r, const AttributeTable& t, Rng& rng) {
+    std::vector<std::size_t> acts;
+    for (std::size_t a = 0; a < kActCount; ++a)
+        if (r.sets[a]) acts.push_back(a);
+    if (acts.empty()) return std::nullopt;
+    Rule c = offspring(r, "avoid");
+    const std::size_t a = acts[rng.below(acts.size())];
+    const AttributeInfo& info = t.acts[a];
+    const int n = AttributeTable::gridCount(info);
+    if (n < 2) return std::nullopt;
+    double v = r.value[a];
+    while (v == r.value[a]) v = AttributeTable::gridValue(info, static_cast<int>(rng.below(n)));
+    c.value[a] = v;
+    c.stats[a] = ActionStats{};
+    return c;
+}
+
+bool mergeable(const Rule& a, const Rule& b) {
+    if (a.sets != b.sets) return false;
+    for (std::size_t k = 0; k < kActCount; ++k)
+        if (a.sets[k] && a.value[k] != b.value[k]) return false;
+    int shared = 0;
+    for (const Condition& ca : a.conditions) {
+        const Condition* cb = b.find(ca.attr);
+        if (!cb) continue;
+        ++shared;
+        if (ca.lo <= ca.hi && cb->lo <= cb->hi && (ca.hi < cb->lo || cb->hi < ca.lo)) return false;
+    }
+    // "Largely overlapping": they share most of their conditions.
+    const auto most = std::max(a.conditions.size(), b.conditions.size());
+    return 2 * static_cast<std::size_t>(shared) >= most;
+}
+
+std::optional<Rule> mergeRules(const Rule& a, const Rule& b, const AttributeTable& t) {
+    if (!mergeable(a, b)) return std::nullopt;
+    Rule c = offspring(a, "merge");
+    c.conditions.clear();
+    for (const Condition& ca : a.conditions) {
+        const Condition* cb = b.find(ca.attr);
+        if (!cb) continue;  // only one rule cares: the hull ignores the attribute
+        const AttributeInfo& info = t[ca.attr];
+        if (ca.lo > ca.hi || cb->lo > cb->hi) {
+            Span sa = unwrap(ca, info), sb = unwrap(*cb, info);
+            sb.lo = unwrapValue(sb.lo, sa.lo, info);
+            sb.hi = sb.lo + (unwrap(*cb, info).hi - unwrap(*cb, info).lo);
+            store(c, ca.attr, {std::min(sa.lo, sb.lo), std::max(sa.hi, sb.hi)}, t);
+            continue;
+        }
+        Condition h{ca.attr, std::min(ca.lo, cb->lo), std::max(ca.hi, cb->hi)};
+        h.loOpen = (ca.lo < cb->lo   ? ca.loOpen
+                    : ca.lo > cb->lo ? cb->loOpen
+                                     : ca.loOpen && cb->loOpen);
+        h.hiOpen = (ca.hi > cb->hi   ? ca.hiOpen
+                    : ca.hi < cb->hi ? cb->hiOpen
+                                     : ca.hiOpen && cb->hiOpen);
+        if (!h.isFull(t)) c.setCondition(h);
+    }
+    for (std::size_t k = 0; k < kActCount; ++k) {
+        if (!c.sets[k]) continue;
+        c.stats[k].mu = (a.stats[k].mu + b.stats[k].mu) / 2;
+        c.stats[k].var = (a.stats[k].var + b.stats[k].var) / 2;
+        c.stats[k].strength = (a.stats[k].strength + b.stats[k].strength) / 2;
+    }
+    if (c.sameBehaviour(a) || c.sameBehaviour(b)) return std::nullopt;
+    return c;
+}
+
+bool subsumes(const Rule& g, const Rule& s, const AttributeTable& t) {
+    if (g.sets != s.sets) return false;
+    for (std::size_t k = 0; k < kActCount; ++k)
+        if (g.sets[k] && g.value[k] != s.value[k]) return false;
+    for (const Condition& cg : g.conditions) {
+        const Condition* cs = s.find(cg.attr);
+        if (!cs) return false;  // s ignores the attribute, g does not: g is not more general
+        const AttributeInfo& info = t[cg.attr];
+        const Span sg = unwrap(cg, info);
+        Span ss = unwrap(*cs, info);
+        const double w = ss.hi - ss.lo;
+        ss.lo = unwrapValue(ss.lo, sg.lo, info);
+        ss.hi = ss.lo + w;
+        if (ss.lo < sg.lo || ss.hi > sg.hi) return false;
+        if ((cg.loOpen && ss.lo == sg.lo && !cs->loOpen) ||
+            (cg.hiOpen && ss.hi == sg.hi && !cs->hiOpen))
+            return false;
+    }
+    return true;
+}
+
+}  // namespace samuel::core

@@ -1,0 +1,42 @@
+#pragma once
+/// SAMUEL's rule operators (spec §6.3) on the attribute table's step grid. Each returns the
+/// changed copy of a rule (the creative operators keep the parent), or nothing when it does
+/// not apply.
+
+#include <optional>
+#include <vector>
+
+#include "random.h"
+#include "rules/rule_set.h"
+
+namespace samuel::core {
+
+/// mutate: one condition bound or action value set to a random legal grid value.
+std::optional<Rule> mutateRule(const Rule& r, const AttributeTable& t, Rng& rng);
+/// creep: one bound or action moved by one grid step (half the time widening, half narrowing).
+std::optional<Rule> creepRule(const Rule& r, const AttributeTable& t, Rng& rng);
+/// specialize: every condition narrowed halfway toward the reading at which the rule fired;
+/// a rule without conditions gains one on a random attribute.
+std::optional<Rule> specializeRule(const Rule& r, const SensorState& reading,
+                                   const AttributeTable& t, Rng& rng);
+/// generalize: every condition widened around the reading (each bound's distance from it
+/// doubled); conditions that cover their whole range are dropped.
+std::optional<Rule> generalizeRule(const Rule& r, const SensorState& reading,
+                                   const AttributeTable& t);
+/// cover: each violated bound moved to the reading (outward to the grid).
+std::optional<Rule> coverRule(const Rule& r, const SensorState& reading, const AttributeTable& t);
+/// avoid: a copy with a different random value for one of its actions.
+std::optional<Rule> avoidRule(const Rule& r, const AttributeTable& t, Rng& rng);
+/// merge: the hull of two rules with the same actions whose shared conditions overlap.
+std::optional<Rule> mergeRules(const Rule& a, const Rule& b, const AttributeTable& t);
+/// True when rules a and b may merge: same actions and overlapping shared conditions.
+bool mergeable(const Rule& a, const Rule& b);
+
+/// True when general's conditions contain specific's on every attribute.
+bool subsumes(const Rule& general, const Rule& specific, const AttributeTable& t);
+
+/// Snaps a bound to the grid in the direction that keeps `inside` inside the interval
+/// (down for a lower bound, up for an upper one).
+double snapOutward(const AttributeInfo& info, double v, bool lower);
+
+}  // namespace samuel::core

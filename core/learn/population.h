@@ -1,0 +1,63 @@
+#pragma once
+/// Members of the population and what their evaluation taught about their rules.
+
+#include <cstdint>
+#include <vector>
+
+#include "learn/experiment.h"
+#include "learn/trials.h"
+#include "rules/rule_set.h"
+
+namespace samuel::core {
+
+/// A sensor reading at which a rule fired, and the payoff of that episode.
+struct Evidence {
+    SensorState sensors{};
+    double payoff = 0;
+    bool partial = false;
+};
+
+/// What one evaluation taught about a rule set, for the operators of the next generation.
+struct EvaluationLog {
+    std::vector<double> payoffs;               ///< per trial
+    std::vector<std::vector<Evidence>> rules;  ///< per rule: sampled firings
+    std::vector<int> bestSequence;             ///< rules fired in step order, best episode
+};
+
+/// One individual.
+struct Member {
+    RuleSet rules;
+    int born = 0;        ///< generation it was created
+    double fitness = 0;  ///< mean payoff of its last evaluation
+    int successes = 0;   ///< successes in its last evaluation
+    int trials = 0;
+    EvaluationLog log;
+};
+
+/// Folds the trials of one rule set into its member: fitness, profit sharing in trial order,
+/// rule counters and activity, and the evidence the operators use.
+void absorbTrials(Member& m, const std::vector<TrialRecord>& trials, const GaSettings& ga,
+                  bool learn, Rng& rng);
+
+/// Builds the next generation from an evaluated population.
+/// `baseline` is updated (spec §6.1) and used for selection.
+std::vector<Member> breed(const std::vector<Member>& population, const GaSettings& ga,
+                          const AttributeTable& table, int nextGeneration, double& baseline,
+                          Rng& rng);
+
+/// Applies `count` randomly drawn rule operators to m (spec §6.3), using its log.
+void applyOperators(Member& m, const GaSettings& ga, const AttributeTable& table, int generation,
+                    int count, Rng& rng);
+
+/// Deletes weak, inactive and subsumed rules, then randomly down to the maximum (spec §6.4).
+void deleteRules(RuleSet& rs, const GaSettings& ga, const AttributeTable& table, int generation,
+                 Rng& rng);
+
+/// Crossover of whole rules with clusters from each parent's best episode (spec §6.2).
+void crossover(const Member& a, const Member& b, RuleSet& childA, RuleSet& childB, Rng& rng);
+
+/// The heterogeneous initial population: each seed once, then variants of the seeds.
+std::vector<Member> initialPopulation(const std::vector<RuleSet>& seeds, const GaSettings& ga,
+                                      const AttributeTable& table, Rng& rng);
+
+}  // namespace samuel::core

@@ -1,0 +1,91 @@
+#include "learn/run_directory.h"
+
+#include <chrono>
+#include <ctime>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "resources.h"
+#include "rules/rule_text.h"
+
+namespace samuel::core {
+
+RunDirectory::RunDirectory(std::filesystem::path dir, bool resuming) : dir_(std::move(dir)) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir_, ec);
+    if (ec)
+        throw std::runtime_error(dir_.string() + ": cannot create run directory: " + ec.message());
+    const bool hasCheckpoint = std::filesystem::exists(dir_ / "checkpoint.json");
+    if (resuming && !hasCheckpoint)
+        throw std::runtime_error(dir_.string() + ": no checkpoint.json to resume from");
+    if (!resuming && hasCheckpoint)
+        throw std::runtime_error(
+            dir_.string() +
+            ": already holds a run (checkpoint.json); use --resume or another --out");
+}
+
+std::string RunDirectory::curveCsv(const std::vector<GenerationRecord>& curve) {
+    std::string out =
+        "generation,best_fitness,mean_fitness,worst_fitness,mean_rules,min_rules,max_rules,"
+        "baseline,best_successes,test50_best_successes,test200_success_rate,tested_rule_set\n";
+    for (const auto& r : curve) {
+        out += std::to_string(r.generation) + "," + formatNumber(r.bestFitness) + "," +
+               formatNumber(r.meanFitness) + "," + formatNumber(r.worstFitness) + "," +
+               formatNumber(r.meanRules) + "," + std::to_string(r.minRules) + "," +
+               std::to_string(r.maxRules) + "," + formatNumber(r.baseline) + "," +
+               std::to_string(r.bestSuccesses) + ",";
+        if (r.checkpoint)
+            out += std::to_string(r.test50BestSuccesses) + "," +
+                   formatNumber(r.test200SuccessRate) + "," + r.testedRuleSet;
+        else
+            out += ",,";
+        out += "\n";
+    }
+    return out;
+}
+
+void RunDirectory::log(const std::string& line) {
+    std::ofstream f(dir_ / "run.log", std::ios::app);
+    const auto now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+    char stamp[32];
+    std::strftime(stamp, sizeof stamp, "%Y-%m-%d %H:%M:%S", std::localtime(&now));
+    f << stamp << "  " << line << "\n";
+}
+
+void RunDirectory::start(const Learner& learner) {
+    writeFileAtomic(dir_ / "experiment.json",
+                    experimentToJson(learner.experiment()).dump(2) + "\n");
+    writeFileAtomic(dir_ / "checkpoint.json", learner.checkpointJson().dump() + "\n");
+    writeFileAtomic(dir_ / "curve.csv", curveCsv(learner.curve()));
+    log("run started: experiment '" + learner.experiment().name + "', master seed " +
+        std::to_string(learner.experiment().masterSeed));
+}
+
+void RunDirectory::record(const Learner& learner, const GenerationRecord& rec, double elapsed) {
+    // The checkpoint goes first: whatever a crash interrupts after it is rewritten on resume.
+    writeFileAtomic(dir_ / "checkpoint.json", learner.checkpointJson().dump() + "\n");
+    writeFileAtomic(dir_ / "curve.csv", curveCsv(learner.curve()));
+    const Champion& c = learner.champion();
+    if (c.generation >= 0) {
+        RuleSet rs = c.rules;
+        std::string header = "# champion of run '" + learner.experiment().name + "': generation " +
+                             std::to_string(c.generation) + ", " +
+                             formatNumber(100 * c.successRate) + " % success on the final trials\n";
+        writeFileAtomic(dir_ / "champion.rules", header + printRuleSet(rs));
+    }
+    std::string line = "generation " + std::to_string(rec.generation) + ": best " +
+                       formatNumber(rec.bestFitness) + " mean " + formatNumber(rec.meanFitness) +
+                       " rules " + formatNumber(rec.meanRules);
+    if (rec.checkpoint)
+        line += " test50 " + std::to_string(rec.test50BestSuccesses) + " test200 " +
+                formatNumber(rec.test200SuccessRate);
+    line += " elapsed " + formatNumber(elapsed) + " s";
+    log(line);
+}
+
+Learner RunDirectory::resume(const std::filesystem::path& dir, int threads) {
+    return Learner::fromCheckpoint(readJsonFile(dir / "checkpoint.json"), threads);
+}
+
+}  // namespace samuel::core

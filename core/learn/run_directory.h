@@ -1,0 +1,38 @@
+#pragma once
+/// The run directory of a learning run: experiment.json (resolved), curve.csv,
+/// champion.rules, checkpoint.json (rewritten atomically every generation) and run.log.
+
+#include <filesystem>
+#include <string>
+
+#include "learn/learner.h"
+
+namespace samuel::core {
+
+/// Writes a learner's progress to a folder. Used by `samuel learn` and the GUI alike.
+class RunDirectory {
+public:
+    /// Opens dir (creating it). A folder that already holds a checkpoint is refused unless
+    /// resuming, so a finished run is never overwritten by accident.
+    RunDirectory(std::filesystem::path dir, bool resuming);
+
+    /// Writes everything a new run starts with.
+    void start(const Learner& learner);
+    /// Records one generation: checkpoint first, then curve and champion, then the log line.
+    void record(const Learner& learner, const GenerationRecord& rec, double elapsedSeconds);
+    /// Appends a line to run.log.
+    void log(const std::string& line);
+
+    /// Resumes the learner from dir/checkpoint.json.
+    static Learner resume(const std::filesystem::path& dir, int threads);
+
+    const std::filesystem::path& path() const { return dir_; }
+
+    /// The curve as CSV text (header row first; checkpoint columns empty elsewhere).
+    static std::string curveCsv(const std::vector<GenerationRecord>& curve);
+
+private:
+    std::filesystem::path dir_;
+};
+
+}  // namespace samuel::core

@@ -1,0 +1,36 @@
+#include "learn/trials.h"
+
+namespace samuel::core {
+
+TrialSeeds trialSeeds(std::uint64_t master, Stream layoutStream,
+                      std::initializer_list<std::uint64_t> path) {
+    TrialSeeds s;
+    s.layout = deriveSeed(master, layoutStream, path);
+    // Noise and decisions hang off the layout seed, so a trial is reproducible from it alone.
+    s.noise = deriveSeed(s.layout, Stream::TrainNoise);
+    s.decision = deriveSeed(s.layout, Stream::Decision);
+    return s;
+}
+
+TrialRecord runTrial(const RuleSet& rs, const Task& task, const Profile& profile,
+                     const TrialSeeds& seeds, const InterpreterOptions& options, Trace* trace) {
+    Interpreter interp(rs, options);
+    TrialRecord rec;
+    rec.result = runEpisode(task, profile, generateLayout(task, seeds.layout), interp, seeds.noise,
+                            seeds.decision, trace);
+    rec.active = interp.active();
+    rec.matched = interp.matched();
+    if (options.recordFirings) rec.firings = interp.firings();
+    return rec;
+}
+
+void TrialSummary::add(const EpisodeResult& r) {
+    meanPayoff = (meanPayoff * trials + r.payoff) / (trials + 1);
+    meanSteps = (meanSteps * trials + r.steps) / (trials + 1);
+    ++trials;
+    successes += r.outcome == Outcome::Success;
+    collisions += r.outcome == Outcome::Collision;
+    timeouts += r.outcome == Outcome::Timeout;
+}
+
+}  // namespace samuel::core

@@ -1,0 +1,52 @@
+#pragma once
+/// Running a rule set on trials: the one place where a (rule set, trial) pair becomes an
+/// episode, shared by `samuel test`, the learner's evaluation and the Figure-2 protocol.
+
+#include <cstdint>
+#include <vector>
+
+#include "learn/interpreter.h"
+#include "random.h"
+#include "sim/episode.h"
+
+namespace samuel::core {
+
+/// The seeds of one trial.
+struct TrialSeeds {
+    std::uint64_t layout = 0;    ///< as accepted by `samuel layout --seed`
+    std::uint64_t noise = 0;     ///< the profile's random knobs
+    std::uint64_t decision = 0;  ///< the interpreter's tie-breaks
+};
+
+/// Seeds of trial t of a stream family: layout from `layoutStream`, the rest alongside.
+TrialSeeds trialSeeds(std::uint64_t master, Stream layoutStream,
+                      std::initializer_list<std::uint64_t> path);
+
+/// What one trial of a rule set produced.
+struct TrialRecord {
+    EpisodeResult result;
+    std::vector<std::uint8_t> active;   ///< per rule, bit per action
+    std::vector<std::uint8_t> matched;  ///< per rule
+    std::vector<Firing> firings;        ///< when recorded
+};
+
+/// Runs rule set rs on one trial.
+TrialRecord runTrial(const RuleSet& rs, const Task& task, const Profile& profile,
+                     const TrialSeeds& seeds, const InterpreterOptions& options,
+                     Trace* trace = nullptr);
+
+/// Totals over several trials.
+struct TrialSummary {
+    int trials = 0;
+    int successes = 0;
+    int collisions = 0;
+    int timeouts = 0;
+    double meanPayoff = 0;
+    double meanSteps = 0;
+    /// Adds one result.
+    void add(const EpisodeResult& r);
+    /// Successes / trials.
+    double successRate() const { return trials ? double(successes) / trials : 0.0; }
+};
+
+}  // namespace samuel::core

@@ -1,0 +1,530 @@
+#include "rules/rule_text.h"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace samuel::core {
+
+std::string Diagnostic::format(std::string_view file) const {
+    std::string out(file);
+    out += ":" + std::to_string(line) + ":" + std::to_string(column) + ": ";
+    if (warning) out += "warning: ";
+    return out + message;
+}
+
+bool ParseResult::ok() const {
+    return errorCount() == 0;
+}
+
+int ParseResult::errorCount() const {
+    return static_cast<int>(std::count_if(diagnostics.begin(), diagnostics.end(),
+                                          [](const Diagnostic& d) { return !d.warning; }));
+}
+
+std::string formatNumber(double v) {
+    if (v == 0) return "0";  // no "-0"
+    char buf[64];
+    auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
+}
+
+namespace {
+
+enum class Tok { Ident, Number, String, Punct, End };
+
+struct Token {
+    Tok kind = Tok::End;
+    std::string text;
+    double number = 0;
+    int line = 1;
+    int column = 1;
+};
+
+class Lexer {
+public:
+    explicit Lexer(std::string_view s, std::vector<Diagnostic>& d) : s_(s), diags_(d) {}
+
+    std::vector<Token> run() {
+        std::vector<Token> out;
+        for (;;) {
+            skipSpace();
+            Token t;
+            t.line = line_, t.column = col_;
+            if (pos_ >= s_.size()) {
+                out.push_back(t);
+                return out;
+            }
+            const char c = s_[pos_];
+            if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
+                while (pos_ < s_.size() &&
+                       (std::isalnum(static_cast<unsigned char>(s_[pos_])) || s_[pos_] == '_'))
+                    t.text += advance();
+                t.kind = Tok::Ident;
+            } else if (std::isdigit(static_cast<unsigned char>(c)) || c == '.' ||
+                       ((c == '-' || c == '+') && pos_ + 1 < s_.size() &&
+                        (std::isdigit(static_cast<unsigned char>(s_[pos_ + 1])) ||
+                         s_[pos_ + 1] == '.'))) {
+                lexNumber(t);
+            } else if (c == '"') {
+                advance();
+                t.kind = Tok::String;
+                bool closed = false;
+                while (pos_ < s_.size() && s_[pos_] != '\n') {
+                    const char ch = advance();
+                    if (ch == '"') {
+                        closed = true;
+                        break;
+                    }
+                    if (ch == '\\' && pos_ < s_.size() && s_[pos_] != '\n') {
+                        t.text += advance();
+                        continue;
+                    }
+                    t.text += ch;
+                }
+                if (!closed) diags_.push_back({t.line, t.column, "unterminated string", false});
+            } else if (c == '<' || c == '>') {
+                t.text += advance();
+                if (pos_ < s_.size() && s_[pos_] == '=') t.text += advance();
+                t.kind = Tok::Punct;
+            } else if (std::string_view("=[](),").find(c) != std::string_view::npos) {
+                t.text += advance();
+                t.kind = Tok::Punct;
+            } else {
+                std::string shown = std::isprint(static_cast<unsigned char>(c))
+                                        ? std::string("'") + c + "'"
+                                        : "byte " + std::to_string(static_cast<unsigned char>(c));
+                diags_.push_back({t.line, t.column, "unexpected character " + shown, false});
+                advance();
+                continue;
+            }
+            out.push_back(std::move(t));
+        }
+    }
+
+private:
+    char advance() {
+        const char c = s_[pos_++];
+        if (c == '\n') {
+            ++line_;
+            col_ = 1;
+        } else {
+            ++col_;
+        }
+        return c;
+    }
+    void skipSpace() {
+        while (pos_ < s_.size()) {
+            const char c = s_[pos_];
+            if (c == '#') {
+                while (pos_ < s_.size() && s_[pos_] != '\n') advance();
+            } else if (std::isspace(static_cast<unsigned char>(c))) {
+                advance();
+            } else {
+                break;
+            }
+        }
+    }
+    void lexNumber(Token& t) {
+        const std::size_t start = pos_;
+        if (s_[pos_] == '-' || s_[pos_] == '+') advance();
+        while (pos_ < s_.size() &&
+               (std::isalnum(static_cast<unsigned char>(s_[pos_])) || s_[pos_] == '.' ||
+                ((s_[pos_] == '-' || s_[pos_] == '+') &&
+                 (s_[pos_ - 1] == 'e' || s_[pos_ - 1] == 'E'))))
+            advance();
+        t.text = std::string(s_.substr(start, pos_ - start));
+        t.kind = Tok::Number;
+        const char* b = t.text.data();
+        const char* e = b + t.text.size();
+        if (*b == '+') ++b;
+        auto r = std::from_chars(b, e, t.number);
+        if (r.ec != std::errc() || r.ptr != e || !std::isfinite(t.number))
+            diags_.push_back({t.line, t.column, "'" + t.text + "' is not a number", false});
+    }
+
+    std::string_view s_;
+    std::vector<Diagnostic>& diags_;
+    std::size_t pos_ = 0;
+    int line_ = 1;
+    int col_ = 1;
+};
+
+bool keyword(const Token& t, std::string_view kw) {
+    if (t.kind != Tok::Ident || t.text.size() != kw.size()) return false;
+    for (std::size_t i = 0; i < kw.size(); ++i)
+        if (std::tolower(static_cast<unsigned char>(t.text[i])) != kw[i]) return false;
+    return true;
+}
+
+struct ParseError {};
+
+class Parser {
+public:
+    Parser(std::vector<Token> toks, const AttributeTable& t, std::vector<Diagnostic>& d)
+        : toks_(std::move(toks)), table_(t), diags_(d) {}
+
+    RuleSet run() {
+        RuleSet rs;
+        while (peek().kind != Tok::End) {
+            try {
+                if (keyword(peek(), "ruleset")) {
+                    next();
+                    rs.name = expectString("a rule-set name in quotes after 'ruleset'");
+                } else if (keyword(peek(), "origin")) {
+                    next();
+                    rs.origin = expectString("an origin in quotes after 'origin'");
+                } else if (keyword(peek(), "if")) {
+                    rs.rules.push_back(rule());
+                } else {
+                    error(peek(), "expected 'IF' to start a rule, found " + describe(peek()));
+                }
+            } catch (const ParseError&) {
+                // Recover at the next rule so later errors are reported too.
+                if (peek().kind != Tok::End && keyword(peek(), "if")) next();
+                while (peek().kind != Tok::End && !keyword(peek(), "if") &&
+                       !keyword(peek(), "ruleset"))
+                    next();
+            }
+        }
+        return rs;
+    }
+
+private:
+    const Token& peek() const { return toks_[pos_]; }
+    const Token& next() { return toks_[pos_ < toks_.size() - 1 ? pos_++ : pos_]; }
+
+    static std::string describe(const Token& t) {
+        switch (t.kind) {
+            case Tok::End:
+                return "the end of the file";
+            case Tok::String:
+                return "string \"" + t.text + "\"";
+            default:
+                return "'" + t.text + "'";
+        }
+    }
+    [[noreturn]] void error(const Token& t, const std::string& msg) {
+        diags_.push_back({t.line, t.column, msg, false});
+        throw ParseError{};
+    }
+    void warn(const Token& t, const std::string& msg) {
+        diags_.push_back({t.line, t.column, msg, true});
+    }
+    std::string expectString(const std::string& what) {
+        if (peek().kind != Tok::String)
+            error(peek(), "expected " + what + ", found " + describe(peek()));
+        return next().text;
+    }
+    bool isPunct(std::string_view p) const { return peek().kind == Tok::Punct && peek().text == p; }
+    void expectPunct(std::string_view p, const std::string& context) {
+        if (!isPunct(p))
+            error(peek(),
+                  "expected '" + std::string(p) + "' " + context + ", found " + describe(peek()));
+        next();
+    }
+    double number(const std::string& context) {
+        if (peek().kind != Tok::Number)
+            error(peek(), "expected a number " + context + ", found " + describe(peek()));
+        return next().number;
+    }
+    // A value for an attribute or action, clamped to the range and snapped to the grid.
+    double gridValue(const AttributeInfo& info, const std::string& context) {
+        const Token& t = peek();
+        const double raw = number(context);
+        if (raw < info.min || raw > info.max) {
+            const double c = std::clamp(raw, info.min, info.max);
+            warn(t, formatNumber(raw) + " is outside " + std::string(info.name) + "'s range [" +
+                        formatNumber(info.min) + ", " + formatNumber(info.max) + "]; using " +
+                        formatNumber(c));
+            return c;
+        }
+        const double s = AttributeTable::snapTo(info, raw);
+        if (s != raw)
+            warn(t, formatNumber(raw) + " is not on " + std::string(info.name) + "'s grid of " +
+                        formatNumber(info.step) + " " + std::string(info.unit) + "; using " +
+                        formatNumber(s));
+        return s;
+    }
+
+    Condition condition() {
+        const Token& name = peek();
+        if (name.kind != Tok::Ident) error(name, "expected a sensor name, found " + describe(name));
+        auto attr = table_.findAttr(name.text);
+        if (!attr) error(name, "unknown sensor '" + name.text + "'" + suggestAttrs());
+        next();
+        const AttributeInfo& info = table_[*attr];
+        Condition c;
+        c.attr = *attr;
+        c.lo = info.min;
+        c.hi = info.max;
+        const std::string ctx = "for " + std::string(info.name);
+        const Token& op = peek();
+        if (op.kind == Tok::Punct && (op.text == "<" || op.text == "<=")) {
+            next();
+            c.hi = gridValue(info, "after '" + op.text + "'");
+            c.hiOpen = op.text == "<";
+        } else if (op.kind == Tok::Punct && (op.text == ">" || op.text == ">=")) {
+            next();
+            c.lo = gridValue(info, "after '" + op.text + "'");
+            c.loOpen = op.text == ">";
+        } else if (op.kind == Tok::Punct && op.text == "=") {
+            next();
+            c.lo = c.hi = gridValue(info, "after '='");
+        } else if (keyword(op, "in")) {
+            next();
+            if (isPunct("("))
+                c.loOpen = true;
+            else if (!isPunct("["))
+                error(peek(), "expected '[' or '(' after 'in', found " + describe(peek()));
+            next();
+            const Token& loTok = peek();
+            c.lo = gridValue(info, "as the interval's lower bound");
+            expectPunct(",", "between the interval's bounds");
+            c.hi = gridValue(info, "as the interval's upper bound");
+            if (isPunct(")"))
+                c.hiOpen = true;
+            else if (!isPunct("]"))
+                error(peek(),
+                      "expected ']' or ')' to close the interval, found " + describe(peek()));
+            next();
+            if (c.lo > c.hi && !info.cyclic)
+                error(loTok, "empty interval: lower bound " + formatNumber(c.lo) +
+                                 " is above upper bound " + formatNumber(c.hi) + " " + ctx);
+        } else {
+            error(op, "expected a comparison ('<', '<=', '>', '>=', '=' or 'in') after '" +
+                          name.text + "', found " + describe(op));
+        }
+        if (c.lo == c.hi && (c.loOpen || c.hiOpen))
+            error(op, "empty condition on " + std::string(info.name));
+        return c;
+    }
+
+    std::string suggestAttrs() const {
+        std::string s = "; sensors are ";
+        for (std::size_t i = 0; i < kAttrCount; ++i)
+            s += (i ? ", " : "") + std::string(table_.attrs[i].name);
+        return s;
+    }
+
+    void action(Rule& r) {
+        const Token& name = peek();
+        if (name.kind != Tok::Ident)
+            error(name, "expected an action ('speed' or 'turn'), found " + describe(name));
+        auto act = table_.findAct(name.text);
+        if (!act) error(name, "unknown action '" + name.text + "'; actions are speed and turn");
+        next();
+        const auto a = static_cast<std::size_t>(*act);
+        if (r.sets[a]) error(name, "action '" + name.text + "' is set twice in one rule");
+        expectPunct("=", "after action '" + name.text + "'");
+        r.value[a] = gridValue(table_[*act], "after '" + name.text + " ='");
+        r.sets[a] = true;
+    }
+
+    void stats(Rule& r) {
+        for (;;) {
+            const Token& t = peek();
+            if (t.kind != Tok::Ident || keyword(t, "if") || keyword(t, "ruleset")) return;
+            auto act = table_.findAct(t.text);
+            if (act) {
+                next();
+                auto& st = r.stats[static_cast<std::size_t>(*act)];
+                expectPunct("(", "after '" + t.text + "' in statistics");
+                for (;;) {
+                    const Token& k = peek();
+                    if (k.kind != Tok::Ident)
+                        error(k, "expected mu, var or strength, found " + describe(k));
+                    next();
+                    expectPunct("=", "after '" + k.text + "'");
+                    const double v = number("for '" + k.text + "'");
+                    if (k.text == "mu")
+                        st.mu = v;
+                    else if (k.text == "var") {
+                        if (v < 0) error(k, "var must not be negative");
+                        st.var = v;
+                    } else if (k.text == "strength")
+                        st.strength = v;
+                    else
+                        error(k,
+                              "unknown statistic '" + k.text + "'; expected mu, var or strength");
+                    if (isPunct(")")) break;
+                    expectPunct(",", "between statistics");
+                }
+                next();
+                continue;
+            }
+            next();
+            expectPunct("=", "after '" + t.text + "'");
+            if (t.text == "op") {
+                r.op = expectString("an operator name in quotes after 'op ='");
+                continue;
+            }
+            const Token& vt = peek();
+            const double v = number("for '" + t.text + "'");
+            auto whole = [&]() {
+                if (v != std::floor(v) || v < 0 || v > 1e9)
+                    error(vt, "'" + t.text + "' must be a whole number >= 0");
+                return static_cast<int>(v);
+            };
+            if (t.text == "matches")
+                r.matches = whole();
+            else if (t.text == "fires")
+                r.fires = whole();
+            else if (t.text == "born")
+                r.born = whole();
+            else if (t.text == "activity")
+                r.activity = v;
+            else
+                error(
+                    t,
+                    "unknown statistic '" + t.text +
+                        "'; expected speed(...), turn(...), matches, fires, activity, born or op");
+        }
+    }
+
+    Rule rule() {
+        next();  // IF
+        Rule r;
+        if (keyword(peek(), "true")) {
+            next();
+        } else {
+            for (;;) {
+                const Token& at = peek();
+                Condition c = condition();
+                if (r.find(c.attr))
+                    error(at, "sensor '" + std::string(table_[c.attr].name) +
+                                  "' is tested twice in one rule; use 'in [a, b]'");
+                if (!c.isFull(table_)) r.setCondition(c);
+                if (!keyword(peek(), "and")) break;
+                next();
+            }
+        }
+        if (!keyword(peek(), "then"))
+            error(peek(), "expected 'AND' or 'THEN' after a condition, found " + describe(peek()));
+        next();
+        for (;;) {
+            action(r);
+            if (!keyword(peek(), "and")) break;
+            next();
+        }
+        if (keyword(peek(), "with")) {
+            next();
+            stats(r);
+        } else if (peek().kind != Tok::End && !keyword(peek(), "if") &&
+                   !keyword(peek(), "ruleset")) {
+            error(peek(), "expected 'AND', 'WITH' or the next rule after an action, found " +
+                              describe(peek()));
+        }
+        return r;
+    }
+
+    std::vector<Token> toks_;
+    std::size_t pos_ = 0;
+    const AttributeTable& table_;
+    std::vector<Diagnostic>& diags_;
+};
+
+std::string quote(const std::string& s) {
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') out += '\\';
+        out += c == '\n' ? ' ' : c;
+    }
+    return out + "\"";
+}
+
+std::string printCondition(const Condition& c, const AttributeTable& table) {
+    const auto& info = table[c.attr];
+    std::string n(info.name);
+    const bool loEnd = c.lo <= info.min && !c.loOpen;
+    const bool hiEnd = c.hi >= info.max && !c.hiOpen;
+    if (c.lo <= c.hi) {
+        if (c.lo == c.hi && !c.loOpen && !c.hiOpen) return n + " = " + formatNumber(c.lo);
+        if (loEnd && !hiEnd) return n + (c.hiOpen ? " < " : " <= ") + formatNumber(c.hi);
+        if (hiEnd && !loEnd) return n + (c.loOpen ? " > " : " >= ") + formatNumber(c.lo);
+    }
+    return n + " in " + (c.loOpen ? "(" : "[") + formatNumber(c.lo) + ", " + formatNumber(c.hi) +
+           (c.hiOpen ? ")" : "]");
+}
+
+}  // namespace
+
+ParseResult parseRuleSet(std::string_view text, const AttributeTable& table) {
+    ParseResult result;
+    auto tokens = Lexer(text, result.diagnostics).run();
+    result.ruleSet = Parser(std::move(tokens), table, result.diagnostics).run();
+    std::stable_sort(result.diagnostics.begin(), result.diagnostics.end(),
+                     [](const Diagnostic& a, const Diagnostic& b) {
+                         return a.line != b.line ? a.line < b.line : a.column < b.column;
+                     });
+    return result;
+}
+
+ParseResult parseRuleFile(const std::string& path, const AttributeTable& table) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        ParseResult r;
+        r.diagnostics.push_back({0, 0, "cannot open file", false});
+        return r;
+    }
+    std::ostringstream s;
+    s << in.rdbuf();
+    return parseRuleSet(s.str(), table);
+}
+
+RuleSet loadRuleSet(const std::string& path, const AttributeTable& table) {
+    ParseResult r = parseRuleFile(path, table);
+    if (!r.ok()) {
+        std::string msg;
+        for (const auto& d : r.diagnostics)
+            if (!d.warning) msg += (msg.empty() ? "" : "\n") + d.format(path);
+        throw std::runtime_error(msg);
+    }
+    return std::move(r.ruleSet);
+}
+
+std::string printRule(const Rule& r, const AttributeTable& table, bool withStats) {
+    std::string out = "IF ";
+    if (r.conditions.empty()) out += "true";
+    for (std::size_t i = 0; i < r.conditions.size(); ++i)
+        out += (i ? " AND " : "") + printCondition(r.conditions[i], table);
+    out += " THEN ";
+    bool first = true;
+    for (std::size_t a = 0; a < kActCount; ++a) {
+        if (!r.sets[a]) continue;
+        out += (first ? "" : " AND ") + std::string(table.acts[a].name) + " = " +
+               formatNumber(r.value[a]);
+        first = false;
+    }
+    if (!withStats) return out;
+    const Rule fresh;
+    std::string st;
+    for (std::size_t a = 0; a < kActCount; ++a) {
+        if (r.stats[a] == fresh.stats[a]) continue;
+        st += " " + std::string(table.acts[a].name) + "(mu=" + formatNumber(r.stats[a].mu) +
+              ", var=" + formatNumber(r.stats[a].var) +
+              ", strength=" + formatNumber(r.stats[a].strength) + ")";
+    }
+    if (r.matches != fresh.matches) st += " matches=" + std::to_string(r.matches);
+    if (r.fires != fresh.fires) st += " fires=" + std::to_string(r.fires);
+    if (r.activity != fresh.activity) st += " activity=" + formatNumber(r.activity);
+    if (r.born != fresh.born) st += " born=" + std::to_string(r.born);
+    if (r.op != fresh.op) st += " op=" + quote(r.op);
+    if (!st.empty()) out += "\n    WITH" + st;
+    return out;
+}
+
+std::string printRuleSet(const RuleSet& rs, const AttributeTable& table) {
+    std::string out;
+    if (!rs.name.empty()) out += "ruleset " + quote(rs.name) + "\n";
+    if (!rs.origin.empty()) out += "origin " + quote(rs.origin) + "\n";
+    if (!out.empty()) out += "\n";
+    for (const auto& r : rs.rules) out += printRule(r, table) + "\n";
+    return out;
+}
+
+}  // namespace samuel::core

@@ -1,0 +1,55 @@
+#pragma once
+/// Simulation profiles (spec §8): named simulator settings, loaded from JSON.
+
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+
+#include "config_reader.h"
+
+namespace samuel::core {
+
+/// Sensor model of one ring (sonar or IR).
+struct RangeSensorModel {
+    std::string model = "ray";     ///< "ray" or "beam"
+    double beamWidth = 22.5;       ///< cone width, deg (beam model)
+    int beamRays = 5;              ///< rays sampled across the cone (beam model)
+    double specularCutoff = 90.0;  ///< incidence above this (deg) returns no echo; 90 = never
+    double noiseSd = 0.0;          ///< Gaussian range noise, in
+    double noiseFraction = 0.0;    ///< Gaussian noise proportional to range (sd / range)
+    double dropout = 0.0;          ///< chance that a reading is lost (reads the maximum)
+    double reflectanceMin = 1.0;   ///< per-box reflectance drawn in [min, max] (IR)
+    double reflectanceMax = 1.0;
+    double wallReflectance = 1.0;  ///< reflectance of the walls (IR)
+};
+
+/// A named set of simulator settings.
+struct Profile {
+    std::string name = "paper";
+    RangeSensorModel sonar;
+    RangeSensorModel ir;
+    double tactileForceThreshold = 0.0;  ///< N; 0 = any contact fires
+    double robotMass = 60.0;             ///< kg, for contact forces
+    double slipMax = 0.0;                ///< per-step wheel slip drawn in [0, slipMax]
+    double turnSlipMax = 0.0;            ///< per-step turn slip drawn in [0, turnSlipMax]
+    double odometryDriftSd = 0.0;        ///< deg of heading error per step, sd
+    double odometryScaleSd = 0.0;        ///< relative distance error per step, sd
+    double accelLimit = 0.0;             ///< in/s^2; 0 = unlimited
+    double turnAccelLimit = 0.0;         ///< deg/s^2; 0 = unlimited
+    double delay = 0.0;                  ///< sensing-to-action delay, s
+    double delayJitter = 0.0;            ///< delay drawn uniformly in delay +- jitter
+    double substep = 0.25;               ///< physics sub-step, s
+
+    /// True when no knob adds randomness (the episode needs no noise stream).
+    bool deterministic() const;
+};
+
+/// Reads a profile from parsed JSON; problems go to errors with key paths.
+Profile profileFromJson(const nlohmann::json& j, ConfigErrors& errors);
+/// The profile as JSON (every key).
+nlohmann::json profileToJson(const Profile& p);
+
+/// Loads a profile by name (a file in resources/profiles/) or path.
+/// Throws std::runtime_error naming the file and key on any problem.
+Profile loadProfile(const std::string& nameOrPath);
+
+}  // namespace samuel::core

@@ -1,0 +1,71 @@
+#pragma once
+/// Range and contact sensors of the Nomad 200 (spec §2) and the virtual sensors (spec §3).
+/// Geometry is analytic (rays against the room's axis-aligned boxes and walls), in inches.
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "rules/attributes.h"
+#include "sim/layout.h"
+#include "sim/profile.h"
+
+namespace samuel::core {
+
+class Rng;
+
+inline constexpr int kRangeSensors = 16;     ///< sonar and IR transducers per ring
+inline constexpr int kTactileSegments = 20;  ///< 18-degree contact segments
+inline constexpr double kSonarMin = 6.0;
+inline constexpr double kSonarMax = 240.0;
+inline constexpr double kIrMax = 24.0;
+
+/// A robot pose: position in inches, heading in radians (counter-clockwise from east).
+struct Pose {
+    double x = 0;
+    double y = 0;
+    double theta = 0;
+    bool operator==(const Pose&) const = default;
+};
+
+/// The 52 raw readings of one decision.
+struct RawSensors {
+    std::array<double, kRangeSensors> sonar{};  ///< in, 6..240
+    std::array<double, kRangeSensors> ir{};     ///< in, 0..24
+    std::uint32_t tactile = 0;                  ///< bit k = segment k (k*18 deg from heading)
+    bool operator==(const RawSensors&) const = default;
+};
+
+/// Casts the sensor rings of one room. Built once per episode; not shared between threads.
+class SensorArray {
+public:
+    SensorArray(const Task& task, const Layout& layout, const Profile& profile, Rng* noise);
+
+    /// Reads both rings at pose (tactile is left untouched).
+    void read(const Pose& pose, RawSensors& out);
+
+    /// Distance (in) from (x, y) along direction (dx, dy) to the first surface; also the
+    /// incidence angle (rad) and the reflectance of what was hit.
+    double cast(double x, double y, double dx, double dy, double* incidence = nullptr,
+                double* reflectance = nullptr) const;
+
+private:
+    double readRing(const RangeSensorModel& m, const Pose& pose, double dir, double maxRange,
+                    double minRange, bool ir);
+    double finish(const RangeSensorModel& m, double reading, double minRange, double maxRange);
+
+    const Task& task_;
+    const Profile& profile_;
+    Rng* noise_;
+    std::vector<double> x0_, y0_, x1_, y1_, refl_;
+    bool rayOnly_;
+};
+
+/// The virtual sensors of spec §3 from raw readings and the odometry pose.
+SensorState virtualSensors(const RawSensors& raw, const Pose& odometry, const Task& task, int step,
+                           double speed);
+
+/// Index of the tactile segment hit by a contact at `bearing` (rad, relative to heading).
+int tactileSegment(double bearing);
+
+}  // namespace samuel::core

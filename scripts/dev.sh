@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# One entry point for people and CI:
+#   scripts/dev.sh run   install dependencies, build, start Samuel Studio
+#   scripts/dev.sh test  install dependencies, build (warnings are errors), run every test
+#   scripts/dev.sh build install dependencies and build only
+# Extra arguments after `run` go to samuel-studio.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+what="${1:-run}"
+shift || true
+
+bash scripts/install-deps.sh
+jobs="$(nproc)"
+
+case "$what" in
+  build)
+    cmake --preset dev >/dev/null
+    cmake --build --preset dev -j "$jobs"
+    ;;
+  run)
+    cmake --preset dev >/dev/null
+    cmake --build --preset dev -j "$jobs"
+    if [[ -z "${DISPLAY:-}${WAYLAND_DISPLAY:-}" && -z "${QT_QPA_PLATFORM:-}" ]]; then
+      echo "No display found: starting Samuel Studio under Xvfb (set DISPLAY to use yours)." >&2
+      exec xvfb-run -a -s "-screen 0 1600x1000x24" build/dev/app/samuel-studio "$@"
+    fi
+    exec build/dev/app/samuel-studio "$@"
+    ;;
+  test)
+    # 1. The core alone, without Qt: it must configure, build and pass its tests.
+    cmake --preset core-only >/dev/null
+    cmake --build --preset core-only -j "$jobs"
+    ctest --preset core-only -j "$jobs"
+    # 2. Everything, warnings as errors.
+    cmake --preset ci >/dev/null
+    cmake --build --preset ci -j "$jobs"
+    QT_QPA_PLATFORM=offscreen ctest --preset ci -j "$jobs"
+    # 3. The rule parser under libFuzzer for a bounded time.
+    cmake --preset fuzz >/dev/null
+    cmake --build --preset fuzz -j "$jobs" --target fuzz_rule_parser
+    mkdir -p build/fuzz/corpus
+    build/fuzz/tests/fuzz/fuzz_rule_parser -max_total_time="${SAMUEL_FUZZ_SECONDS:-60}" \
+      -max_len=4096 build/fuzz/corpus resources/seeds
+    echo "dev.sh test: all passed"
+    ;;
+  *)
+    echo "usage: scripts/dev.sh run|test|build [args]" >&2
+    exit 2
+    ;;
+esac
