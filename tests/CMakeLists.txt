@@ -1,0 +1,20 @@
+# Tests mirror the sources. Unit tests use QtTest; in a core-only build (no Qt) the command-
+# line tests still run, so the core is proven to stand alone.
+set(SAMUEL_TEST_ENV "SAMUEL_RESOURCES=${SAMUEL_RESOURCE_DIR}" "QT_QPA_PLATFORM=offscreen")
+
+# samuel_add_test(<name> <source> <libraries...>): one QtTest executable, one CTest test.
+function(samuel_add_test name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ${ARGN} Qt6::Test samuel_warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${SAMUEL_TEST_ENV}")
+endfunction()
+
+if(SAMUEL_WITH_QT)
+  add_subdirectory(core)
+endif()
+add_subdirectory(cli)
+if(SAMUEL_FUZZ)
+  add_subdirectory(fuzz)
+endif()

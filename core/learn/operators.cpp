@@ -38,7 +38,9 @@ void store(Rule& r, Attr a, Span s, const AttributeTable& t) {
     const AttributeInfo& info = t[a];
     if (info.cyclic) {
         if (s.hi - s.lo >= info.max - info.min) return r.removeCondition(a);
-        Condition c{a, wrapValue(s.lo, info), wrapValue(s.hi, info)};
+        // Every bound an operator writes lies on the grid (outward, so readings stay inside).
+        Condition c{a, snapOutward(info, wrapValue(s.lo, info), true),
+                    snapOutward(info, wrapValue(s.hi, info), false)};
         if (c.lo == info.max && c.hi != info.max) c.lo = info.min;  // +180 == -180
         if (c.hi == info.min && c.lo != info.min) c.hi = info.max;
         if (c.lo == info.min && c.hi == info.max) return r.removeCondition(a);
@@ -47,7 +49,7 @@ void store(Rule& r, Attr a, Span s, const AttributeTable& t) {
     s.lo = std::clamp(s.lo, info.min, info.max);
     s.hi = std::clamp(s.hi, info.min, info.max);
     if (s.lo > s.hi) std::swap(s.lo, s.hi);
-    Condition c{a, s.lo, s.hi};
+    Condition c{a, snapOutward(info, s.lo, true), snapOutward(info, s.hi, false)};
     if (c.isFull(t)) return r.removeCondition(a);
     r.setCondition(c);
 }

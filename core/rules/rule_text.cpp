@@ -41,6 +41,7 @@ struct Token {
     Tok kind = Tok::End;
     std::string text;
     double number = 0;
+    bool bad = false;  ///< a Number token that does not read as a finite number
     int line = 1;
     int column = 1;
 };
@@ -143,8 +144,8 @@ private:
         const char* e = b + t.text.size();
         if (*b == '+') ++b;
         auto r = std::from_chars(b, e, t.number);
-        if (r.ec != std::errc() || r.ptr != e || !std::isfinite(t.number))
-            diags_.push_back({t.line, t.column, "'" + t.text + "' is not a number", false});
+        // The parser reports a malformed number where it expected one.
+        t.bad = r.ec != std::errc() || r.ptr != e || !std::isfinite(t.number);
     }
 
     std::string_view s_;
@@ -230,6 +231,7 @@ private:
     double number(const std::string& context) {
         if (peek().kind != Tok::Number)
             error(peek(), "expected a number " + context + ", found " + describe(peek()));
+        if (peek().bad) error(peek(), "'" + peek().text + "' is not a number");
         return next().number;
     }
     // A value for an attribute or action, clamped to the range and snapped to the grid.

@@ -1,0 +1,108 @@
+#!/usr/bin/env bash
+# cli_tests.sh TEST SAMUEL RESOURCES: one command-line test; exit 0 when it passes.
+set -uo pipefail
+test="$1" samuel="$2" res="$3"
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+has() { grep -q -- "$2" "$1" || fail "$1 lacks '$2': $(head -c 400 "$1")"; }
+
+# A small experiment for the learner tests (same seeds as the paper's).
+small() {
+  cat > "$tmp/small.experiment.json" <<JSON
+{ "name": "small", "master_seed": ${1:-3},
+  "ga": { "population_size": 10, "trials_per_evaluation": 5, "generations": ${2:-8} },
+  "protocol": { "every": 2, "candidates": 2, "screen_trials": 10, "final_trials": 20 },
+  "seeds": ["$res/seeds/dodge-and-seek.rules", "$res/seeds/goal-seeker.rules"] }
+JSON
+}
+
+case "$test" in
+  layout)
+    "$samuel" layout --seed 12345 --json > "$tmp/a.json" || fail "layout failed"
+    for k in '"room"' '"width": 360' '"height": 288' '"start"' '"goal"' '"goal_radius": 18' '"boxes"' '"side"'; do
+      has "$tmp/a.json" "$k"; done
+    "$samuel" layout --seed 12345 --json > "$tmp/b.json"
+    cmp -s "$tmp/a.json" "$tmp/b.json" || fail "layout is not a pure function of the seed"
+    "$samuel" layout --seed 12346 --json > "$tmp/c.json"
+    cmp -s "$tmp/a.json" "$tmp/c.json" && fail "different seeds gave the same layout"
+    "$samuel" layout --seed nope > /dev/null 2>&1 && fail "bad seed accepted"
+    exit 0 ;;
+  check_ok)
+    "$samuel" check "$res"/seeds/*.rules > "$tmp/out" 2>&1 || fail "seeds do not check: $(cat "$tmp/out")"
+    exit 0 ;;
+  check_errors)
+    printf 'IF foo < 3 THEN turn = 5\nIF range < 12 THEN turn = 5\nIF range < THEN turn = 5\n' > "$tmp/bad.rules"
+    "$samuel" check "$tmp/bad.rules" > /dev/null 2> "$tmp/err"
+    [[ $? -eq 1 ]] || fail "exit code is not 1"
+    has "$tmp/err" "$tmp/bad.rules:1:4: unknown sensor 'foo'"
+    has "$tmp/err" "$tmp/bad.rules:3:12: expected a number"
+    "$samuel" check "$res/seeds/wanderer.rules" "$tmp/bad.rules" > /dev/null 2>&1
+    [[ $? -eq 1 ]] || fail "one bad file among good ones must fail"
+    "$samuel" check "$tmp/missing.rules" 2> "$tmp/err2"; [[ $? -eq 1 ]] || fail "missing file"
+    has "$tmp/err2" "cannot open"
+    exit 0 ;;
+  check_malformed)
+    # Random bytes and truncated rules: errors, never a crash.
+    head -c 4096 /dev/urandom > "$tmp/noise.rules"
+    printf 'IF range in [0, 12' > "$tmp/trunc.rules"
+    printf 'IF\0 range < 1e999999 THEN turn = nan WITH speed(mu=' > "$tmp/odd.rules"
+    for f in noise trunc odd; do
+      "$samuel" check "$tmp/$f.rules" > /dev/null 2>&1; rc=$?
+      [[ $rc -eq 1 ]] || fail "$f.rules: exit $rc"
+    done
+    exit 0 ;;
+  test_json)
+    "$samuel" test --rules "$res/seeds/dodge-and-seek.rules" --trials 20 --seed 4 --json > "$tmp/t.json" || fail "test failed"
+    for k in '"trials": 20' '"successes"' '"collisions"' '"timeouts"' '"success_rate"' '"mean_payoff"' '"mean_steps"' '"per_trial"' '"layout_seed"' '"outcome"'; do
+      has "$tmp/t.json" "$k"; done
+    "$samuel" test --rules "$res/seeds/dodge-and-seek.rules" --trials 20 --seed 4 --json --threads 1 > "$tmp/t1.json"
+    cmp -s "$tmp/t.json" "$tmp/t1.json" || fail "thread count changed the result"
+    "$samuel" test --rules "$res/seeds/dodge-and-seek.rules" --trials 5 --profile nowhere 2> "$tmp/e"; [[ $? -ne 0 ]] || fail "bad profile accepted"
+    has "$tmp/e" "nowhere"
+    exit 0 ;;
+  learn_run)
+    small 3 4
+    "$samuel" learn --experiment "$tmp/small.experiment.json" --out "$tmp/run" > "$tmp/out" 2> "$tmp/progress" || fail "learn failed: $(cat "$tmp/progress")"
+    for f in experiment.json curve.csv champion.rules checkpoint.json run.log; do [[ -s "$tmp/run/$f" ]] || fail "missing $f"; done
+    has "$tmp/run/curve.csv" "generation,best_fitness,mean_fitness,worst_fitness,mean_rules"
+    [[ $(wc -l < "$tmp/run/curve.csv") -eq 6 ]] || fail "curve.csv should have a header and 5 rows"
+    has "$tmp/progress" "gen   4/4"
+    "$samuel" check "$tmp/run/champion.rules" > /dev/null 2>&1 || fail "champion.rules does not check"
+    "$samuel" test --rules "$tmp/run/champion.rules" --trials 5 > /dev/null || fail "champion not testable"
+    # Refuses to overwrite a finished run.
+    "$samuel" learn --experiment "$tmp/small.experiment.json" --out "$tmp/run" 2> "$tmp/e"; [[ $? -ne 0 ]] || fail "overwrote a run"
+    has "$tmp/e" "already holds a run"
+    exit 0 ;;
+  learn_kill_resume)
+    small 5 10
+    "$samuel" learn --experiment "$tmp/small.experiment.json" --out "$tmp/whole" -q > /dev/null || fail "reference run failed"
+    for delay in 0.3 0.7 1.1; do
+      rm -rf "$tmp/cut"
+      "$samuel" learn --experiment "$tmp/small.experiment.json" --out "$tmp/cut" -q > /dev/null 2>&1 &
+      pid=$!
+      sleep "$delay"; kill -9 "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
+      if [[ -f "$tmp/cut/checkpoint.json" ]]; then
+        "$samuel" learn --out "$tmp/cut" --resume -q > /dev/null || fail "resume failed after $delay s"
+      else
+        "$samuel" learn --experiment "$tmp/small.experiment.json" --out "$tmp/cut" -q > /dev/null || fail "rerun failed"
+      fi
+      cmp -s "$tmp/whole/curve.csv" "$tmp/cut/curve.csv" || fail "curve differs after kill at $delay s"
+      cmp -s "$tmp/whole/champion.rules" "$tmp/cut/champion.rules" || fail "champion differs after kill at $delay s"
+    done
+    exit 0 ;;
+  bad_experiment)
+    echo '{"ga": {"population_sise": 5}}' > "$tmp/x.experiment.json"
+    "$samuel" learn --experiment "$tmp/x.experiment.json" --out "$tmp/r" 2> "$tmp/e"; [[ $? -ne 0 ]] || fail "accepted"
+    has "$tmp/e" "unknown key 'ga.population_sise'"
+    echo '{"ga": ' > "$tmp/y.experiment.json"
+    "$samuel" learn --experiment "$tmp/y.experiment.json" --out "$tmp/r2" 2> "$tmp/e2"; [[ $? -ne 0 ]] || fail "accepted broken JSON"
+    has "$tmp/e2" "y.experiment.json:"
+    exit 0 ;;
+  bench)
+    "$samuel" bench --quick --json > "$tmp/b.json" || fail "bench failed"
+    has "$tmp/b.json" '"sim_decision_steps_per_second"'
+    has "$tmp/b.json" '"sim_decision_steps_per_second_reality"'
+    exit 0 ;;
+  *) fail "unknown test $test" ;;
+esac

@@ -1,0 +1,166 @@
+// The interpreter: matching, partial matching, conflict resolution, held actions, credit.
+#include <QtTest>
+
+#include <cmath>
+
+#include "learn/interpreter.h"
+#include "rules/rule_text.h"
+
+using namespace samuel::core;
+
+namespace {
+RuleSet rules(const char* text) {
+    ParseResult r = parseRuleSet(text);
+    if (!r.ok()) qFatal("bad test rules: %s", r.diagnostics[0].message.c_str());
+    return r.ruleSet;
+}
+SensorState state(double front, double bearing, double range = 200) {
+    SensorState s{};
+    s.fill(0);
+    s[size_t(Attr::ForwardSonar)] = front;
+    s[size_t(Attr::Bearing)] = bearing;
+    s[size_t(Attr::Range)] = range;
+    s[size_t(Attr::ForwardIr)] = 24;
+    return s;
+}
+}  // namespace
+
+class TestInterpreter : public QObject {
+    Q_OBJECT
+private slots:
+    void fullMatchFires() {
+        const RuleSet rs = rules(
+            "IF forward_sonar < 30 AND bearing > 10 THEN turn = 20\n"
+            "IF forward_sonar >= 30 THEN speed = 5 AND turn = 0\n");
+        Interpreter in(rs);
+        in.beginEpisode(1);
+        Decision d = in.decide(state(20, 30), {});
+        QCOMPARE(d.match, MatchKind::Full);
+        QCOMPARE(d.turnRule, 0);
+        QCOMPARE(d.action.turn, 20.0);
+        QCOMPARE(d.speedRule, -1);  // no matching rule sets speed: it is held
+        QCOMPARE(d.action.speed, 0.0);
+        d = in.decide(state(100, 30), d.action);
+        QCOMPARE(d.turnRule, 1);
+        QCOMPARE(d.action.speed, 5.0);
+        QCOMPARE(in.active()[0], std::uint8_t(2));  // turn only
+        QCOMPARE(in.active()[1], std::uint8_t(3));  // speed and turn
+    }
+
+    void unsetActionKeepsPreviousValue() {
+        const RuleSet rs = rules("IF bearing > 10 THEN turn = 20\n");
+        Interpreter in(rs);
+        in.beginEpisode(1);
+        const Decision d = in.decide(state(100, 30), {3, -5});
+        QCOMPARE(d.action.speed, 3.0);
+        QCOMPARE(d.action.turn, 20.0);
+    }
+
+    void partialMatchTakesMostSatisfiedConditions() {
+        const RuleSet rs = rules(
+            "IF forward_sonar < 30 AND bearing > 10 AND range < 100 THEN turn = 20\n"   // 1 of 3
+            "IF forward_sonar < 30 AND bearing < -10 THEN turn = -20\n"                 // 1 of 2
+            "IF forward_sonar > 60 AND bearing > 10 AND range > 100 THEN turn = 5\n");  // 2 of 3
+        Interpreter in(rs);
+        in.beginEpisode(1);
+        const Decision d = in.decide(state(40, 30, 200), {});
+        QCOMPARE(d.match, MatchKind::Partial);
+        QCOMPARE(d.turnRule, 2);
+        QCOMPARE(d.action.turn, 5.0);
+        QCOMPARE(in.matched()[2], std::uint8_t(1));
+        QCOMPARE(in.matched()[0], std::uint8_t(0));
+    }
+
+    void highestStrengthWinsPerAction() {
+        const RuleSet rs = rules(
+            "IF bearing > 0 THEN turn = 20 WITH turn(mu=0.5, var=0, strength=0.4)\n"
+            "IF bearing > 0 THEN turn = -20 WITH turn(mu=0.5, var=0, strength=0.7)\n"
+            "IF range > 0 THEN turn = 20 WITH turn(mu=0.5, var=0, strength=0.6)\n");
+        Interpreter in(rs);
+        in.beginEpisode(1);
+        // turn=20 bids max(0.4, 0.6) = 0.6 < 0.7 for turn=-20.
+        const Decision d = in.decide(state(100, 30), {});
+        QCOMPARE(d.action.turn, -20.0);
+        QCOMPARE(d.turnRule, 1);
+        QCOMPARE(in.active()[0], std::uint8_t(0));
+        QCOMPARE(in.active()[1], std::uint8_t(2));
+    }
+
+    void everyRuleRecommendingTheWinnerIsActive() {
+        const RuleSet rs = rules(
+            "IF bearing > 0 THEN turn = 20 WITH turn(mu=0.5, var=0, strength=0.4)\n"
+            "IF range > 0 THEN turn = 20 WITH turn(mu=0.5, var=0, strength=0.6)\n"
+            "IF range > 0 THEN turn = 0 WITH turn(mu=0.5, var=0, strength=0.5)\n");
+        Interpreter in(rs);
+        in.beginEpisode(1);
+        const Decision d = in.decide(state(100, 30), {});
+        QCOMPARE(d.action.turn, 20.0);
+        QCOMPARE(d.turnRule, 1);  // the strongest of the winners is reported as fired
+        QCOMPARE(in.active()[0], std::uint8_t(2));
+        QCOMPARE(in.active()[1], std::uint8_t(2));
+        QCOMPARE(in.active()[2], std::uint8_t(0));
+    }
+
+    void tiesBreakRandomlyButReproducibly() {
+        const RuleSet rs = rules(
+            "IF bearing > 0 THEN turn = 20\n"
+            "IF bearing > 0 THEN turn = -20\n");
+        int left = 0;
+        for (std::uint64_t seed = 0; seed < 400; ++seed) {
+            Interpreter a(rs), b(rs);
+            a.beginEpisode(seed);
+            b.beginEpisode(seed);
+            const double ta = a.decide(state(100, 30), {}).action.turn;
+            QCOMPARE(b.decide(state(100, 30), {}).action.turn, ta);
+            left += ta > 0;
+        }
+        QVERIFY2(left > 150 && left < 250, qPrintable(QString::number(left)));
+    }
+
+    void rouletteFollowsBidPower() {
+        const RuleSet rs = rules(
+            "IF bearing > 0 THEN turn = 20 WITH turn(mu=0.5, var=0, strength=0.9)\n"
+            "IF bearing > 0 THEN turn = -20 WITH turn(mu=0.5, var=0, strength=0.3)\n");
+        InterpreterOptions o;
+        o.rouletteBias = 1;
+        int strong = 0;
+        for (std::uint64_t seed = 0; seed < 1000; ++seed) {
+            Interpreter in(rs, o);
+            in.beginEpisode(seed);
+            strong += in.decide(state(100, 30), {}).action.turn > 0;
+        }
+        QVERIFY2(strong > 700 && strong < 800,
+                 qPrintable(QString::number(strong)));  // 0.75 expected
+    }
+
+    void profitSharingNumbers() {
+        // The guide's figures: mu 0.573 and sigma 0.201 give strength 0.553 with beta 0.1.
+        ActionStats s{0.573, 0.201 * 0.201, 0};
+        updateStats(s, 0.573, 0.0, 0.1);
+        QVERIFY(std::fabs(s.strength - 0.553) < 5e-4);
+        // One update with alpha 0.01 and payoff 1 from a fresh rule.
+        ActionStats f;
+        updateStats(f, 1.0, 0.01, 0.1);
+        QVERIFY(std::fabs(f.mu - 0.505) < 1e-12);
+        QVERIFY(std::fabs(f.var - 0.01 * 0.25) < 1e-12);
+        QVERIFY(std::fabs(f.strength - (0.505 - 0.1 * 0.05)) < 1e-12);
+    }
+
+    void shareProfitTouchesOnlyActiveActions() {
+        RuleSet rs = rules(
+            "IF bearing > 0 THEN speed = 5 AND turn = 20\n"
+            "IF bearing > 0 THEN turn = -20\n");
+        shareProfit(rs, {2, 0}, 1.0, {});
+        QCOMPARE(rs.rules[0].stats[0].mu, 0.5);  // speed untouched
+        QVERIFY(rs.rules[0].stats[1].mu > 0.5);  // turn learned
+        QCOMPARE(rs.rules[1].stats[1].mu, 0.5);
+        CreditOptions frozen;
+        frozen.learn = false;
+        const RuleSet before = rs;
+        shareProfit(rs, {3, 3}, 0.0, frozen);
+        QVERIFY(rs == before);
+    }
+};
+
+QTEST_APPLESS_MAIN(TestInterpreter)
+#include "test_interpreter.moc"

@@ -1,0 +1,126 @@
+// The learner: same master seed, same curve for any thread count and after a resume.
+#include <QtTest>
+
+#include <nlohmann/json.hpp>
+
+#include "learn/learner.h"
+#include "learn/run_directory.h"
+#include "resources.h"
+#include "rules/rule_text.h"
+
+using namespace samuel::core;
+
+namespace {
+Experiment small() {
+    Experiment e = loadExperiment(resourcePath("experiments/paper.experiment.json"));
+    e.ga.populationSize = 12;
+    e.ga.trialsPerEvaluation = 6;
+    e.ga.generations = 6;
+    e.protocol.every = 3;
+    e.protocol.candidates = 3;
+    e.protocol.screenTrials = 10;
+    e.protocol.finalTrials = 20;
+    return e;
+}
+std::vector<GenerationRecord> runAll(Learner& l) {
+    while (!l.finished()) l.step();
+    return l.curve();
+}
+}  // namespace
+
+class TestLearner : public QObject {
+    Q_OBJECT
+private slots:
+    void recordsEveryGenerationAndCheckpoints() {
+        Learner l(small(), {});
+        const auto curve = runAll(l);
+        QCOMPARE(curve.size(), std::size_t(7));  // generations 0..6
+        for (const auto& r : curve) {
+            QCOMPARE(r.checkpoint, r.generation % 3 == 0);
+            QVERIFY(r.bestFitness >= r.meanFitness && r.meanFitness >= r.worstFitness);
+            QVERIFY(r.minRules >= 1);
+        }
+        QVERIFY(l.champion().generation >= 0);
+        QVERIFY(!l.champion().rules.rules.empty());
+    }
+
+    void sameCurveForOneAndTwoThreads() {
+        Learner one(small(), {}, 1), two(small(), {}, 2);
+        const auto a = runAll(one);
+        const auto b = runAll(two);
+        QVERIFY(a == b);
+        QVERIFY(one.champion() == two.champion());
+        QCOMPARE(printRuleSet(one.population()[3].rules), printRuleSet(two.population()[3].rules));
+    }
+
+    void differentMasterSeedsDiffer() {
+        Experiment e = small();
+        e.masterSeed = 2;
+        Learner a(small(), {}), b(e, {});
+        QVERIFY(!(runAll(a) == runAll(b)));
+    }
+
+    void resumeGivesTheSameRun() {
+        Learner whole(small(), {});
+        const auto expected = runAll(whole);
+        for (int stopAfter : {1, 3, 5}) {
+            Learner first(small(), {});
+            for (int g = 0; g < stopAfter; ++g) first.step();
+            // Through text, as the checkpoint file would carry it.
+            const auto cp = nlohmann::json::parse(first.checkpointJson().dump());
+            Learner resumed = Learner::fromCheckpoint(cp, 2);
+            QCOMPARE(resumed.generation(), stopAfter);
+            QCOMPARE(QString::fromStdString(resumed.checkpointJson().dump(1)),
+                     QString::fromStdString(cp.dump(1)));
+            QVERIFY(runAll(resumed) == expected);
+            QVERIFY(resumed.champion() == whole.champion());
+        }
+    }
+
+    void cancelLeavesTheLearnerUnchanged() {
+        Learner l(small(), {});
+        l.step();
+        const auto before = l.checkpointJson();
+        std::atomic<bool> cancel{true};
+        QVERIFY(!l.step(&cancel));
+        QCOMPARE(l.checkpointJson(), before);
+    }
+
+    void runDirectoryHoldsTheFiles() {
+        QTemporaryDir tmp;
+        const std::filesystem::path dir = tmp.filePath("run").toStdString();
+        Learner l(small(), {});
+        RunDirectory rd(dir, false);
+        rd.start(l);
+        while (!l.finished()) rd.record(l, *l.step(), 0.0);
+        for (const char* f :
+             {"experiment.json", "curve.csv", "champion.rules", "checkpoint.json", "run.log"})
+            QVERIFY2(std::filesystem::exists(dir / f), f);
+        const std::string csv = readTextFile(dir / "curve.csv");
+        QVERIFY(csv.rfind("generation,best_fitness,mean_fitness,worst_fitness,mean_rules,", 0) ==
+                0);
+        QVERIFY(csv.find("test50_best_successes") != std::string::npos);
+        QVERIFY(parseRuleFile((dir / "champion.rules").string()).ok());
+        // A second run into the same folder is refused: nothing saved is overwritten.
+        QVERIFY_THROWS_EXCEPTION(std::runtime_error, RunDirectory(dir, false));
+        Learner back = RunDirectory::resume(dir, 1);
+        QVERIFY(back.finished());
+        QVERIFY(back.curve() == l.curve());
+    }
+
+    void corruptCheckpointIsAClearError() {
+        QVERIFY_THROWS_EXCEPTION(std::runtime_error,
+                                 Learner::fromCheckpoint(nlohmann::json::parse("{}")));
+        auto cp = Learner(small(), {}).checkpointJson();
+        cp["population"][0]["rules"] = "IF nonsense";
+        try {
+            Learner::fromCheckpoint(cp);
+            QFAIL("expected an error");
+        } catch (const std::runtime_error& e) {
+            QVERIFY(std::string(e.what()).find("checkpoint") != std::string::npos);
+        }
+    }
+};
+
+QTEST_APPLESS_MAIN(TestLearner)
+#include "test_learner.moc"

@@ -1,0 +1,151 @@
+// Rule operators on worked cases on the step grid.
+#include <QtTest>
+
+#include "learn/operators.h"
+#include "rules/rule_text.h"
+
+using namespace samuel::core;
+
+namespace {
+// A table where forward_sonar spans 0..2000 in steps of 100, as in the guide's examples.
+AttributeTable wideTable() {
+    AttributeTable t;
+    t.attrs[0] = {"forward_sonar", "in", 0, 2000, 100, false};
+    return t;
+}
+Rule oneCondition(double lo, double hi, Attr a = Attr::ForwardSonar) {
+    Rule r;
+    r.setCondition({a, lo, hi});
+    r.sets[1] = true;
+    r.value[1] = 20;
+    return r;
+}
+SensorState reading(double v, Attr a = Attr::ForwardSonar) {
+    SensorState s{};
+    s.fill(0);
+    s[size_t(a)] = v;
+    return s;
+}
+}  // namespace
+
+class TestOperators : public QObject {
+    Q_OBJECT
+private slots:
+    void specializeHalfwayTowardTheReading() {
+        const AttributeTable t = wideTable();
+        Rng rng(1);
+        const auto r = specializeRule(oneCondition(100, 1500), reading(500), t, rng);
+        QVERIFY(r);
+        QCOMPARE(r->conditions[0].lo, 300.0);
+        QCOMPARE(r->conditions[0].hi, 1000.0);
+        QCOMPARE(QString::fromStdString(r->op), QString("specialize"));
+    }
+
+    void creepMovesOneStep() {
+        const AttributeTable t = wideTable();
+        int widened = 0, narrowed = 0;
+        for (std::uint64_t s = 0; s < 200; ++s) {
+            Rng rng(s);
+            Rule parent = oneCondition(300, 1000);
+            parent.sets[1] = false;  // only the two bounds can move
+            parent.sets[0] = true;
+            parent.value[0] = 5;
+            const auto r = creepRule(parent, t, rng);
+            if (!r) continue;
+            const Condition& c = r->conditions[0];
+            if (r->value[0] != 5) {
+                QCOMPARE(std::fabs(r->value[0] - 5), 1.0);
+                continue;
+            }
+            const double dlo = c.lo - 300, dhi = c.hi - 1000;
+            QVERIFY((std::fabs(dlo) == 100 && dhi == 0) || (dlo == 0 && std::fabs(dhi) == 100));
+            if (dlo < 0 || dhi > 0)
+                ++widened;
+            else
+                ++narrowed;
+        }
+        QVERIFY(widened > 40 && narrowed > 40);
+    }
+
+    void mergeGivesTheHull() {
+        const AttributeTable t = wideTable();
+        Rule a = oneCondition(100, 500);
+        a.setCondition({Attr::Time, 4, 20});
+        Rule b = oneCondition(300, 900);
+        b.setCondition({Attr::Time, 12, 40});
+        const auto m = mergeRules(a, b, t);
+        QVERIFY(m);
+        QCOMPARE(m->find(Attr::ForwardSonar)->lo, 100.0);
+        QCOMPARE(m->find(Attr::ForwardSonar)->hi, 900.0);
+        QCOMPARE(m->find(Attr::Time)->lo, 4.0);
+        QCOMPARE(m->find(Attr::Time)->hi, 40.0);
+        Rule other = b;
+        other.value[1] = -20;  // different action: no merge
+        QVERIFY(!mergeRules(a, other, t));
+    }
+
+    void coverMovesTheViolatedBoundToTheReading() {
+        const AttributeTable t = wideTable();
+        const auto r = coverRule(oneCondition(700, 1500), reading(500), t);
+        QVERIFY(r);
+        QCOMPARE(r->conditions[0].lo, 500.0);
+        QCOMPARE(r->conditions[0].hi, 1500.0);
+        // Off-grid reading: the bound moves outward to the grid so the reading matches.
+        const auto g = coverRule(oneCondition(700, 1500), reading(1730), t);
+        QCOMPARE(g->conditions[0].hi, 1800.0);
+        QVERIFY(g->conditions[0].matches(1730));
+        // Cyclic: bearing [10, 40] covering -170 moves the nearer bound around the circle.
+        const auto c = coverRule(oneCondition(10, 40, Attr::Bearing), reading(170, Attr::Bearing),
+                                 defaultAttributes());
+        QVERIFY(c->conditions[0].matches(170));
+    }
+
+    void generalizeWidensAroundTheReading() {
+        const AttributeTable t = wideTable();
+        const auto r = generalizeRule(oneCondition(800, 1400), reading(1000), t);
+        QVERIFY(r);
+        QCOMPARE(r->conditions[0].lo, 600.0);
+        QCOMPARE(r->conditions[0].hi, 1800.0);
+        // Widening to the whole range drops the condition.
+        const auto all = generalizeRule(oneCondition(100, 1900), reading(1000), t);
+        QVERIFY(all->conditions.empty());
+    }
+
+    void mutateStaysLegal() {
+        const AttributeTable& t = defaultAttributes();
+        Rng rng(5);
+        for (int i = 0; i < 500; ++i) {
+            Rule r = oneCondition(30, 90);
+            const auto m = mutateRule(r, t, rng);
+            if (!m) continue;
+            for (const auto& c : m->conditions) {
+                QVERIFY(c.lo <= c.hi);
+                QCOMPARE(t.snap(c.attr, c.lo), c.lo);
+                QCOMPARE(t.snap(c.attr, c.hi), c.hi);
+            }
+            QCOMPARE(t.snap(Act::Turn, m->value[1]), m->value[1]);
+        }
+    }
+
+    void avoidChangesAnAction() {
+        Rng rng(3);
+        const Rule r = oneCondition(30, 90);
+        const auto a = avoidRule(r, defaultAttributes(), rng);
+        QVERIFY(a);
+        QVERIFY(a->value[1] != r.value[1]);
+        QCOMPARE(a->conditions, r.conditions);
+    }
+
+    void subsumption() {
+        const AttributeTable t = wideTable();
+        QVERIFY(subsumes(oneCondition(0, 1000), oneCondition(200, 500), t));
+        QVERIFY(!subsumes(oneCondition(200, 500), oneCondition(0, 1000), t));
+        Rule noCond;
+        noCond.sets[1] = true;
+        noCond.value[1] = 20;
+        QVERIFY(subsumes(noCond, oneCondition(200, 500), t));
+    }
+};
+
+QTEST_APPLESS_MAIN(TestOperators)
+#include "test_operators.moc"

@@ -1,0 +1,5 @@
+# libFuzzer target for the rule parser (clang only): scripts/dev.sh test runs it briefly.
+add_executable(fuzz_rule_parser fuzz_rule_parser.cpp)
+target_compile_options(fuzz_rule_parser PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_options(fuzz_rule_parser PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_libraries(fuzz_rule_parser PRIVATE samuel_core)
