@@ -11,3 +11,22 @@ add_executable(samuel
 target_include_directories(samuel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(samuel PRIVATE samuel_core CLI11::CLI11 samuel_warnings)
 install(TARGETS samuel RUNTIME DESTINATION bin)
+
+if(SAMUEL_WITH_QT)
+  # samuel_app: the main window, charts, run controls; the executables stay thin.
+  add_library(samuel_app STATIC
+    studio/learner_controller.cpp
+    studio/learning_curve_chart.cpp
+    studio/population_model.cpp
+    studio/episode_player.cpp
+    studio/main_window.cpp
+  )
+  target_include_directories(samuel_app PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(samuel_app
+    PUBLIC samuel_core samuel_simview samuel_editor Qt6::Widgets Qt6::Charts Qt6::Svg
+    PRIVATE samuel_warnings)
+
+  add_executable(samuel-studio studio/main.cpp)
+  target_link_libraries(samuel-studio PRIVATE samuel_app samuel_warnings)
+  install(TARGETS samuel-studio RUNTIME DESTINATION bin)
+endif()

@@ -13,6 +13,8 @@ endfunction()
 
 if(SAMUEL_WITH_QT)
   add_subdirectory(core)
+  add_subdirectory(simview)
+  add_subdirectory(app)
 endif()
 add_subdirectory(cli)
 if(SAMUEL_FUZZ)

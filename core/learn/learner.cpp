@@ -116,7 +116,7 @@ std::optional<GenerationRecord> Learner::step(const std::atomic<bool>* cancel) {
     for (int i : order) {
         const Member& m = population_[i];
         summaries_.push_back({m.rules.name, m.rules.origin, m.born, m.fitness, m.successes,
-                              m.trials, static_cast<int>(m.rules.rules.size())});
+                              m.trials, static_cast<int>(m.rules.rules.size()), m.rules});
     }
 
     const ProtocolSettings& p = experiment_.protocol;

@@ -51,6 +51,7 @@ struct MemberSummary {
     int successes = 0;
     int trials = 0;
     int rules = 0;
+    RuleSet ruleSet;  ///< as evaluated (strengths after its evaluation)
 };
 
 /// Runs an experiment generation by generation.

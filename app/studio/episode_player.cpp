@@ -1,0 +1,273 @@
+#include "app/studio/episode_player.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QSlider>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QTableView>
+#include <QTableWidget>
+#include <QTimer>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include "editor/rule_set_model.h"
+#include "learn/trials.h"
+#include "simview/room_view.h"
+
+namespace samuel::app {
+
+namespace {
+// Playback rates in decisions per second; the last is "as fast as it draws".
+constexpr int kRates[] = {1, 2, 5, 10, 20, 50, 0};
+constexpr int kRateCount = int(sizeof kRates / sizeof kRates[0]);
+}  // namespace
+
+EpisodePlayer::EpisodePlayer(QWidget* parent) : QWidget(parent) {
+    room_ = new simview::RoomView;
+    ruleModel_ = new editor::RuleSetModel(this);
+    ruleTable_ = new QTableView;
+    ruleTable_->setModel(ruleModel_);
+    ruleTable_->verticalHeader()->hide();
+    ruleTable_->setSelectionMode(QAbstractItemView::NoSelection);
+    ruleTable_->setWordWrap(true);
+    ruleTable_->horizontalHeader()->setSectionResizeMode(editor::RuleSetModel::Text,
+                                                         QHeaderView::Stretch);
+    ruleTable_->horizontalHeader()->setSectionResizeMode(editor::RuleSetModel::Index,
+                                                         QHeaderView::ResizeToContents);
+    ruleTable_->setColumnHidden(editor::RuleSetModel::Origin, true);
+    ruleTable_->horizontalHeader()->setSectionResizeMode(editor::RuleSetModel::Strength,
+                                                         QHeaderView::ResizeToContents);
+    ruleTable_->horizontalHeader()->setSectionResizeMode(editor::RuleSetModel::Fires,
+                                                         QHeaderView::ResizeToContents);
+    ruleTable_->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+
+    sensors_ = new QTableWidget(int(core::kAttrCount) + 2, 2);
+    sensors_->setHorizontalHeaderLabels({"Virtual sensor", "Value"});
+    sensors_->verticalHeader()->hide();
+    sensors_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+    sensors_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+    sensors_->verticalHeader()->setDefaultSectionSize(20);
+    sensors_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    sensors_->setFocusPolicy(Qt::NoFocus);
+    const auto& attrs = core::defaultAttributes();
+    for (std::size_t a = 0; a < core::kAttrCount; ++a)
+        sensors_->setItem(
+            int(a), 0,
+            new QTableWidgetItem(QString("%1 (%2)").arg(
+                QString::fromUtf8(attrs.attrs[a].name.data(), int(attrs.attrs[a].name.size())),
+                QString::fromUtf8(attrs.attrs[a].unit.data(), int(attrs.attrs[a].unit.size())))));
+    sensors_->setItem(int(core::kAttrCount), 0, new QTableWidgetItem("→ speed (in/s)"));
+    sensors_->setItem(int(core::kAttrCount) + 1, 0, new QTableWidgetItem("→ turn (°/s)"));
+    for (int r = 0; r < sensors_->rowCount(); ++r)
+        sensors_->setItem(r, 1, new QTableWidgetItem("–"));
+    sensors_->setMinimumWidth(230);
+    sensors_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    sensors_->setFixedHeight(sensors_->horizontalHeader()->sizeHint().height() +
+                             20 * sensors_->rowCount() + 4);
+
+    title_ = new QLabel("No rule set");
+    QFont tf = title_->font();
+    tf.setBold(true);
+    title_->setFont(tf);
+    outcome_ = new QLabel;
+    outcome_->setWordWrap(true);
+    outcome_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+
+    watchBox_ = new QComboBox;
+    watchBox_->addItems({"Champion", "Best of last generation", "Selected in population"});
+    seedBox_ = new QSpinBox;
+    seedBox_->setRange(0, 999999);
+    seedBox_->setPrefix("trial ");
+    seedBox_->setToolTip("Trial number; the layout seed is shown below the outcome");
+    auto* newTrial = new QToolButton;
+    newTrial->setText("Next trial");
+
+    playButton_ = new QToolButton;
+    playButton_->setText("Play");
+    playButton_->setCheckable(true);
+    auto* back = new QToolButton;
+    back->setText("◀ Step");
+    auto* fwd = new QToolButton;
+    fwd->setText("Step ▶");
+    timeline_ = new QSlider(Qt::Horizontal);
+    timeline_->setRange(0, 0);
+    speed_ = new QSlider(Qt::Horizontal);
+    speed_->setRange(0, kRateCount - 1);
+    speed_->setValue(3);
+    speed_->setFixedWidth(110);
+    speedLabel_ = new QLabel;
+    speedLabel_->setMinimumWidth(70);
+    auto* sonar = new QCheckBox("Sonar");
+    auto* ir = new QCheckBox("IR");
+    auto* path = new QCheckBox("Path");
+    for (auto* c : {sonar, ir, path}) c->setChecked(true);
+
+    auto* top = new QHBoxLayout;
+    top->addWidget(new QLabel("Watch:"));
+    top->addWidget(watchBox_);
+    top->addWidget(seedBox_);
+    top->addWidget(newTrial);
+    top->addStretch();
+    top->addWidget(sonar);
+    top->addWidget(ir);
+    top->addWidget(path);
+
+    auto* controls = new QHBoxLayout;
+    controls->addWidget(playButton_);
+    controls->addWidget(back);
+    controls->addWidget(fwd);
+    controls->addWidget(timeline_, 1);
+    controls->addWidget(new QLabel("Speed"));
+    controls->addWidget(speed_);
+    controls->addWidget(speedLabel_);
+
+    auto* left = new QWidget;
+    auto* leftLayout = new QVBoxLayout(left);
+    leftLayout->setContentsMargins(0, 0, 0, 0);
+    leftLayout->addLayout(top);
+    leftLayout->addWidget(room_, 1);
+    leftLayout->addLayout(controls);
+
+    auto* right = new QWidget;
+    auto* rightLayout = new QVBoxLayout(right);
+    rightLayout->setContentsMargins(0, 0, 0, 0);
+    rightLayout->addWidget(title_);
+    rightLayout->addWidget(outcome_);
+    rightLayout->addWidget(sensors_);
+    rightLayout->addWidget(
+        new QLabel("Rules (the one that fired is highlighted; amber = partial match)"));
+    rightLayout->addWidget(ruleTable_, 1);
+
+    auto* split = new QSplitter;
+    split->addWidget(left);
+    split->addWidget(right);
+    split->setStretchFactor(0, 5);
+    split->setStretchFactor(1, 4);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    layout->addWidget(split);
+
+    timer_ = new QTimer(this);
+    connect(timer_, &QTimer::timeout, this, &EpisodePlayer::tick);
+    connect(playButton_, &QToolButton::toggled, this, [this](bool on) { on ? play() : pause(); });
+    connect(back, &QToolButton::clicked, this, [this] { pause(), showStep(step_ - 1); });
+    connect(fwd, &QToolButton::clicked, this, [this] { pause(), showStep(step_ + 1); });
+    connect(timeline_, &QSlider::valueChanged, this, [this](int v) {
+        if (v != step_) showStep(v);
+    });
+    connect(speed_, &QSlider::valueChanged, this, &EpisodePlayer::updateSpeed);
+    connect(seedBox_, &QSpinBox::valueChanged, this, [this] { rerun(); });
+    connect(newTrial, &QToolButton::clicked, this,
+            [this] { seedBox_->setValue(seedBox_->value() + 1); });
+    connect(watchBox_, &QComboBox::activated, this, [this](int i) {
+        static const char* what[] = {"champion", "best", "selected"};
+        emit watchRequested(what[i]);
+    });
+    connect(sonar, &QCheckBox::toggled, room_, &simview::RoomView::setShowSonar);
+    connect(ir, &QCheckBox::toggled, room_, &simview::RoomView::setShowIr);
+    connect(path, &QCheckBox::toggled, room_, &simview::RoomView::setShowPath);
+    updateSpeed();
+}
+
+void EpisodePlayer::setExperiment(const core::Experiment& e) {
+    experiment_ = e;
+    rerun();
+}
+
+std::uint64_t EpisodePlayer::layoutSeed() const {
+    return core::trialSeeds(experiment_.masterSeed, core::Stream::User,
+                            {std::uint64_t(seedBox_->value())})
+        .layout;
+}
+
+void EpisodePlayer::watch(const core::RuleSet& rs, const QString& who, std::uint64_t trial) {
+    QSignalBlocker block(seedBox_);
+    seedBox_->setValue(int(trial));
+    watch(rs, who);
+}
+
+void EpisodePlayer::watch(const core::RuleSet& rs, const QString& who) {
+    rules_ = rs;
+    title_->setText(who);
+    ruleModel_->setRuleSet(rs);
+    rerun();
+}
+
+void EpisodePlayer::rerun() {
+    const bool playing = timer_->isActive();
+    const core::TrialSeeds seeds = core::trialSeeds(experiment_.masterSeed, core::Stream::User,
+                                                    {std::uint64_t(seedBox_->value())});
+    trace_ = core::Trace{};
+    core::runTrial(rules_, experiment_.task, experiment_.testProfile, seeds,
+                   experiment_.ga.interpreter, &trace_);
+    const auto& r = trace_.result;
+    outcome_->setText(
+        QString("<b>%1</b> after %2 steps, payoff %3 — %4 profile<br><small>layout seed %5</small>")
+            .arg(QString::fromUtf8(core::outcomeName(r.outcome).data()))
+            .arg(r.steps)
+            .arg(r.payoff, 0, 'f', 3)
+            .arg(QString::fromStdString(experiment_.testProfile.name))
+            .arg(seeds.layout));
+    {
+        QSignalBlocker block(timeline_);
+        timeline_->setRange(0, int(trace_.steps.size()));
+    }
+    showStep(0);
+    if (playing) play();
+}
+
+void EpisodePlayer::showStep(int k) {
+    k = std::clamp(k, 0, int(trace_.steps.size()));
+    step_ = k;
+    {
+        QSignalBlocker block(timeline_);
+        timeline_->setValue(k);
+    }
+    room_->setSnapshot(simview::snapshotAt(experiment_.task, trace_, k));
+    if (k < int(trace_.steps.size())) {
+        const core::TraceStep& s = trace_.steps[std::size_t(k)];
+        for (std::size_t a = 0; a < core::kAttrCount; ++a)
+            sensors_->item(int(a), 1)->setText(
+                QString::number(s.sensors[a], 'f', a == std::size_t(core::Attr::Time) ? 0 : 1));
+        sensors_->item(int(core::kAttrCount), 1)->setText(QString::number(s.decision.action.speed));
+        sensors_->item(int(core::kAttrCount) + 1, 1)
+            ->setText(QString::number(s.decision.action.turn));
+        const int rule = s.decision.turnRule >= 0 ? s.decision.turnRule : s.decision.speedRule;
+        ruleModel_->setHighlight(rule, s.decision.match == core::MatchKind::Partial);
+        if (rule >= 0) ruleTable_->scrollTo(ruleModel_->index(rule, 0));
+    } else {
+        ruleModel_->setHighlight(-1);
+    }
+}
+
+void EpisodePlayer::play() {
+    if (step_ >= int(trace_.steps.size())) showStep(0);
+    playButton_->setChecked(true);
+    playButton_->setText("Pause");
+    updateSpeed();
+    timer_->start();
+}
+
+void EpisodePlayer::pause() {
+    timer_->stop();
+    QSignalBlocker block(playButton_);
+    playButton_->setChecked(false);
+    playButton_->setText("Play");
+}
+
+void EpisodePlayer::tick() {
+    if (step_ >= int(trace_.steps.size())) return pause();
+    showStep(step_ + 1);
+}
+
+void EpisodePlayer::updateSpeed() {
+    const int rate = kRates[speed_->value()];
+    timer_->setInterval(rate == 0 ? 0 : 1000 / rate);
+    speedLabel_->setText(rate == 0 ? "max" : rate == 1 ? "real time" : QString("%1×").arg(rate));
+}
+
+}  // namespace samuel::app

@@ -1,0 +1,82 @@
+#pragma once
+/// Watches one rule set cross one room: the room view, play / pause / single-step, a speed
+/// from real time to as fast as it draws, a timeline to scrub the recorded episode, and beside
+/// it the virtual sensors and the rule that fired, highlighted in the rule set.
+
+#include <QWidget>
+#include <cstdint>
+
+#include "learn/experiment.h"
+#include "sim/episode.h"
+
+class QLabel;
+class QSlider;
+class QSpinBox;
+class QTableView;
+class QTableWidget;
+class QTimer;
+class QToolButton;
+class QComboBox;
+class QCheckBox;
+
+namespace samuel::simview {
+class RoomView;
+}
+namespace samuel::editor {
+class RuleSetModel;
+}
+
+namespace samuel::app {
+
+/// Replays episodes on the GUI thread from a timer (an episode is cheap to simulate).
+class EpisodePlayer : public QWidget {
+    Q_OBJECT
+public:
+    explicit EpisodePlayer(QWidget* parent = nullptr);
+
+    /// Task and profile the episodes run in.
+    void setExperiment(const core::Experiment& e);
+    /// Watches rs (titled `who`) on the trial with layout seed `layoutSeed`.
+    void watch(const core::RuleSet& rs, const QString& who, std::uint64_t layoutSeed);
+    /// Watches rs on the current trial seed.
+    void watch(const core::RuleSet& rs, const QString& who);
+    /// The trial seed being watched.
+    std::uint64_t layoutSeed() const;
+
+    void play();
+    void pause();
+    /// Shows step k of the recorded episode.
+    void showStep(int k);
+    int currentStep() const { return step_; }
+    const core::Trace& trace() const { return trace_; }
+    simview::RoomView* roomView() const { return room_; }
+
+signals:
+    /// The user asked for a different thing to watch ("champion", "best", "selected").
+    void watchRequested(const QString& what);
+
+private:
+    void rerun();
+    void tick();
+    void updateSpeed();
+
+    core::Experiment experiment_;
+    core::RuleSet rules_;
+    core::Trace trace_;
+    int step_ = 0;
+    simview::RoomView* room_;
+    editor::RuleSetModel* ruleModel_;
+    QTableView* ruleTable_;
+    QTableWidget* sensors_;
+    QLabel* title_;
+    QLabel* outcome_;
+    QSlider* timeline_;
+    QSlider* speed_;
+    QLabel* speedLabel_;
+    QToolButton* playButton_;
+    QSpinBox* seedBox_;
+    QComboBox* watchBox_;
+    QTimer* timer_;
+};
+
+}  // namespace samuel::app

@@ -1,0 +1,220 @@
+#include "app/studio/learner_controller.h"
+
+#include <QMutex>
+#include <QThread>
+#include <QWaitCondition>
+#include <atomic>
+#include <chrono>
+#include <optional>
+
+#include "learn/run_directory.h"
+
+namespace samuel::app {
+
+/// The thread that runs the learner. It touches the learner and the run directory only;
+/// the GUI reaches it through the request fields below.
+class LearnerWorker : public QThread {
+    Q_OBJECT
+public:
+    LearnerWorker(std::unique_ptr<core::Learner> learner, std::unique_ptr<core::RunDirectory> dir)
+        : learner_(std::move(learner)), dir_(std::move(dir)) {}
+
+    ~LearnerWorker() override { stopAndWait(); }
+
+    void stopAndWait() {
+        {
+            QMutexLocker lock(&mutex_);
+            stop_ = true;
+            cancel_ = true;
+            wake_.wakeAll();
+        }
+        wait();
+    }
+    void setPaused(bool paused) {
+        QMutexLocker lock(&mutex_);
+        paused_ = paused;
+        stepsLeft_ = -1;
+        wake_.wakeAll();
+    }
+    void stepOne() {
+        QMutexLocker lock(&mutex_);
+        paused_ = false;
+        stepsLeft_ = 1;
+        wake_.wakeAll();
+    }
+    void inject(int index, const core::RuleSet& rs) {
+        QMutexLocker lock(&mutex_);
+        injections_.emplace_back(index, rs);
+    }
+    void setThreads(int t) {
+        QMutexLocker lock(&mutex_);
+        threads_ = t;
+    }
+
+signals:
+    void generationFinished(const samuel::app::GenerationUpdate& update);
+    void pausedChanged(bool paused);
+    void failed(const QString& message);
+    void completed();
+
+protected:
+    void run() override {
+        const auto t0 = std::chrono::steady_clock::now();
+        try {
+            while (!learner_->finished()) {
+                {
+                    // Between generations: apply queued requests, honour pause and stop.
+                    QMutexLocker lock(&mutex_);
+                    if (paused_) emit pausedChanged(true);
+                    while (paused_ && !stop_) wake_.wait(&mutex_);
+                    if (stop_) return;
+                    for (auto& [i, rs] : injections_) learner_->injectRuleSet(std::size_t(i), rs);
+                    injections_.clear();
+                    if (threads_) learner_->setThreads(*threads_), threads_.reset();
+                }
+                const auto rec = learner_->step(&cancel_);
+                if (!rec) return;  // stopped mid-generation: the learner is unchanged
+                const double elapsed =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                dir_->record(*learner_, *rec, elapsed);
+                GenerationUpdate u;
+                u.record = *rec;
+                u.population = learner_->lastSummaries();
+                u.champion = learner_->champion();
+                u.generations = learner_->experiment().ga.generations;
+                u.elapsedSeconds = elapsed;
+                emit generationFinished(u);
+                QMutexLocker lock(&mutex_);
+                if (stepsLeft_ > 0 && --stepsLeft_ == 0) paused_ = true;
+            }
+            dir_->log("run finished");
+            emit completed();
+        } catch (const std::exception& e) {
+            emit failed(QString::fromStdString(e.what()));
+        }
+    }
+
+private:
+    std::unique_ptr<core::Learner> learner_;
+    std::unique_ptr<core::RunDirectory> dir_;
+    QMutex mutex_;
+    QWaitCondition wake_;
+    // guarded by mutex_
+    bool paused_ = false;
+    bool stop_ = false;
+    int stepsLeft_ = -1;
+    std::vector<std::pair<int, core::RuleSet>> injections_;
+    std::optional<int> threads_;
+    // read by the learner between episodes
+    std::atomic<bool> cancel_{false};
+};
+
+LearnerController::LearnerController(QObject* parent) : QObject(parent) {
+    qRegisterMetaType<GenerationUpdate>();
+}
+
+LearnerController::~LearnerController() {
+    stop();
+}
+
+void LearnerController::setState(State s) {
+    if (s == state_) return;
+    state_ = s;
+    emit stateChanged(s);
+}
+
+void LearnerController::launch(std::unique_ptr<LearnerWorker> worker) {
+    stop();
+    worker_ = std::move(worker);
+    connect(worker_.get(), &LearnerWorker::generationFinished, this,
+            [this](const GenerationUpdate& u) {
+                if (state_ == State::Paused) setState(State::Running);
+                emit generationFinished(u);
+            });
+    connect(worker_.get(), &LearnerWorker::pausedChanged, this,
+            [this](bool p) { setState(p ? State::Paused : State::Running); });
+    connect(worker_.get(), &LearnerWorker::failed, this, [this](const QString& m) {
+        setState(State::Idle);
+        emit failed(m);
+    });
+    connect(worker_.get(), &LearnerWorker::completed, this, [this]() {
+        setState(State::Finished);
+        emit runFinished();
+    });
+    if (threads_) worker_->setThreads(threads_);
+    setState(State::Running);
+    worker_->start();
+}
+
+bool LearnerController::start(const core::Experiment& experiment, const QString& outDir,
+                              QString* error) {
+    try {
+        auto dir = std::make_unique<core::RunDirectory>(outDir.toStdString(), false);
+        auto learner =
+            std::make_unique<core::Learner>(experiment, std::vector<core::RuleSet>{}, threads_);
+        dir->start(*learner);
+        runDir_ = outDir;
+        launch(std::make_unique<LearnerWorker>(std::move(learner), std::move(dir)));
+        return true;
+    } catch (const std::exception& e) {
+        if (error) *error = QString::fromStdString(e.what());
+        return false;
+    }
+}
+
+bool LearnerController::resumeFrom(const QString& dirPath, QString* error) {
+    try {
+        auto dir = std::make_unique<core::RunDirectory>(dirPath.toStdString(), true);
+        auto learner = std::make_unique<core::Learner>(
+            core::RunDirectory::resume(dirPath.toStdString(), threads_));
+        dir->log("resumed at generation " + std::to_string(learner->generation()));
+        runDir_ = dirPath;
+        launch(std::make_unique<LearnerWorker>(std::move(learner), std::move(dir)));
+        return true;
+    } catch (const std::exception& e) {
+        if (error) *error = QString::fromStdString(e.what());
+        return false;
+    }
+}
+
+bool LearnerController::hasWorker() const {
+    return worker_ && worker_->isRunning();
+}
+
+void LearnerController::pause() {
+    if (worker_ && state_ == State::Running) worker_->setPaused(true);
+}
+
+void LearnerController::resume() {
+    if (worker_ && state_ == State::Paused) {
+        worker_->setPaused(false);
+        setState(State::Running);
+    }
+}
+
+void LearnerController::stepOne() {
+    if (worker_ && state_ == State::Paused) {
+        worker_->stepOne();
+        setState(State::Running);
+    }
+}
+
+void LearnerController::stop() {
+    if (!worker_) return;
+    worker_->stopAndWait();
+    worker_.reset();
+    if (state_ != State::Finished) setState(State::Idle);
+}
+
+void LearnerController::inject(int index, const core::RuleSet& rs) {
+    if (worker_) worker_->inject(index, rs);
+}
+
+void LearnerController::setThreads(int threads) {
+    threads_ = threads;
+    if (worker_) worker_->setThreads(threads);
+}
+
+}  // namespace samuel::app
+
+#include "learner_controller.moc"

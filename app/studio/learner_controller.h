@@ -1,0 +1,69 @@
+#pragma once
+/// Owns the worker thread that runs the learner. The worker emits values only; requests made
+/// during a run (pause, step, stop, inject a rule set) are queued and applied between
+/// generations. Stopping or destroying the controller mid-run ends cleanly and keeps the run
+/// directory with its last checkpoint.
+
+#include <QObject>
+#include <QString>
+#include <memory>
+
+#include "app/studio/generation_update.h"
+#include "learn/experiment.h"
+
+namespace samuel::app {
+
+class LearnerWorker;
+
+/// The GUI's handle on a learning run. Lives on the GUI thread.
+class LearnerController : public QObject {
+    Q_OBJECT
+public:
+    enum class State { Idle, Running, Paused, Finished };
+    Q_ENUM(State)
+
+    explicit LearnerController(QObject* parent = nullptr);
+    ~LearnerController() override;
+
+    /// Starts a new run writing to outDir. Returns false with a message when it cannot.
+    bool start(const core::Experiment& experiment, const QString& outDir, QString* error);
+    /// Continues the run in dir from its checkpoint.
+    bool resumeFrom(const QString& dir, QString* error);
+
+    /// Pauses after the generation in progress.
+    void pause();
+    /// Continues a paused run.
+    void resume();
+    /// Runs exactly one more generation, then pauses.
+    void stepOne();
+    /// Ends the run between episodes; waits for the worker. The run directory keeps its
+    /// last checkpoint, so the run can be resumed later.
+    void stop();
+    /// Replaces population member `index` with rs before the next generation.
+    void inject(int index, const core::RuleSet& rs);
+    /// Worker threads for evaluation (0 = all cores); applies between generations.
+    void setThreads(int threads);
+
+    State state() const { return state_; }
+    bool isActive() const { return state_ == State::Running || state_ == State::Paused; }
+    QString runDirectory() const { return runDir_; }
+    /// True while a worker thread exists (it is gone after stop() or the end of a run).
+    bool hasWorker() const;
+
+signals:
+    void generationFinished(const samuel::app::GenerationUpdate& update);
+    void stateChanged(samuel::app::LearnerController::State state);
+    void failed(const QString& message);
+    void runFinished();
+
+private:
+    void launch(std::unique_ptr<LearnerWorker> worker);
+    void setState(State s);
+
+    std::unique_ptr<LearnerWorker> worker_;
+    State state_ = State::Idle;
+    QString runDir_;
+    int threads_ = 0;
+};
+
+}  // namespace samuel::app

@@ -1,0 +1,59 @@
+#pragma once
+/// The learning curve of Figure 2: the 200-trial success of each checkpoint's best rule set,
+/// with best and mean fitness per generation, updating live; the paper's reference figures as
+/// an optional overlay; hover for values; export as PNG, SVG and CSV.
+
+#include <QChartView>
+#include <QTimer>
+#include <vector>
+
+#include "learn/learner.h"
+
+class QLineSeries;
+class QScatterSeries;
+class QValueAxis;
+
+namespace samuel::app {
+
+/// A QChartView over a vector of generation records. GUI thread only.
+class LearningCurveChart : public QChartView {
+    Q_OBJECT
+public:
+    explicit LearningCurveChart(QWidget* parent = nullptr);
+
+    /// Replaces the whole curve.
+    void setCurve(const std::vector<core::GenerationRecord>& curve, int generations);
+    /// Appends one record; redraws are coalesced on a short timer.
+    void addRecord(const core::GenerationRecord& r, int generations);
+    /// Shows or hides the paper's 72.5 % and 93.5 % reference lines.
+    void setPaperOverlay(bool on);
+    bool paperOverlay() const { return overlay_; }
+
+    const std::vector<core::GenerationRecord>& curve() const { return curve_; }
+    /// Number of Figure-2 points currently plotted.
+    int figurePointCount() const;
+
+    /// Writes the chart as an image (PNG) or vector graphic (SVG); false on failure.
+    bool exportImage(const QString& path);
+    /// Writes the data as CSV (the run directory's curve.csv format).
+    bool exportCsv(const QString& path) const;
+
+private:
+    void redraw();
+
+    std::vector<core::GenerationRecord> curve_;
+    int generations_ = 50;
+    bool overlay_ = true;
+    QTimer batch_;
+    QLineSeries* fig2_ = nullptr;
+    QScatterSeries* fig2Points_ = nullptr;
+    QLineSeries* best_ = nullptr;
+    QLineSeries* mean_ = nullptr;
+    QLineSeries* paperStart_ = nullptr;
+    QLineSeries* paperBest_ = nullptr;
+    QValueAxis* x_ = nullptr;
+    QValueAxis* yPercent_ = nullptr;
+    QValueAxis* yFitness_ = nullptr;
+};
+
+}  // namespace samuel::app

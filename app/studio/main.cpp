@@ -1,0 +1,71 @@
+// samuel-studio: the desktop application.
+//   samuel-studio [EXPERIMENT] [--run EXPERIMENT] [--out DIR] [--exit-when-done]
+//                 [--threads N] [--screenshot FILE [--screenshot-at GEN]]
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QScreen>
+#include <QTimer>
+#include <cstdio>
+
+#include "app/studio/learning_curve_chart.h"
+#include "app/studio/main_window.h"
+
+int main(int argc, char** argv) {
+    QApplication app(argc, argv);
+    QApplication::setApplicationName("samuel-studio");
+    QApplication::setOrganizationName("SamuelStudio");
+    QApplication::setApplicationDisplayName("Samuel Studio");
+
+    QCommandLineParser cli;
+    cli.setApplicationDescription(
+        "Samuel Studio: learn robot behaviours with SAMUEL's genetic algorithm");
+    cli.addHelpOption();
+    cli.addPositionalArgument("experiment", "Experiment file to open");
+    QCommandLineOption run("run", "Start a run of EXPERIMENT at once.", "experiment");
+    QCommandLineOption out("out", "Run directory for --run.", "dir");
+    QCommandLineOption exitWhenDone("exit-when-done", "Quit when the run finishes.");
+    QCommandLineOption threads("threads", "Worker threads (0 = all cores).", "n", "0");
+    QCommandLineOption shot(
+        "screenshot",
+        "Save a screenshot of the window to FILE (at --screenshot-at, or when the run ends).",
+        "file");
+    QCommandLineOption shotAt("screenshot-at", "Generation after which --screenshot is taken.",
+                              "generation", "-1");
+    cli.addOptions({run, out, exitWhenDone, threads, shot, shotAt});
+    cli.process(app);
+
+    samuel::app::MainWindow w;
+    w.controller()->setThreads(cli.value(threads).toInt());
+    const QString experiment = cli.isSet(run) ? cli.value(run) : cli.positionalArguments().value(0);
+    if (!experiment.isEmpty() && !w.openExperiment(experiment)) return 1;
+    w.show();
+
+    const QString shotFile = cli.value(shot);
+    const int shotGen = cli.value(shotAt).toInt();
+    auto takeShot = [&w, shotFile]() {
+        if (shotFile.isEmpty()) return;
+        w.grab().save(shotFile);
+        std::fprintf(stderr, "screenshot saved to %s\n", qPrintable(shotFile));
+    };
+    QObject::connect(w.controller(), &samuel::app::LearnerController::generationFinished, &w,
+                     [&, shotGen](const samuel::app::GenerationUpdate& u) {
+                         if (u.record.generation == shotGen) {
+                             // Let the chart's batched redraw and the player catch up first.
+                             QTimer::singleShot(300, &w, takeShot);
+                         }
+                     });
+    QObject::connect(w.controller(), &samuel::app::LearnerController::runFinished, &w, [&] {
+        if (shotGen < 0) takeShot();
+        if (cli.isSet(exitWhenDone))
+            QTimer::singleShot(shotGen < 0 ? 400 : 0, &app, &QApplication::quit);
+    });
+    QObject::connect(w.controller(), &samuel::app::LearnerController::failed, &w,
+                     [&](const QString& m) {
+                         std::fprintf(stderr, "samuel-studio: %s\n", qPrintable(m));
+                         if (cli.isSet(exitWhenDone)) QApplication::exit(1);
+                     });
+    if (cli.isSet(run) && !w.startRun(cli.value(out))) return 1;
+    if (!cli.isSet(run) && !shotFile.isEmpty() && shotGen < 0)
+        QTimer::singleShot(800, &w, takeShot);
+    return app.exec();
+}

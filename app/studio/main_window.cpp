@@ -1,0 +1,412 @@
+#include "app/studio/main_window.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDateTime>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHeaderView>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QSettings>
+#include <QSplitter>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QTableView>
+#include <QToolBar>
+#include <QVBoxLayout>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "app/studio/episode_player.h"
+#include "app/studio/learning_curve_chart.h"
+#include "app/studio/population_model.h"
+#include "resources.h"
+#include "rules/rule_text.h"
+#include "simview/room_view.h"
+
+namespace samuel::app {
+
+namespace {
+QString clock(double s) {
+    const int t = int(s + 0.5);
+    return t >= 3600 ? QString("%1:%2:%3")
+                           .arg(t / 3600)
+                           .arg(t / 60 % 60, 2, 10, QChar('0'))
+                           .arg(t % 60, 2, 10, QChar('0'))
+                     : QString("%1:%2").arg(t / 60).arg(t % 60, 2, 10, QChar('0'));
+}
+QString paperExperimentPath() {
+    return QString::fromStdString(core::resourcePath("experiments/paper.experiment.json").string());
+}
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent), controller_(new LearnerController(this)) {
+    setWindowTitle("Samuel Studio");
+    buildActions();
+    buildLayout();
+    connect(controller_, &LearnerController::generationFinished, this, &MainWindow::onGeneration);
+    connect(controller_, &LearnerController::stateChanged, this, [this] { updateActions(); });
+    connect(controller_, &LearnerController::failed, this,
+            [this](const QString& m) { QMessageBox::critical(this, "Run failed", m); });
+    connect(controller_, &LearnerController::runFinished, this, [this] {
+        statusBar()->showMessage("Run finished — results in " + controller_->runDirectory(), 0);
+    });
+    connect(player_, &EpisodePlayer::watchRequested, this, &MainWindow::watch);
+
+    QSettings settings;
+    restoreGeometry(settings.value("window/geometry").toByteArray());
+    overlayAct_->setChecked(settings.value("chart/paperOverlay", true).toBool());
+    rebuildRecentMenu();
+    if (!openExperiment(paperExperimentPath(), true)) setExperiment(core::Experiment{}, {});
+    updateActions();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildActions() {
+    QMenu* file = menuBar()->addMenu("&File");
+    newAct_ = file->addAction("&New experiment (paper defaults)", this, [this] {
+        if (!openExperiment(paperExperimentPath())) setExperiment(core::Experiment{}, {});
+    });
+    newAct_->setShortcut(QKeySequence::New);
+    openAct_ = file->addAction("&Open experiment…", this, [this] {
+        const QString p =
+            QFileDialog::getOpenFileName(this, "Open experiment", QFileInfo(experimentPath_).path(),
+                                         "Experiments (*.experiment.json *.json)");
+        if (!p.isEmpty()) openExperiment(p);
+    });
+    openAct_->setShortcut(QKeySequence::Open);
+    recentMenu_ = file->addMenu("Open &recent");
+    saveAct_ = file->addAction("&Save experiment as…", this, &MainWindow::saveExperimentAs);
+    saveAct_->setShortcut(QKeySequence::SaveAs);
+    file->addSeparator();
+    seedsAct_ = file->addAction("Choose &seed rule sets…", this, &MainWindow::chooseSeeds);
+    resumeDirAct_ = file->addAction("Resume a run &directory…", this, [this] {
+        const QString d = QFileDialog::getExistingDirectory(this, "Resume run", defaultRunDir());
+        if (!d.isEmpty()) resumeRun(d);
+    });
+    file->addSeparator();
+    exportChartAct_ = file->addAction("Export chart (PNG or SVG)…", this, &MainWindow::exportChart);
+    exportCsvAct_ = file->addAction("Export curve data (CSV)…", this, &MainWindow::exportCsv);
+    file->addSeparator();
+    file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
+
+    QMenu* run = menuBar()->addMenu("&Run");
+    startAct_ = run->addAction("&Start", QKeySequence(Qt::Key_F5), this, [this] { startRun(); });
+    pauseAct_ =
+        run->addAction("&Pause", QKeySequence(Qt::Key_F6), controller_, &LearnerController::pause);
+    resumeAct_ = run->addAction("&Resume", QKeySequence(Qt::Key_F7), controller_,
+                                &LearnerController::resume);
+    stepAct_ = run->addAction("Step one &generation", QKeySequence(Qt::Key_F8), controller_,
+                              &LearnerController::stepOne);
+    stopAct_ = run->addAction("S&top", QKeySequence(Qt::SHIFT | Qt::Key_F5), controller_,
+                              &LearnerController::stop);
+
+    QMenu* view = menuBar()->addMenu("&View");
+    overlayAct_ = view->addAction("Paper's reference figures on the chart");
+    overlayAct_->setCheckable(true);
+    connect(overlayAct_, &QAction::toggled, this, [this](bool on) {
+        chart_->setPaperOverlay(on);
+        QSettings().setValue("chart/paperOverlay", on);
+    });
+    QAction* regions = view->addAction("Obstacle regions in the room");
+    regions->setCheckable(true);
+    connect(regions, &QAction::toggled, this,
+            [this](bool on) { player_->roomView()->setShowRegions(on); });
+
+    QMenu* help = menuBar()->addMenu("&Help");
+    help->addAction("&About Samuel Studio", this, [this] {
+        QMessageBox::about(
+            this, "About Samuel Studio",
+            "<b>Samuel Studio</b><br>Learning robot behaviours with SAMUEL's genetic algorithm: "
+            "a population of stimulus-response rule sets evolves in a simulation of a Nomad 200 "
+            "crossing a room of random boxes.");
+    });
+
+    QToolBar* bar = addToolBar("Run");
+    bar->setObjectName("runToolbar");
+    bar->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    bar->setMovable(false);
+    for (QAction* a : {startAct_, pauseAct_, resumeAct_, stepAct_, stopAct_}) bar->addAction(a);
+    bar->addSeparator();
+    experimentLabel_ = new QLabel;
+    experimentLabel_->setContentsMargins(8, 0, 8, 0);
+    bar->addWidget(experimentLabel_);
+}
+
+void MainWindow::buildLayout() {
+    player_ = new EpisodePlayer;
+    chart_ = new LearningCurveChart;
+    population_ = new PopulationModel(this);
+    populationView_ = new QTableView;
+    populationView_->setModel(population_);
+    populationView_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    populationView_->setSelectionMode(QAbstractItemView::SingleSelection);
+    populationView_->verticalHeader()->hide();
+    populationView_->verticalHeader()->setDefaultSectionSize(22);
+    populationView_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    populationView_->horizontalHeader()->setSectionResizeMode(PopulationModel::Origin,
+                                                              QHeaderView::Stretch);
+    connect(populationView_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
+            [this](const QModelIndex& i) {
+                selectedRow_ = i.row();
+                watch("selected");
+            });
+
+    auto* popBox = new QWidget;
+    auto* popLayout = new QVBoxLayout(popBox);
+    popLayout->setContentsMargins(0, 0, 0, 0);
+    auto* popTitle =
+        new QLabel("<b>Population</b> — last evaluated generation; choose a row to watch it");
+    popLayout->addWidget(popTitle);
+    popLayout->addWidget(populationView_);
+
+    auto* bottom = new QSplitter(Qt::Horizontal);
+    bottom->addWidget(chart_);
+    bottom->addWidget(popBox);
+    bottom->setStretchFactor(0, 1);
+    bottom->setStretchFactor(1, 1);
+    auto* main = new QSplitter(Qt::Vertical);
+    main->addWidget(player_);
+    main->addWidget(bottom);
+    main->setStretchFactor(0, 3);
+    main->setStretchFactor(1, 2);
+    setCentralWidget(main);
+
+    generationLabel_ = new QLabel("Ready");
+    progress_ = new QProgressBar;
+    progress_->setMaximumWidth(240);
+    progress_->setTextVisible(true);
+    timeLabel_ = new QLabel;
+    statusBar()->addPermanentWidget(generationLabel_);
+    statusBar()->addPermanentWidget(progress_);
+    statusBar()->addPermanentWidget(timeLabel_);
+    resize(1500, 950);
+}
+
+bool MainWindow::openExperiment(const QString& path, bool quiet) {
+    try {
+        const core::Experiment e = core::loadExperiment(path.toStdString());
+        setExperiment(e, path);
+        addRecent(path);
+        return true;
+    } catch (const std::exception& ex) {
+        if (!quiet)
+            QMessageBox::warning(this, "Cannot open experiment", QString::fromStdString(ex.what()));
+        return false;
+    }
+}
+
+void MainWindow::setExperiment(const core::Experiment& e, const QString& path) {
+    experiment_ = e;
+    experimentPath_ = path;
+    experimentLabel_->setText(
+        QString("Experiment <b>%1</b> — population %2, %3 trials, %4 generations, master seed %5")
+            .arg(QString::fromStdString(e.name))
+            .arg(e.ga.populationSize)
+            .arg(e.ga.trialsPerEvaluation)
+            .arg(e.ga.generations)
+            .arg(e.masterSeed));
+    setWindowTitle(QString("Samuel Studio — %1").arg(QString::fromStdString(e.name)));
+    chart_->setCurve({}, e.ga.generations);
+    population_->setPopulation({}, 0);
+    haveUpdate_ = false;
+    player_->setExperiment(e);
+    // Show the best seed straight away, so the room is never empty.
+    if (!e.seedFiles.empty()) {
+        try {
+            player_->watch(
+                core::loadRuleSet(e.seedFiles.front()),
+                "Seed: " + QFileInfo(QString::fromStdString(e.seedFiles.front())).fileName(), 0);
+        } catch (const std::exception&) {
+        }
+    }
+    progress_->setRange(0, e.ga.generations + 1);
+    progress_->setValue(0);
+}
+
+bool MainWindow::startRun(const QString& outDir) {
+    const QString dir = outDir.isEmpty()
+                            ? defaultRunDir() + "/" + QString::fromStdString(experiment_.name) +
+                                  "-" + QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss")
+                            : outDir;
+    QString error;
+    chart_->setCurve({}, experiment_.ga.generations);
+    if (!controller_->start(experiment_, dir, &error)) {
+        QMessageBox::warning(this, "Cannot start the run", error);
+        return false;
+    }
+    statusBar()->showMessage("Running into " + dir, 5000);
+    return true;
+}
+
+bool MainWindow::resumeRun(const QString& dir) {
+    QString error;
+    try {
+        const auto cp = core::readJsonFile((dir + "/checkpoint.json").toStdString());
+        const core::Learner l = core::Learner::fromCheckpoint(cp);
+        setExperiment(l.experiment(), {});
+        chart_->setCurve(l.curve(), l.experiment().ga.generations);
+    } catch (const std::exception& e) {
+        QMessageBox::warning(this, "Cannot resume", QString::fromStdString(e.what()));
+        return false;
+    }
+    if (!controller_->resumeFrom(dir, &error)) {
+        QMessageBox::warning(this, "Cannot resume", error);
+        return false;
+    }
+    return true;
+}
+
+void MainWindow::onGeneration(const GenerationUpdate& u) {
+    const bool first = !haveUpdate_;
+    last_ = u;
+    haveUpdate_ = true;
+    chart_->addRecord(u.record, u.generations);
+    population_->setPopulation(u.population, u.record.generation);
+    generationLabel_->setText(
+        QString("Generation %1 / %2").arg(u.record.generation).arg(u.generations));
+    progress_->setRange(0, u.generations + 1);
+    progress_->setValue(u.record.generation + 1);
+    if (first) firstGeneration_ = u.record.generation;
+    const int done = u.record.generation - firstGeneration_ + 1;
+    const double left = u.elapsedSeconds / done * (u.generations - u.record.generation);
+    timeLabel_->setText(
+        QString("elapsed %1, about %2 left").arg(clock(u.elapsedSeconds), clock(left)));
+    // Follow the champion as it changes, unless the user is watching a chosen member.
+    if (first || (u.record.checkpoint && selectedRow_ < 0)) watch("champion");
+}
+
+void MainWindow::watch(const QString& what) {
+    if (!haveUpdate_) return;
+    if (what == "selected") {
+        if (const core::MemberSummary* m = population_->member(selectedRow_))
+            player_->watch(m->ruleSet, QString("%1 (fitness %2)")
+                                           .arg(QString::fromStdString(m->name))
+                                           .arg(m->fitness, 0, 'f', 3));
+        return;
+    }
+    selectedRow_ = what == "champion" ? -1 : selectedRow_;
+    if (what == "champion" && last_.champion.generation >= 0) {
+        player_->watch(last_.champion.rules,
+                       QString("Champion from generation %1 (%2 % on test trials)")
+                           .arg(last_.champion.generation)
+                           .arg(100 * last_.champion.successRate, 0, 'f', 1));
+    } else if (!last_.population.empty()) {
+        const auto& m = last_.population.front();
+        player_->watch(m.ruleSet, QString("Best of generation %1: %2")
+                                      .arg(last_.record.generation)
+                                      .arg(QString::fromStdString(m.name)));
+    }
+}
+
+void MainWindow::updateActions() {
+    using S = LearnerController::State;
+    const S s = controller_->state();
+    const bool active = controller_->isActive();
+    startAct_->setEnabled(!active);
+    pauseAct_->setEnabled(s == S::Running);
+    resumeAct_->setEnabled(s == S::Paused);
+    stepAct_->setEnabled(s == S::Paused);
+    stopAct_->setEnabled(active);
+    for (QAction* a : {newAct_, openAct_, seedsAct_, resumeDirAct_}) a->setEnabled(!active);
+    recentMenu_->setEnabled(!active);
+    static const char* names[] = {"Ready", "Running", "Paused", "Finished"};
+    if (!haveUpdate_ || s == S::Paused) generationLabel_->setText(names[int(s)]);
+    if (s == S::Paused)
+        statusBar()->showMessage("Paused between generations", 0);
+    else if (s == S::Running)
+        statusBar()->clearMessage();
+}
+
+QString MainWindow::defaultRunDir() const {
+    const QString base =
+        QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation) + "/runs";
+    QDir().mkpath(base);
+    return base;
+}
+
+void MainWindow::addRecent(const QString& path) {
+    QSettings s;
+    QStringList list = s.value("recentExperiments").toStringList();
+    const QString abs = QFileInfo(path).absoluteFilePath();
+    list.removeAll(abs);
+    list.prepend(abs);
+    while (list.size() > 8) list.removeLast();
+    s.setValue("recentExperiments", list);
+    rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+    recentMenu_->clear();
+    const QStringList list = QSettings().value("recentExperiments").toStringList();
+    for (const QString& p : list)
+        recentMenu_->addAction(QFileInfo(p).fileName(), this, [this, p] { openExperiment(p); })
+            ->setToolTip(p);
+    if (list.isEmpty()) recentMenu_->addAction("(none)")->setEnabled(false);
+}
+
+void MainWindow::saveExperimentAs() {
+    const QString p =
+        QFileDialog::getSaveFileName(this, "Save experiment", QFileInfo(experimentPath_).path(),
+                                     "Experiments (*.experiment.json)");
+    if (p.isEmpty()) return;
+    try {
+        core::writeFileAtomic(p.toStdString(), core::experimentToJson(experiment_).dump(2) + "\n");
+        experimentPath_ = p;
+        addRecent(p);
+    } catch (const std::exception& e) {
+        QMessageBox::warning(this, "Cannot save", QString::fromStdString(e.what()));
+    }
+}
+
+void MainWindow::chooseSeeds() {
+    const QStringList files = QFileDialog::getOpenFileNames(
+        this, "Seed rule sets", QString::fromStdString(core::resourcePath("seeds").string()),
+        "Rule sets (*.rules)");
+    if (files.isEmpty()) return;
+    QStringList problems;
+    std::vector<std::string> seeds;
+    for (const QString& f : files) {
+        const core::ParseResult r = core::parseRuleFile(f.toStdString());
+        for (const auto& d : r.diagnostics)
+            if (!d.warning) problems << QString::fromStdString(d.format(f.toStdString()));
+        seeds.push_back(f.toStdString());
+    }
+    if (!problems.isEmpty()) {
+        QMessageBox::warning(this, "Seed rule sets have errors", problems.join("\n"));
+        return;
+    }
+    core::Experiment e = experiment_;
+    e.seedFiles = seeds;
+    setExperiment(e, experimentPath_);
+}
+
+void MainWindow::exportChart() {
+    const QString p = QFileDialog::getSaveFileName(this, "Export chart", "learning-curve.png",
+                                                   "Images (*.png *.svg)");
+    if (!p.isEmpty() && !chart_->exportImage(p))
+        QMessageBox::warning(this, "Export failed", "Cannot write " + p);
+}
+
+void MainWindow::exportCsv() {
+    const QString p =
+        QFileDialog::getSaveFileName(this, "Export curve", "curve.csv", "CSV (*.csv)");
+    if (!p.isEmpty() && !chart_->exportCsv(p))
+        QMessageBox::warning(this, "Export failed", "Cannot write " + p);
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+    // Stopping keeps the run directory and its checkpoint: the run can be resumed later.
+    controller_->stop();
+    QSettings().setValue("window/geometry", saveGeometry());
+    e->accept();
+}
+
+}  // namespace samuel::app

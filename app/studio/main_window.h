@@ -1,0 +1,83 @@
+#pragma once
+/// Samuel Studio's main window: opens on the paper's experiment, runs it on a worker thread,
+/// and shows the room, the learning curve and the population as generations evolve.
+
+#include <QMainWindow>
+#include <QString>
+
+#include "app/studio/learner_controller.h"
+#include "learn/experiment.h"
+
+class QAction;
+class QLabel;
+class QMenu;
+class QProgressBar;
+class QTableView;
+
+namespace samuel::app {
+
+class EpisodePlayer;
+class LearningCurveChart;
+class PopulationModel;
+
+/// The application window. GUI thread only.
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    /// Loads an experiment file; shows an error dialog (or returns false quietly when
+    /// `quiet`) if it is bad. The current experiment stays when loading fails.
+    bool openExperiment(const QString& path, bool quiet = false);
+    /// Starts a run of the current experiment into outDir (a fresh folder when empty).
+    bool startRun(const QString& outDir = {});
+    /// Continues the run in dir.
+    bool resumeRun(const QString& dir);
+
+    const core::Experiment& experiment() const { return experiment_; }
+    LearnerController* controller() const { return controller_; }
+    LearningCurveChart* chart() const { return chart_; }
+    EpisodePlayer* player() const { return player_; }
+    PopulationModel* populationModel() const { return population_; }
+
+protected:
+    void closeEvent(QCloseEvent* e) override;
+
+private:
+    void buildActions();
+    void buildLayout();
+    void setExperiment(const core::Experiment& e, const QString& path);
+    void updateActions();
+    void onGeneration(const GenerationUpdate& u);
+    void watch(const QString& what);
+    void addRecent(const QString& path);
+    void rebuildRecentMenu();
+    void saveExperimentAs();
+    void chooseSeeds();
+    void exportChart();
+    void exportCsv();
+    QString defaultRunDir() const;
+
+    core::Experiment experiment_;
+    QString experimentPath_;
+    LearnerController* controller_;
+    EpisodePlayer* player_;
+    LearningCurveChart* chart_;
+    PopulationModel* population_;
+    QTableView* populationView_;
+    QLabel* experimentLabel_;
+    QLabel* generationLabel_;
+    QLabel* timeLabel_;
+    QProgressBar* progress_;
+    QMenu* recentMenu_;
+    QAction *newAct_, *openAct_, *saveAct_, *seedsAct_, *resumeDirAct_, *exportChartAct_,
+        *exportCsvAct_;
+    QAction *startAct_, *pauseAct_, *resumeAct_, *stepAct_, *stopAct_, *overlayAct_;
+    GenerationUpdate last_;
+    bool haveUpdate_ = false;
+    int selectedRow_ = -1;
+    int firstGeneration_ = 0;  // of this session's updates, for the time-left estimate
+};
+
+}  // namespace samuel::app

@@ -1,0 +1,50 @@
+// The chart: points per checkpoint, the paper overlay, PNG/SVG/CSV export.
+#include <QtTest>
+
+#include "app/studio/learning_curve_chart.h"
+#include "learn/run_directory.h"
+
+using namespace samuel;
+
+class TestLearningCurveChart : public QObject {
+    Q_OBJECT
+private slots:
+    void plotsCheckpointsAndExports() {
+        app::LearningCurveChart chart;
+        chart.resize(640, 420);
+        std::vector<core::GenerationRecord> curve;
+        for (int g = 0; g <= 10; ++g) {
+            core::GenerationRecord r;
+            r.generation = g;
+            r.bestFitness = 0.5 + 0.02 * g;
+            r.meanFitness = 0.3 + 0.02 * g;
+            r.checkpoint = g % 5 == 0;
+            r.test200SuccessRate = 0.7 + 0.02 * g;
+            curve.push_back(r);
+        }
+        chart.setCurve(curve, 10);
+        QCOMPARE(chart.figurePointCount(), 3);
+        core::GenerationRecord more = curve.back();
+        more.generation = 11;
+        more.checkpoint = true;
+        chart.addRecord(more, 20);
+        QTRY_COMPARE(chart.figurePointCount(), 4);  // after the batching timer
+
+        QTemporaryDir tmp;
+        QVERIFY(chart.exportImage(tmp.filePath("c.png")));
+        QVERIFY(QImage(tmp.filePath("c.png")).width() > 100);
+        QVERIFY(chart.exportImage(tmp.filePath("c.svg")));
+        QFile svg(tmp.filePath("c.svg"));
+        QVERIFY(svg.open(QIODevice::ReadOnly));
+        QVERIFY(svg.readAll().contains("<svg"));
+        QVERIFY(chart.exportCsv(tmp.filePath("c.csv")));
+        QFile csv(tmp.filePath("c.csv"));
+        QVERIFY(csv.open(QIODevice::ReadOnly));
+        QCOMPARE(csv.readAll().count('\n'), 13);  // header + 12 rows
+        chart.setPaperOverlay(false);
+        QVERIFY(!chart.paperOverlay());
+    }
+};
+
+QTEST_MAIN(TestLearningCurveChart)
+#include "test_learning_curve_chart.moc"

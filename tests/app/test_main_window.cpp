@@ -1,0 +1,142 @@
+// The main window: opens on the paper's experiment; a small run emits its generation
+// records and the chart gains points; pause, resume and stop; stop leaves no thread.
+#include <QtTest>
+
+#include <nlohmann/json.hpp>
+#include "app/studio/episode_player.h"
+#include "app/studio/learning_curve_chart.h"
+#include "app/studio/main_window.h"
+#include "app/studio/population_model.h"
+#include "learn/run_directory.h"
+#include "resources.h"
+
+using namespace samuel;
+
+namespace {
+core::Experiment small(int generations) {
+    core::Experiment e =
+        core::loadExperiment(core::resourcePath("experiments/paper.experiment.json"));
+    e.ga.populationSize = 10;
+    e.ga.trialsPerEvaluation = 4;
+    e.ga.generations = generations;
+    e.protocol.every = 2;
+    e.protocol.candidates = 2;
+    e.protocol.screenTrials = 6;
+    e.protocol.finalTrials = 10;
+    return e;
+}
+}  // namespace
+
+class TestMainWindow : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void opensOnThePapersExperiment() {
+        app::MainWindow w;
+        QCOMPARE(QString::fromStdString(w.experiment().name), QString("paper"));
+        QCOMPARE(w.experiment().ga.populationSize, 50);
+        QCOMPARE(w.experiment().ga.generations, 50);
+        QVERIFY(w.experiment().seedFiles.size() >= 5);
+        QCOMPARE(w.controller()->state(), app::LearnerController::State::Idle);
+        QVERIFY(!w.player()->trace().steps.empty());  // the best seed is on show at once
+    }
+
+    void smallRunEmitsRecordsAndTheChartGainsPoints() {
+        app::LearnerController c;
+        QSignalSpy records(&c, &app::LearnerController::generationFinished);
+        QSignalSpy done(&c, &app::LearnerController::runFinished);
+        app::LearningCurveChart chart;
+        connect(&c, &app::LearnerController::generationFinished, &chart,
+                [&](const app::GenerationUpdate& u) { chart.addRecord(u.record, u.generations); });
+        QTemporaryDir tmp;
+        QString err;
+        QVERIFY2(c.start(small(4), tmp.filePath("run"), &err), qPrintable(err));
+        QVERIFY(done.wait(60000));
+        QCOMPARE(records.count(), 5);  // generations 0..4
+        const auto u = records.last().at(0).value<app::GenerationUpdate>();
+        QCOMPARE(u.record.generation, 4);
+        QCOMPARE(int(u.population.size()), 10);
+        QTRY_COMPARE(int(chart.curve().size()), 5);
+        QTRY_COMPARE(chart.figurePointCount(), 3);  // generations 0, 2, 4
+        QCOMPARE(c.state(), app::LearnerController::State::Finished);
+        QVERIFY(QFile::exists(tmp.filePath("run/curve.csv")));
+        QVERIFY(QFile::exists(tmp.filePath("run/champion.rules")));
+    }
+
+    void pauseResumeAndStop() {
+        app::LearnerController c;
+        QSignalSpy records(&c, &app::LearnerController::generationFinished);
+        QTemporaryDir tmp;
+        QString err;
+        QVERIFY(c.start(small(40), tmp.filePath("run"), &err));
+        QVERIFY(records.wait(30000));
+        c.pause();
+        QTRY_COMPARE_WITH_TIMEOUT(c.state(), app::LearnerController::State::Paused, 30000);
+        const int atPause = int(records.count());
+        QTest::qWait(300);
+        QCOMPARE(int(records.count()), atPause);  // nothing runs while paused
+        c.stepOne();
+        QTRY_COMPARE_WITH_TIMEOUT(int(records.count()), atPause + 1, 30000);
+        QTRY_COMPARE_WITH_TIMEOUT(c.state(), app::LearnerController::State::Paused, 30000);
+        c.resume();
+        QCOMPARE(c.state(), app::LearnerController::State::Running);
+        QVERIFY(records.wait(30000));
+        c.stop();
+        QCOMPARE(c.state(), app::LearnerController::State::Idle);
+        QVERIFY(!c.hasWorker());
+        // The run directory keeps its checkpoint and can be resumed.
+        QVERIFY(QFile::exists(tmp.filePath("run/checkpoint.json")));
+        const int before = int(records.count());
+        QVERIFY2(c.resumeFrom(tmp.filePath("run"), &err), qPrintable(err));
+        QVERIFY(records.wait(30000));
+        QVERIFY(records.count() > before);
+        c.stop();
+        QVERIFY(!c.hasWorker());
+    }
+
+    void guiRunWritesTheSameCurveAsTheLearner() {
+        QTemporaryDir tmp;
+        app::LearnerController c;
+        QSignalSpy done(&c, &app::LearnerController::runFinished);
+        QString err;
+        QVERIFY(c.start(small(3), tmp.filePath("gui"), &err));
+        QVERIFY(done.wait(60000));
+        core::Learner direct(small(3), {}, 1);
+        while (!direct.finished()) direct.step();
+        QFile f(tmp.filePath("gui/curve.csv"));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QCOMPARE(f.readAll().toStdString(), core::RunDirectory::curveCsv(direct.curve()));
+    }
+
+    void windowRunFillsThePopulationTable() {
+        app::MainWindow w;
+        w.show();
+        QTemporaryDir tmp;
+        QSignalSpy done(w.controller(), &app::LearnerController::runFinished);
+        QVERIFY(w.openExperiment(QString::fromStdString(
+            core::resourcePath("experiments/paper.experiment.json").string())));
+        // Shrink the run through an experiment file of its own.
+        const QString path = tmp.filePath("small.experiment.json");
+        core::writeFileAtomic(path.toStdString(), core::experimentToJson(small(2)).dump());
+        QVERIFY(w.openExperiment(path));
+        QVERIFY(w.startRun(tmp.filePath("run")));
+        QVERIFY(done.wait(60000));
+        QTRY_COMPARE(w.populationModel()->rowCount(), 10);
+        QTRY_COMPARE(w.chart()->figurePointCount(), 2);
+        QVERIFY(!w.player()->trace().steps.empty());
+        w.close();
+    }
+
+    void badExperimentKeepsTheCurrentOne() {
+        app::MainWindow w;
+        QTemporaryDir tmp;
+        const QString path = tmp.filePath("bad.experiment.json");
+        core::writeFileAtomic(path.toStdString(), R"({"ga": {"populaton": 3}})");
+        QVERIFY(!w.openExperiment(path, true));
+        QCOMPARE(QString::fromStdString(w.experiment().name), QString("paper"));
+    }
+};
+
+QTEST_MAIN(TestMainWindow)
+#include "test_main_window.moc"

@@ -1,0 +1,1 @@
+samuel_add_test(test_room_view test_room_view.cpp samuel_simview)
