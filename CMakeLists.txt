@@ -17,7 +17,9 @@ if(CCACHE_PROGRAM)
 endif()
 
 add_library(samuel_warnings INTERFACE)
-target_compile_options(samuel_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow $<$<BOOL:${SAMUEL_WERROR}>:-Werror>)
+# GCC 12 reports false -Wrestrict positives inside std::string at -O3 (GCC bug 105329).
+target_compile_options(samuel_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict> $<$<BOOL:${SAMUEL_WERROR}>:-Werror>)
 
 # Where the shipped resources (profiles, seeds, experiments) live in the source tree;
 # installed programs look next to themselves first (see core/resources.cpp).
@@ -32,6 +34,12 @@ find_package(TBB REQUIRED)
 if(SAMUEL_WITH_QT)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts WebSockets Svg Test)
   set(CMAKE_AUTOMOC ON)
+endif()
+
+if(SAMUEL_FUZZ)
+  # Instrument everything the fuzzers reach, so libFuzzer's coverage guidance sees the parser.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 enable_testing()

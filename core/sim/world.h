@@ -39,7 +39,6 @@ public:
 
 private:
     class Listener;
-    const Task& task_;
     const Profile& profile_;
     std::unique_ptr<b2World> world_;
     std::unique_ptr<Listener> listener_;
