@@ -67,7 +67,11 @@ void readGa(ConfigReader& parent, GaSettings& g) {
     r.integer("incubation", g.incubation, 0, 1000);
     r.number("min_activity", g.minActivity, 0, 1);
     r.number("min_strength", g.minStrength, -10, 10);
-    r.number("activity_rate", g.activityRate, 0, 1);
+    r.number("activity_update", g.activityUpdate, 0, 1);
+    r.number("activity_decay", g.activityDecay, 0, 1);
+    r.number("new_rule_activity", g.newRuleActivity, 0, 1);
+    r.number("delete_trigger", g.deleteTrigger, 0, 1);
+    r.number("subsume_factor", g.subsumeFactor, 0, 100);
     r.integer("max_rules", g.maxRules, 1, 100000);
     r.integer("seed_variant_mutations", g.seedVariantMutations, 0, 100);
     r.choice("generation_mode", g.generationMode, {"single", "four_phase"});
@@ -197,7 +201,11 @@ nlohmann::json experimentToJson(const Experiment& e) {
                {"incubation", g.incubation},
                {"min_activity", g.minActivity},
                {"min_strength", g.minStrength},
-               {"activity_rate", g.activityRate},
+               {"activity_update", g.activityUpdate},
+               {"activity_decay", g.activityDecay},
+               {"new_rule_activity", g.newRuleActivity},
+               {"delete_trigger", g.deleteTrigger},
+               {"subsume_factor", g.subsumeFactor},
                {"max_rules", g.maxRules},
                {"seed_variant_mutations", g.seedVariantMutations},
                {"generation_mode", g.generationMode},

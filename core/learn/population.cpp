@@ -60,10 +60,13 @@ void absorbTrials(Member& m, const std::vector<TrialRecord>& trials, const GaSet
         for (const Firing& f : trials[best].firings)
             if (f.rule >= 0 && (m.log.bestSequence.empty() || m.log.bestSequence.back() != f.rule))
                 m.log.bestSequence.push_back(f.rule);
-    for (std::size_t r = 0; r < n && !trials.empty(); ++r) {
+    // SAMUEL-97's activity level: how recently the rule fired. It decays every evaluation
+    // and is pushed toward 1 when the rule was active at all, so a rarely needed but used
+    // rule (an emergency pivot) stays alive while a never-used one fades below the threshold.
+    for (std::size_t r = 0; r < n && !trials.empty() && learn; ++r) {
         double& act = rs.rules[r].activity;
-        act =
-            (1 - ga.activityRate) * act + ga.activityRate * activeCount[r] / double(trials.size());
+        act *= ga.activityDecay;
+        if (activeCount[r] > 0) act += ga.activityUpdate * (1 - act);
     }
 }
 
@@ -194,6 +197,7 @@ void applyOperators(Member& m, const GaSettings& ga, const AttributeTable& table
         }
         if (!child) continue;
         child->born = generation;
+        child->activity = ga.newRuleActivity;
         const bool dup = std::any_of(rules.begin(), rules.end(),
                                      [&](const Rule& r) { return r.sameBehaviour(*child); }) ||
                          std::any_of(added.begin(), added.end(),
@@ -208,20 +212,27 @@ void deleteRules(RuleSet& rs, const GaSettings& ga, const AttributeTable& table,
     auto& rules = rs.rules;
     if (rules.size() <= 1) return;
     std::vector<bool> drop(rules.size(), false);
-    for (std::size_t i = 0; i < rules.size(); ++i) {
+    // SAMUEL-97 (del_trigger): small rule sets are left alone; every rule there may matter.
+    const bool eligible = static_cast<double>(rules.size()) >= ga.deleteTrigger * ga.maxRules;
+    auto maxStrength = [](const Rule& r) {
+        double m = -1e300;
+        for (std::size_t a = 0; a < kActCount; ++a)
+            if (r.sets[a]) m = std::max(m, r.stats[a].strength);
+        return m;
+    };
+    for (std::size_t i = 0; i < rules.size() && eligible; ++i) {
         const Rule& r = rules[i];
-        if (generation - r.born > ga.incubation &&
-            (r.activity < ga.minActivity || r.meanStrength() < ga.minStrength))
+        // Incubation protects a rule from every criterion: it needs time to earn a strength.
+        if (generation - r.born <= ga.incubation) continue;
+        if (r.activity < ga.minActivity || maxStrength(r) < ga.minStrength) {
             drop[i] = true;
-    }
-    for (std::size_t i = 0; i < rules.size(); ++i) {
-        if (drop[i]) continue;
+            continue;
+        }
         for (std::size_t j = 0; j < rules.size(); ++j) {
             if (i == j || drop[j]) continue;
-            // j subsumes i and is at least as strong: i adds nothing.
-            if (rules[j].meanStrength() >= rules[i].meanStrength() &&
-                subsumes(rules[j], rules[i], table) &&
-                !(subsumes(rules[i], rules[j], table) && j > i)) {
+            // A more general rule that is clearly stronger makes i redundant.
+            if (maxStrength(rules[j]) > ga.subsumeFactor * maxStrength(r) &&
+                subsumes(rules[j], r, table)) {
                 drop[i] = true;
                 break;
             }
