@@ -55,6 +55,7 @@ void readGa(ConfigReader& parent, GaSettings& g) {
     r.number("ranking_pressure", g.rankingPressure, 1, 2);
     r.integer("elitism", g.elitism, 0, 1000);
     r.number("crossover_rate", g.crossoverRate, 0, 1);
+    r.boolean("crossover_pair_homologs", g.crossoverPairHomologs);
     r.integer("new_rules_per_generation", g.newRulesPerGeneration, 0, 100);
     ConfigReader o(r.object("operator_rates"), "ga.operator_rates", parent.errors());
     o.number("mutate", g.mutateRate, 0, 100);
@@ -189,6 +190,7 @@ nlohmann::json experimentToJson(const Experiment& e) {
                {"ranking_pressure", g.rankingPressure},
                {"elitism", g.elitism},
                {"crossover_rate", g.crossoverRate},
+               {"crossover_pair_homologs", g.crossoverPairHomologs},
                {"new_rules_per_generation", g.newRulesPerGeneration},
                {"operator_rates",
                 {{"mutate", g.mutateRate},

@@ -25,6 +25,7 @@ struct GaSettings {
     double rankingPressure = 1.5;            ///< expected offspring of the best (ranking)
     int elitism = 0;                         ///< rule sets copied unchanged (0 = SAMUEL)
     double crossoverRate = 1.0;
+    bool crossoverPairHomologs = true;  ///< a rule both parents hold goes once to each child
     int newRulesPerGeneration = 2;  ///< rule-operator applications per rule set
     double mutateRate = 1, creepRate = 1, specializeRate = 1, generalizeRate = 1, coverRate = 1,
            avoidRate = 1, mergeRate = 1;

@@ -70,11 +70,15 @@ void absorbTrials(Member& m, const std::vector<TrialRecord>& trials, const GaSet
     }
 }
 
-void crossover(const Member& a, const Member& b, RuleSet& childA, RuleSet& childB, Rng& rng) {
+void crossover(const Member& a, const Member& b, RuleSet& childA, RuleSet& childB, Rng& rng,
+               bool pairHomologs) {
     childA.rules.clear();
     childB.rules.clear();
-    for (const Member* p : {&a, &b}) {
-        const auto& rules = p->rules.rules;
+    const Member* parents[2] = {&a, &b};
+    // side[p][r]: the child (0 = A, 1 = B) that receives rule r of parent p.
+    std::vector<int> side[2];
+    for (int p = 0; p < 2; ++p) {
+        const auto& rules = parents[p]->rules.rules;
         const int n = static_cast<int>(rules.size());
         // Clusters: rules that fired one after another in the best episode stay together.
         std::vector<int> cluster(n);
@@ -83,15 +87,29 @@ void crossover(const Member& a, const Member& b, RuleSet& childA, RuleSet& child
             while (cluster[x] != x) x = cluster[x] = cluster[cluster[x]];
             return x;
         };
-        const auto& seq = p->log.bestSequence;
+        const auto& seq = parents[p]->log.bestSequence;
         for (std::size_t k = 1; k < seq.size(); ++k)
             if (seq[k] < n && seq[k - 1] < n) cluster[root(seq[k])] = root(seq[k - 1]);
-        std::vector<int> side(n, -1);
+        std::vector<int> clusterSide(n, -1);
+        side[p].assign(n, -1);
         for (int r = 0; r < n; ++r) {
+            if (p == 1 && pairHomologs) {
+                // A rule both parents hold is split like a pair: one copy to each child, so
+                // crossing near-clones does not drop rules from either child.
+                const auto& ar = a.rules.rules;
+                int homolog = -1;
+                for (int q = 0; q < static_cast<int>(ar.size()) && homolog < 0; ++q)
+                    if (ar[q].sameBehaviour(rules[r])) homolog = q;
+                if (homolog >= 0) {
+                    side[p][r] = 1 - side[0][homolog];
+                    continue;
+                }
+            }
             const int c = root(r);
-            if (side[c] < 0) side[c] = rng.chance(0.5) ? 0 : 1;
-            (side[c] == 0 ? childA : childB).rules.push_back(rules[r]);
+            if (clusterSide[c] < 0) clusterSide[c] = rng.chance(0.5) ? 0 : 1;
+            side[p][r] = clusterSide[c];
         }
+        for (int r = 0; r < n; ++r) (side[p][r] == 0 ? childA : childB).rules.push_back(rules[r]);
     }
     // Identical behaviours inherited from both parents: keep the stronger copy.
     for (RuleSet* c : {&childA, &childB}) {
@@ -289,7 +307,7 @@ std::vector<Member> breed(const std::vector<Member>& pop, const GaSettings& ga,
         const Member& b = pop[parents[k + 1]];
         Member ca, cb;
         if (rng.chance(ga.crossoverRate) && parents[k] != parents[k + 1]) {
-            crossover(a, b, ca.rules, cb.rules, rng);
+            crossover(a, b, ca.rules, cb.rules, rng, ga.crossoverPairHomologs);
             ca.rules.origin = cb.rules.origin = "cross " + a.rules.name + " x " + b.rules.name;
         } else {
             ca.rules = a.rules;

@@ -54,7 +54,9 @@ void deleteRules(RuleSet& rs, const GaSettings& ga, const AttributeTable& table,
                  Rng& rng);
 
 /// Crossover of whole rules with clusters from each parent's best episode (spec §6.2).
-void crossover(const Member& a, const Member& b, RuleSet& childA, RuleSet& childB, Rng& rng);
+/// With pairHomologs, a rule held by both parents sends one copy to each child.
+void crossover(const Member& a, const Member& b, RuleSet& childA, RuleSet& childB, Rng& rng,
+               bool pairHomologs = true);
 
 /// The heterogeneous initial population: each seed once, then variants of the seeds.
 std::vector<Member> initialPopulation(const std::vector<RuleSet>& seeds, const GaSettings& ga,
