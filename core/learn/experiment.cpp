@@ -65,12 +65,14 @@ void readGa(ConfigReader& parent, GaSettings& g) {
     o.number("cover", g.coverRate, 0, 100);
     o.number("avoid", g.avoidRate, 0, 100);
     o.number("merge", g.mergeRate, 0, 100);
+    r.number("generalize_level", g.generalizeLevel, 0, 4);
     r.integer("incubation", g.incubation, 0, 1000);
     r.number("min_activity", g.minActivity, 0, 1);
     r.number("min_strength", g.minStrength, -10, 10);
     r.number("activity_update", g.activityUpdate, 0, 1);
     r.number("activity_decay", g.activityDecay, 0, 1);
     r.number("new_rule_activity", g.newRuleActivity, 0, 1);
+    r.number("new_rule_penalty", g.newRulePenalty, 0, 1);
     r.number("delete_trigger", g.deleteTrigger, 0, 1);
     r.number("subsume_factor", g.subsumeFactor, 0, 100);
     r.integer("max_rules", g.maxRules, 1, 100000);
@@ -200,12 +202,14 @@ nlohmann::json experimentToJson(const Experiment& e) {
                  {"cover", g.coverRate},
                  {"avoid", g.avoidRate},
                  {"merge", g.mergeRate}}},
+               {"generalize_level", g.generalizeLevel},
                {"incubation", g.incubation},
                {"min_activity", g.minActivity},
                {"min_strength", g.minStrength},
                {"activity_update", g.activityUpdate},
                {"activity_decay", g.activityDecay},
                {"new_rule_activity", g.newRuleActivity},
+               {"new_rule_penalty", g.newRulePenalty},
                {"delete_trigger", g.deleteTrigger},
                {"subsume_factor", g.subsumeFactor},
                {"max_rules", g.maxRules},

@@ -110,7 +110,6 @@ std::optional<Rule> mutateRule(const Rule& r, const AttributeTable& t, Rng& rng)
     if (g.cond < 0) {
         const AttributeInfo& info = t.acts[g.act];
         c.value[g.act] = randomGrid(info, rng, info.min, info.max);
-        c.stats[g.act] = ActionStats{};
     } else {
         const Condition& cond = r.conditions[g.cond];
         const AttributeInfo& info = t[cond.attr];
@@ -201,18 +200,25 @@ std::optional<Rule> specializeRule(const Rule& r, const SensorState& x, const At
     return c;
 }
 
-std::optional<Rule> generalizeRule(const Rule& r, const SensorState& x, const AttributeTable& t) {
+std::optional<Rule> generalizeRule(const Rule& r, const SensorState& x, const AttributeTable& t,
+                                   double level) {
     Rule c = offspring(r, "generalize");
     for (const Condition& cond : r.conditions) {
         const AttributeInfo& info = t[cond.attr];
         Span s = unwrap(cond, info);
-        double v = unwrapValue(x[static_cast<std::size_t>(cond.attr)], s.lo, info);
-        v = std::clamp(v, s.lo, s.hi);
-        s.lo = v - 2 * (v - s.lo) - (v == s.lo ? info.step : 0);
-        s.hi = v + 2 * (s.hi - v) + (v == s.hi ? info.step : 0);
+        const double v = unwrapValue(x[static_cast<std::size_t>(cond.attr)], s.lo, info);
+        // SAMUEL-97's gen_level: the hull of the interval and a window of level/2 of the
+        // attribute's range centred on the reading (level 1: range 0-2000, [800,1400],
+        // reading 1000 -> [500,1500]); at least one grid step so the rule does change.
+        const double half = std::max(level * (info.max - info.min) / 4, info.step);
+        s.lo = std::min(s.lo, v - half);
+        s.hi = std::max(s.hi, v + half);
         if (!info.cyclic) {
             s.lo = snapOutward(info, s.lo, true);
             s.hi = snapOutward(info, s.hi, false);
+        } else {
+            s.lo = std::floor((s.lo - info.min) / info.step) * info.step + info.min;
+            s.hi = std::ceil((s.hi - info.min) / info.step) * info.step + info.min;
         }
         store(c, cond.attr, s, t);
     }
@@ -264,7 +270,6 @@ std::optional<Rule> avoidRule(const Rule& r, const AttributeTable& t, Rng& rng) 
     double v = r.value[a];
     while (v == r.value[a]) v = AttributeTable::gridValue(info, static_cast<int>(rng.below(n)));
     c.value[a] = v;
-    c.stats[a] = ActionStats{};
     return c;
 }
 

@@ -19,10 +19,11 @@ std::optional<Rule> creepRule(const Rule& r, const AttributeTable& t, Rng& rng);
 /// a rule without conditions gains one on a random attribute.
 std::optional<Rule> specializeRule(const Rule& r, const SensorState& reading,
                                    const AttributeTable& t, Rng& rng);
-/// generalize: every condition widened around the reading (each bound's distance from it
-/// doubled); conditions that cover their whole range are dropped.
+/// generalize: every condition widened to cover a window of level/2 of its attribute's range
+/// centred on the reading (SAMUEL-97's gen_level; at least one grid step); conditions that
+/// then cover their whole range are dropped.
 std::optional<Rule> generalizeRule(const Rule& r, const SensorState& reading,
-                                   const AttributeTable& t);
+                                   const AttributeTable& t, double level = 0.1);
 /// cover: each violated bound moved to the reading (outward to the grid).
 std::optional<Rule> coverRule(const Rule& r, const SensorState& reading, const AttributeTable& t);
 /// avoid: a copy with a different random value for one of its actions.

@@ -1,6 +1,7 @@
 #include "learn/population.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 #include "learn/operators.h"
@@ -185,7 +186,7 @@ void applyOperators(Member& m, const GaSettings& ga, const AttributeTable& table
                 });
                 if (!cand.empty()) {
                     auto [r, e] = cand[rng.below(cand.size())];
-                    child = generalizeRule(rules[r], e->sensors, table);
+                    child = generalizeRule(rules[r], e->sensors, table, ga.generalizeLevel);
                 }
                 break;
             case 4:  // cover a partial match
@@ -216,6 +217,13 @@ void applyOperators(Member& m, const GaSettings& ga, const AttributeTable& table
         if (!child) continue;
         child->born = generation;
         child->activity = ga.newRuleActivity;
+        // The copy keeps its parent's statistics (SAMUEL-97); a small handicap makes it lose
+        // ties with its parent, so it acts only where the parent does not, until it earns more.
+        for (std::size_t a = 0; a < kActCount; ++a) {
+            ActionStats& st = child->stats[a];
+            st.mu -= ga.newRulePenalty;
+            st.strength = st.mu - ga.credit.beta * std::sqrt(st.var);
+        }
         const bool dup = std::any_of(rules.begin(), rules.end(),
                                      [&](const Rule& r) { return r.sameBehaviour(*child); }) ||
                          std::any_of(added.begin(), added.end(),
