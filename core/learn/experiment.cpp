@@ -49,6 +49,7 @@ void readGa(ConfigReader& parent, GaSettings& g) {
     ConfigReader r(parent.object("ga"), "ga", parent.errors());
     r.integer("population_size", g.populationSize, 2, 100000);
     r.integer("trials_per_evaluation", g.trialsPerEvaluation, 1, 100000);
+    r.boolean("common_layouts", g.commonLayouts);
     r.integer("generations", g.generations, 0, 100000);
     r.choice("selection", g.selection, {"proportional", "ranking"});
     r.number("baseline_rate", g.baselineRate, 0, 1);
@@ -186,6 +187,7 @@ nlohmann::json experimentToJson(const Experiment& e) {
     j["test_profile"] = profileToJson(e.testProfile);
     j["ga"] = {{"population_size", g.populationSize},
                {"trials_per_evaluation", g.trialsPerEvaluation},
+               {"common_layouts", g.commonLayouts},
                {"generations", g.generations},
                {"selection", g.selection},
                {"baseline_rate", g.baselineRate},

@@ -19,6 +19,7 @@ namespace samuel::core {
 struct GaSettings {
     int populationSize = 50;
     int trialsPerEvaluation = 20;
+    bool commonLayouts = false;  ///< all rule sets of a generation train on the same layouts
     int generations = 50;
     std::string selection = "proportional";  ///< "proportional" (SUS) or "ranking"
     double baselineRate = 0.1;               ///< moving baseline's rate
