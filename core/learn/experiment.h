@@ -27,19 +27,19 @@ struct GaSettings {
     int elitism = 0;                         ///< rule sets copied unchanged (0 = SAMUEL)
     double crossoverRate = 1.0;
     bool crossoverPairHomologs = true;  ///< a rule both parents hold goes once to each child
-    int newRulesPerGeneration = 2;  ///< rule-operator applications per rule set
+    int newRulesPerGeneration = 2;      ///< rule-operator applications per rule set
     double mutateRate = 1, creepRate = 1, specializeRate = 1, generalizeRate = 1, coverRate = 1,
            avoidRate = 1, mergeRate = 1;
     double generalizeLevel = 0.1;  ///< SAMUEL-97 gen_level: generalize's window, range fraction×2
-    int incubation = 5;          ///< generations before a rule may be deleted
-    double minActivity = 0.1;    ///< below this activity an old rule is deleted (act_threshold)
-    double minStrength = 0.1;    ///< below this strength an old rule is deleted (str_threshold)
-    double activityUpdate = 0.5; ///< act += update·(1−act) in a generation the rule was active
-    double activityDecay = 0.8;  ///< act ×= decay every generation (act_decay)
+    int incubation = 5;            ///< generations before a rule may be deleted
+    double minActivity = 0.1;      ///< below this activity an old rule is deleted (act_threshold)
+    double minStrength = 0.1;      ///< below this strength an old rule is deleted (str_threshold)
+    double activityUpdate = 0.5;   ///< act += update·(1−act) in a generation the rule was active
+    double activityDecay = 0.8;    ///< act ×= decay every generation (act_decay)
     double newRulePenalty = 0.0;   ///< subtracted from an operator-made rule's inherited mean
     double newRuleActivity = 0.5;  ///< activity of a rule made by an operator
     double deleteTrigger = 0.05;   ///< delete only in rule sets of ≥ trigger·max_rules rules
-    double subsumeFactor = 1.0;  ///< a rule is subsumed by a more general one this much stronger
+    double subsumeFactor = 1.0;    ///< a rule is subsumed by a more general one this much stronger
     int maxRules = 256;
     int seedVariantMutations = 3;  ///< mutations/creeps per automatically made seed variant
     std::string generationMode = "single";  ///< "single" (the paper) or "four_phase" (SAMUEL-97)

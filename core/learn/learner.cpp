@@ -38,10 +38,10 @@ bool Learner::evaluate(int phase, bool learn, bool record, const std::atomic<boo
         const auto i = k / trials, t = k % trials;
         // With common layouts every rule set of a generation meets the same rooms, so
         // selection compares rule sets rather than luck of the draw.
-        const TrialSeeds seeds = trialSeeds(
-            experiment_.masterSeed, Stream::TrainLayout,
-            {std::uint64_t(generation_), std::uint64_t(phase),
-             std::uint64_t(experiment_.ga.commonLayouts ? 0 : i), std::uint64_t(t)});
+        const TrialSeeds seeds =
+            trialSeeds(experiment_.masterSeed, Stream::TrainLayout,
+                       {std::uint64_t(generation_), std::uint64_t(phase),
+                        std::uint64_t(experiment_.ga.commonLayouts ? 0 : i), std::uint64_t(t)});
         records[k] = runTrial(population_[i].rules, experiment_.task, experiment_.trainingProfile,
                               seeds, opts);
     });

@@ -158,13 +158,13 @@ std::optional<Rule> creepRule(const Rule& r, const AttributeTable& t, Rng& rng) 
                 s.hi = AttributeTable::snapTo(info, s.hi);
         }
         store(c, cond.attr, s, t);
-        // An untouched open bound stays open.
+        // An untouched open bound stays open, unless the interval shrank to one point.
         for (auto& nc : c.conditions)
             if (nc.attr == cond.attr) {
                 if (g.lower)
-                    nc.hiOpen = cond.hiOpen && nc.hi == cond.hi;
+                    nc.hiOpen = cond.hiOpen && nc.hi == cond.hi && nc.lo != nc.hi;
                 else
-                    nc.loOpen = cond.loOpen && nc.lo == cond.lo;
+                    nc.loOpen = cond.loOpen && nc.lo == cond.lo && nc.lo != nc.hi;
             }
     }
     if (c.sameBehaviour(r)) return std::nullopt;

@@ -18,7 +18,10 @@ const Condition* Rule::find(Attr a) const {
     return nullptr;
 }
 
-void Rule::setCondition(const Condition& c) {
+void Rule::setCondition(const Condition& cond) {
+    Condition c = cond;
+    // A one-point interval is closed: [v, v) would match nothing and not read back.
+    if (c.lo == c.hi) c.loOpen = c.hiOpen = false;
     auto it = std::lower_bound(conditions.begin(), conditions.end(), c.attr,
                                [](const Condition& x, Attr a) { return x.attr < a; });
     if (it != conditions.end() && it->attr == c.attr)

@@ -40,8 +40,7 @@ public:
 };
 
 RobotWorld::RobotWorld(const Task& task, const Layout& layout, const Profile& profile)
-    : task_(task),
-      profile_(profile),
+    : profile_(profile),
       world_(std::make_unique<b2World>(b2Vec2(0, 0))),
       listener_(std::make_unique<Listener>()) {
     using units::inToM;

@@ -102,13 +102,32 @@ private slots:
 
     void generalizeWidensAroundTheReading() {
         const AttributeTable t = wideTable();
-        const auto r = generalizeRule(oneCondition(800, 1400), reading(1000), t);
+        // The guide's example: range 0-2000, [800, 1400], reading 1000, level 1 -> [500, 1500].
+        const auto r = generalizeRule(oneCondition(800, 1400), reading(1000), t, 1.0);
         QVERIFY(r);
-        QCOMPARE(r->conditions[0].lo, 600.0);
-        QCOMPARE(r->conditions[0].hi, 1800.0);
+        QCOMPARE(r->conditions[0].lo, 500.0);
+        QCOMPARE(r->conditions[0].hi, 1500.0);
+        // A small level still widens by at least one grid step.
+        const auto small = generalizeRule(oneCondition(800, 1400), reading(1350), t, 0.1);
+        QVERIFY(small);
+        QCOMPARE(small->conditions[0].hi, 1500.0);
         // Widening to the whole range drops the condition.
-        const auto all = generalizeRule(oneCondition(100, 1900), reading(1000), t);
+        const auto all = generalizeRule(oneCondition(100, 1900), reading(1000), t, 4.0);
         QVERIFY(all->conditions.empty());
+    }
+
+    void operatorsNeverWriteEmptyConditions() {
+        // `forward_sonar < 6` narrowed by creep must not become the unparsable [0, 0).
+        Rng rng(11);
+        Rule r;
+        r.setCondition({Attr::ForwardSonar, 0, 6, false, true});
+        r.sets[1] = true;
+        for (int i = 0; i < 200; ++i) {
+            auto c = creepRule(r, defaultAttributes(), rng);
+            if (!c) continue;
+            for (const auto& cond : c->conditions)
+                QVERIFY(!(cond.lo == cond.hi && (cond.loOpen || cond.hiOpen)));
+        }
     }
 
     void mutateStaysLegal() {
