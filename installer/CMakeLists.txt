@@ -1,6 +1,7 @@
 # Packaging: a Debian package with the programs, the shipped resources and a desktop entry.
 # Build it with:  cmake --build --preset dev --target package   (or: cpack --preset ...)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/profiles ${PROJECT_SOURCE_DIR}/resources/seeds
+                  ${PROJECT_SOURCE_DIR}/resources/bench
                   ${PROJECT_SOURCE_DIR}/resources/experiments
         DESTINATION share/samuel-studio)
 install(FILES ${PROJECT_SOURCE_DIR}/resources/samuel-studio.desktop DESTINATION share/applications)

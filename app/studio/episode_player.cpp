@@ -217,7 +217,12 @@ void EpisodePlayer::rerun() {
         timeline_->setRange(0, int(trace_.steps.size()));
     }
     showStep(0);
-    if (playing) play();
+    if (playing || autoPlay_) play();
+}
+
+void EpisodePlayer::setAutoPlay(bool on) {
+    autoPlay_ = on;
+    if (on && !timer_->isActive()) play();
 }
 
 void EpisodePlayer::showStep(int k) {
@@ -260,7 +265,15 @@ void EpisodePlayer::pause() {
 }
 
 void EpisodePlayer::tick() {
-    if (step_ >= int(trace_.steps.size())) return pause();
+    if (step_ >= int(trace_.steps.size())) {
+        if (!autoPlay_) return pause();
+        // Loop, holding the last frame for a moment so the outcome can be seen.
+        timer_->stop();
+        QTimer::singleShot(1200, this, [this] {
+            if (autoPlay_) showStep(0), timer_->start();
+        });
+        return;
+    }
     showStep(step_ + 1);
 }
 

@@ -45,6 +45,8 @@ public:
 
     void play();
     void pause();
+    /// When on, playback starts by itself and loops (used while a run is going).
+    void setAutoPlay(bool on);
     /// Shows step k of the recorded episode.
     void showStep(int k);
     int currentStep() const { return step_; }
@@ -64,6 +66,7 @@ private:
     core::RuleSet rules_;
     core::Trace trace_;
     int step_ = 0;
+    bool autoPlay_ = false;
     simview::RoomView* room_;
     editor::RuleSetModel* ruleModel_;
     QTableView* ruleTable_;

@@ -51,7 +51,10 @@ MainWindow::MainWindow(QWidget* parent)
     buildActions();
     buildLayout();
     connect(controller_, &LearnerController::generationFinished, this, &MainWindow::onGeneration);
-    connect(controller_, &LearnerController::stateChanged, this, [this] { updateActions(); });
+    connect(controller_, &LearnerController::stateChanged, this, [this] {
+        updateActions();
+        player_->setAutoPlay(controller_->isActive());
+    });
     connect(controller_, &LearnerController::failed, this,
             [this](const QString& m) { QMessageBox::critical(this, "Run failed", m); });
     connect(controller_, &LearnerController::runFinished, this, [this] {

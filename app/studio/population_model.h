@@ -1,5 +1,5 @@
 #pragma once
-/// The population as a table: rank, fitness, successes, rules, origin and age.
+/// The population as a table: rank, fitness, successes, rules, origin and the age of its rules.
 
 #include <QAbstractTableModel>
 #include <vector>

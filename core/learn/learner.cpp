@@ -118,7 +118,10 @@ std::optional<GenerationRecord> Learner::step(const std::atomic<bool>* cancel) {
     summaries_.clear();
     for (int i : order) {
         const Member& m = population_[i];
-        summaries_.push_back({m.rules.name, m.rules.origin, m.born, m.fitness, m.successes,
+        double age = 0;
+        for (const Rule& r : m.rules.rules) age += generation_ - r.born;
+        if (!m.rules.rules.empty()) age /= double(m.rules.rules.size());
+        summaries_.push_back({m.rules.name, m.rules.origin, m.born, age, m.fitness, m.successes,
                               m.trials, static_cast<int>(m.rules.rules.size()), m.rules});
     }
 

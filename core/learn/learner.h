@@ -47,6 +47,7 @@ struct MemberSummary {
     std::string name;
     std::string origin;
     int born = 0;
+    double meanRuleAge = 0;  ///< generations since its rules were made, averaged
     double fitness = 0;
     int successes = 0;
     int trials = 0;
