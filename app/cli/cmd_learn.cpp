@@ -1,5 +1,3 @@
-#include <unistd.h>
-
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -60,7 +58,6 @@ Action addLearn(CLI::App& app) {
             learner.emplace(std::move(e), std::vector<RuleSet>{}, o->threads);
             dir.start(*learner);
         }
-        const bool tty = isatty(fileno(stderr)) && !o->quiet;
         const auto t0 = std::chrono::steady_clock::now();
         const int first = learner->generation();
         const int last = learner->experiment().ga.generations;
@@ -84,7 +81,7 @@ Action addLearn(CLI::App& app) {
                     lastPoint < 0 ? "  -  "
                                   : (std::to_string(int(100 * lastPoint + 0.5)) + " %").c_str(),
                     clock(elapsed).c_str(), clock(left).c_str());
-                std::cerr << line << (tty ? "\n" : "\n");
+                std::cerr << line << "\n";
             }
         }
         const Champion& c = learner->champion();

@@ -126,11 +126,10 @@ Experiment experimentFromJson(const nlohmann::json& j, const std::filesystem::pa
             name = pj.get<std::string>();
         }
         try {
-            const auto rel = baseDir / name;
-            out = loadProfile(std::filesystem::exists(rel) && !name.empty() &&
-                                      name.find('/') != std::string::npos
-                                  ? rel.string()
-                                  : name);
+            // A file name resolves against the experiment's folder; a bare name is shipped.
+            const std::filesystem::path p(name);
+            const bool isFile = p.extension() == ".json" || p.has_parent_path();
+            out = loadProfile(isFile && p.is_relative() ? (baseDir / p).string() : name);
         } catch (const std::exception& ex) {
             errors.messages.push_back(std::string("key '") + key + "': " + ex.what());
         }
