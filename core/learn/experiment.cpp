@@ -57,6 +57,7 @@ void readGa(ConfigReader& parent, GaSettings& g) {
     r.integer("elitism", g.elitism, 0, 1000);
     r.number("crossover_rate", g.crossoverRate, 0, 1);
     r.boolean("crossover_pair_homologs", g.crossoverPairHomologs);
+    r.boolean("crossover_pair_variants", g.crossoverPairVariants);
     r.integer("new_rules_per_generation", g.newRulesPerGeneration, 0, 100);
     ConfigReader o(r.object("operator_rates"), "ga.operator_rates", parent.errors());
     o.number("mutate", g.mutateRate, 0, 100);
@@ -194,6 +195,7 @@ nlohmann::json experimentToJson(const Experiment& e) {
                {"elitism", g.elitism},
                {"crossover_rate", g.crossoverRate},
                {"crossover_pair_homologs", g.crossoverPairHomologs},
+               {"crossover_pair_variants", g.crossoverPairVariants},
                {"new_rules_per_generation", g.newRulesPerGeneration},
                {"operator_rates",
                 {{"mutate", g.mutateRate},

@@ -27,6 +27,7 @@ struct GaSettings {
     int elitism = 0;                         ///< rule sets copied unchanged (0 = SAMUEL)
     double crossoverRate = 1.0;
     bool crossoverPairHomologs = true;  ///< a rule both parents hold goes once to each child
+    bool crossoverPairVariants = false;  ///< so do one-gene variants of a rule (needs homologs)
     int newRulesPerGeneration = 2;      ///< rule-operator applications per rule set
     double mutateRate = 1, creepRate = 1, specializeRate = 1, generalizeRate = 1, coverRate = 1,
            avoidRate = 1, mergeRate = 1;

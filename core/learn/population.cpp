@@ -71,8 +71,43 @@ void absorbTrials(Member& m, const std::vector<TrialRecord>& trials, const GaSet
     }
 }
 
+namespace {
+
+// Rules differing in one gene (a mutate or creep copy): same attributes and actions set,
+// and either identical conditions or identical action values.
+bool variants(const Rule& x, const Rule& y) {
+    if (x.sets != y.sets || x.conditions.size() != y.conditions.size()) return false;
+    for (std::size_t c = 0; c < x.conditions.size(); ++c)
+        if (x.conditions[c].attr != y.conditions[c].attr) return false;
+    bool sameActs = true;
+    for (std::size_t k = 0; k < kActCount; ++k)
+        if (x.sets[k] && x.value[k] != y.value[k]) sameActs = false;
+    return sameActs || x.conditions == y.conditions;
+}
+
+// homolog[r] = the rule of a paired with rule r of b, one to one: identical rules first,
+// then one-gene variants.
+std::vector<int> pairRules(const std::vector<Rule>& a, const std::vector<Rule>& b,
+                           bool withVariants) {
+    std::vector<int> homolog(b.size(), -1);
+    std::vector<bool> used(a.size(), false);
+    for (int pass = 0; pass < (withVariants ? 2 : 1); ++pass)
+        for (std::size_t r = 0; r < b.size(); ++r) {
+            if (homolog[r] >= 0) continue;
+            for (std::size_t q = 0; q < a.size(); ++q)
+                if (!used[q] && (pass == 0 ? a[q].sameBehaviour(b[r]) : variants(a[q], b[r]))) {
+                    homolog[r] = static_cast<int>(q);
+                    used[q] = true;
+                    break;
+                }
+        }
+    return homolog;
+}
+
+}  // namespace
+
 void crossover(const Member& a, const Member& b, RuleSet& childA, RuleSet& childB, Rng& rng,
-               bool pairHomologs) {
+               bool pairHomologs, bool pairVariants) {
     childA.rules.clear();
     childB.rules.clear();
     const Member* parents[2] = {&a, &b};
@@ -93,18 +128,14 @@ void crossover(const Member& a, const Member& b, RuleSet& childA, RuleSet& child
             if (seq[k] < n && seq[k - 1] < n) cluster[root(seq[k])] = root(seq[k - 1]);
         std::vector<int> clusterSide(n, -1);
         side[p].assign(n, -1);
+        std::vector<int> homolog(n, -1);
+        if (p == 1 && pairHomologs) homolog = pairRules(a.rules.rules, rules, pairVariants);
         for (int r = 0; r < n; ++r) {
-            if (p == 1 && pairHomologs) {
-                // A rule both parents hold is split like a pair: one copy to each child, so
-                // crossing near-clones does not drop rules from either child.
-                const auto& ar = a.rules.rules;
-                int homolog = -1;
-                for (int q = 0; q < static_cast<int>(ar.size()) && homolog < 0; ++q)
-                    if (ar[q].sameBehaviour(rules[r])) homolog = q;
-                if (homolog >= 0) {
-                    side[p][r] = 1 - side[0][homolog];
-                    continue;
-                }
+            if (homolog[r] >= 0) {
+                // Homologous rules split like a chromosome pair: one to each child, so
+                // crossing relatives neither drops a rule nor doubles it.
+                side[p][r] = 1 - side[0][homolog[r]];
+                continue;
             }
             const int c = root(r);
             if (clusterSide[c] < 0) clusterSide[c] = rng.chance(0.5) ? 0 : 1;
@@ -315,7 +346,8 @@ std::vector<Member> breed(const std::vector<Member>& pop, const GaSettings& ga,
         const Member& b = pop[parents[k + 1]];
         Member ca, cb;
         if (rng.chance(ga.crossoverRate) && parents[k] != parents[k + 1]) {
-            crossover(a, b, ca.rules, cb.rules, rng, ga.crossoverPairHomologs);
+            crossover(a, b, ca.rules, cb.rules, rng, ga.crossoverPairHomologs,
+                      ga.crossoverPairVariants);
             ca.rules.origin = cb.rules.origin = "cross " + a.rules.name + " x " + b.rules.name;
         } else {
             ca.rules = a.rules;

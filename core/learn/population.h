@@ -54,9 +54,10 @@ void deleteRules(RuleSet& rs, const GaSettings& ga, const AttributeTable& table,
                  Rng& rng);
 
 /// Crossover of whole rules with clusters from each parent's best episode (spec §6.2).
-/// With pairHomologs, a rule held by both parents sends one copy to each child.
+/// With pairHomologs, a rule held by both parents sends one copy to each child; with
+/// pairVariants too, so do two rules that differ in one gene (a bound or an action value).
 void crossover(const Member& a, const Member& b, RuleSet& childA, RuleSet& childB, Rng& rng,
-               bool pairHomologs = true);
+               bool pairHomologs = true, bool pairVariants = false);
 
 /// The heterogeneous initial population: each seed once, then variants of the seeds.
 std::vector<Member> initialPopulation(const std::vector<RuleSet>& seeds, const GaSettings& ga,

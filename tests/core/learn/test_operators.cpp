@@ -2,6 +2,7 @@
 #include <QtTest>
 
 #include "learn/operators.h"
+#include "learn/population.h"
 #include "rules/rule_text.h"
 
 using namespace samuel::core;
@@ -155,6 +156,23 @@ private slots:
         QCOMPARE(a->conditions, r.conditions);
     }
 
+    void crossoverPairsOneGeneVariants() {
+        // Parent a holds r (bearing rule) and s; parent b holds r' (r with another turn) and s.
+        // Paired, every child gets exactly one of r / r' and one s, whatever the coin flips.
+        Member a, b;
+        Rule r = oneCondition(100, 500), s = oneCondition(600, 900, Attr::Bearing);
+        Rule rv = r;
+        rv.value[1] = 30;
+        a.rules.rules = {r, s};
+        b.rules.rules = {rv, s};
+        for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+            Rng rng(seed);
+            RuleSet ca, cb;
+            crossover(a, b, ca, cb, rng, true, true);
+            QCOMPARE(ca.rules.size(), std::size_t(2));
+            QCOMPARE(cb.rules.size(), std::size_t(2));
+        }
+    }
     void subsumption() {
         const AttributeTable t = wideTable();
         QVERIFY(subsumes(oneCondition(0, 1000), oneCondition(200, 500), t));
