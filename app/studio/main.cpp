@@ -56,8 +56,8 @@ int main(int argc, char** argv) {
                      });
     QObject::connect(w.controller(), &samuel::app::LearnerController::runFinished, &w, [&] {
         if (shotGen < 0) takeShot();
-        if (cli.isSet(exitWhenDone))
-            QTimer::singleShot(shotGen < 0 ? 400 : 0, &app, &QApplication::quit);
+        // Quit at once: takeShot() has already grabbed the window synchronously.
+        if (cli.isSet(exitWhenDone)) QTimer::singleShot(0, &app, &QApplication::quit);
     });
     QObject::connect(w.controller(), &samuel::app::LearnerController::failed, &w,
                      [&](const QString& m) {
