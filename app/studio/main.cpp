@@ -1,6 +1,6 @@
 // samuel-studio: the desktop application.
 //   samuel-studio [EXPERIMENT] [--run EXPERIMENT] [--out DIR] [--exit-when-done]
-//                 [--threads N] [--screenshot FILE [--screenshot-at GEN]]
+//                 [--threads N] [--screenshot FILE [--screenshot-at GEN [--screenshot-delay MS]]]
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QScreen>
@@ -31,7 +31,9 @@ int main(int argc, char** argv) {
         "file");
     QCommandLineOption shotAt("screenshot-at", "Generation after which --screenshot is taken.",
                               "generation", "-1");
-    cli.addOptions({run, out, exitWhenDone, threads, shot, shotAt});
+    QCommandLineOption shotDelay("screenshot-delay", "Milliseconds to wait after --screenshot-at.",
+                                 "ms", "300");
+    cli.addOptions({run, out, exitWhenDone, threads, shot, shotAt, shotDelay});
     cli.process(app);
 
     samuel::app::MainWindow w;
@@ -42,16 +44,17 @@ int main(int argc, char** argv) {
 
     const QString shotFile = cli.value(shot);
     const int shotGen = cli.value(shotAt).toInt();
+    const int shotWait = cli.value(shotDelay).toInt();
     auto takeShot = [&w, shotFile]() {
         if (shotFile.isEmpty()) return;
         w.grab().save(shotFile);
         std::fprintf(stderr, "screenshot saved to %s\n", qPrintable(shotFile));
     };
     QObject::connect(w.controller(), &samuel::app::LearnerController::generationFinished, &w,
-                     [&, shotGen](const samuel::app::GenerationUpdate& u) {
+                     [&, shotGen, shotWait](const samuel::app::GenerationUpdate& u) {
                          if (u.record.generation == shotGen) {
                              // Let the chart's batched redraw and the player catch up first.
-                             QTimer::singleShot(300, &w, takeShot);
+                             QTimer::singleShot(shotWait, &w, takeShot);
                          }
                      });
     QObject::connect(w.controller(), &samuel::app::LearnerController::runFinished, &w, [&] {

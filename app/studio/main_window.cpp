@@ -282,8 +282,9 @@ void MainWindow::onGeneration(const GenerationUpdate& u) {
     const double left = u.elapsedSeconds / done * (u.generations - u.record.generation);
     timeLabel_->setText(
         QString("elapsed %1, about %2 left").arg(clock(u.elapsedSeconds), clock(left)));
-    // Follow the champion as it changes, unless the user is watching a chosen member.
-    if (first || (u.record.checkpoint && selectedRow_ < 0)) watch("champion");
+    // Follow the champion when it changes, unless the user is watching a chosen member;
+    // an unchanged champion keeps playing where it is.
+    if (first || (selectedRow_ < 0 && u.champion.generation != watchedChampion_)) watch("champion");
 }
 
 void MainWindow::watch(const QString& what) {
@@ -297,6 +298,7 @@ void MainWindow::watch(const QString& what) {
     }
     selectedRow_ = what == "champion" ? -1 : selectedRow_;
     if (what == "champion" && last_.champion.generation >= 0) {
+        watchedChampion_ = last_.champion.generation;
         player_->watch(last_.champion.rules,
                        QString("Champion from generation %1 (%2 % on test trials)")
                            .arg(last_.champion.generation)

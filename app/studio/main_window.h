@@ -77,7 +77,8 @@ private:
     GenerationUpdate last_;
     bool haveUpdate_ = false;
     int selectedRow_ = -1;
-    int firstGeneration_ = 0;  // of this session's updates, for the time-left estimate
+    int watchedChampion_ = -1;  // generation of the champion on show
+    int firstGeneration_ = 0;   // of this session's updates, for the time-left estimate
 };
 
 }  // namespace samuel::app

@@ -42,11 +42,14 @@ QVariant PopulationModel::data(const QModelIndex& index, int role) const {
             case Origin:
                 return QString::fromStdString(m->origin);
             case Age:
-                return generation_ - m->born;
+                return QString::number(m->meanRuleAge, 'f', 1);
         }
     }
     if (role == Qt::ToolTipRole && index.column() == Origin)
         return QString::fromStdString(m->origin);
+    if (role == Qt::ToolTipRole && index.column() == Age)
+        return QString(
+            "Mean age of its rules, in generations (rule sets are bred anew each generation)");
     if (role == Qt::TextAlignmentRole && index.column() != Name && index.column() != Origin)
         return int(Qt::AlignRight | Qt::AlignVCenter);
     return {};
@@ -55,7 +58,7 @@ QVariant PopulationModel::data(const QModelIndex& index, int role) const {
 QVariant PopulationModel::headerData(int section, Qt::Orientation o, int role) const {
     if (o != Qt::Horizontal || role != Qt::DisplayRole) return {};
     static const char* names[] = {"Rank",  "Rule set", "Fitness", "Successes",
-                                  "Rules", "Origin",   "Age"};
+                                  "Rules", "Origin",   "Rule age"};
     return names[section];
 }
 
