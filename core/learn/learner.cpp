@@ -166,41 +166,15 @@ void Learner::injectRuleSet(std::size_t i, RuleSet rs) {
     population_[i].log = EvaluationLog{};
 }
 
+namespace {}  // namespace
+
+// One field list serves both directions of the checkpoint's curve rows.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenerationRecord, generation, bestFitness, meanFitness,
+                                   worstFitness, meanRules, minRules, maxRules, baseline,
+                                   bestSuccesses, checkpoint, test50BestSuccesses,
+                                   test200SuccessRate, testedRuleSet)
+
 namespace {
-
-nlohmann::json recordToJson(const GenerationRecord& r) {
-    return {{"generation", r.generation},
-            {"best_fitness", r.bestFitness},
-            {"mean_fitness", r.meanFitness},
-            {"worst_fitness", r.worstFitness},
-            {"mean_rules", r.meanRules},
-            {"min_rules", r.minRules},
-            {"max_rules", r.maxRules},
-            {"baseline", r.baseline},
-            {"best_successes", r.bestSuccesses},
-            {"checkpoint", r.checkpoint},
-            {"test50_best_successes", r.test50BestSuccesses},
-            {"test200_success_rate", r.test200SuccessRate},
-            {"tested_rule_set", r.testedRuleSet}};
-}
-
-GenerationRecord recordFromJson(const nlohmann::json& j) {
-    GenerationRecord r;
-    r.generation = j.at("generation");
-    r.bestFitness = j.at("best_fitness");
-    r.meanFitness = j.at("mean_fitness");
-    r.worstFitness = j.at("worst_fitness");
-    r.meanRules = j.at("mean_rules");
-    r.minRules = j.at("min_rules");
-    r.maxRules = j.at("max_rules");
-    r.baseline = j.at("baseline");
-    r.bestSuccesses = j.at("best_successes");
-    r.checkpoint = j.at("checkpoint");
-    r.test50BestSuccesses = j.at("test50_best_successes");
-    r.test200SuccessRate = j.at("test200_success_rate");
-    r.testedRuleSet = j.at("tested_rule_set");
-    return r;
-}
 
 RuleSet parseOrThrow(const std::string& text, const std::string& what) {
     ParseResult r = parseRuleSet(text);
@@ -217,7 +191,7 @@ nlohmann::json Learner::checkpointJson() const {
     for (const Member& m : population_)
         pop.push_back({{"born", m.born}, {"rules", printRuleSet(m.rules)}});
     nlohmann::json curve = nlohmann::json::array();
-    for (const auto& r : curve_) curve.push_back(recordToJson(r));
+    for (const auto& r : curve_) curve.push_back(r);
     return {{"format", "samuel-checkpoint-1"},
             {"experiment", experimentToJson(experiment_)},
             {"generation", generation_},
@@ -247,7 +221,7 @@ Learner Learner::fromCheckpoint(const nlohmann::json& j, int threads) {
             mem.rules = parseOrThrow(m.at("rules"), "population");
             l.population_.push_back(std::move(mem));
         }
-        for (const auto& r : j.at("curve")) l.curve_.push_back(recordFromJson(r));
+        for (const auto& r : j.at("curve")) l.curve_.push_back(r.get<GenerationRecord>());
         const auto& c = j.at("champion");
         l.champion_.generation = c.at("generation");
         l.champion_.successRate = c.at("success_rate");
