@@ -166,8 +166,6 @@ void Learner::injectRuleSet(std::size_t i, RuleSet rs) {
     population_[i].log = EvaluationLog{};
 }
 
-namespace {}  // namespace
-
 // One field list serves both directions of the checkpoint's curve rows.
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenerationRecord, generation, bestFitness, meanFitness,
                                    worstFitness, meanRules, minRules, maxRules, baseline,
