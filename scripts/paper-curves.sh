@@ -2,6 +2,7 @@
 # Runs the paper's experiment for master seeds 1..N (default 5) and prints the Figure-2 points
 # (test200_success_rate, %) of each run at generations 0, 5, ..., 50, with the medians.
 #   scripts/paper-curves.sh [N] [extra samuel learn options...]
+# EXPERIMENT=path runs another experiment file (default: the paper's).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 n="${1:-5}"
@@ -10,7 +11,7 @@ samuel="${SAMUEL:-build/dev/app/samuel}"
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 for s in $(seq 1 "$n"); do
-  "$samuel" learn --experiment resources/experiments/paper.experiment.json --out "$out/seed$s" \
+  "$samuel" learn --experiment "${EXPERIMENT:-resources/experiments/paper.experiment.json}" --out "$out/seed$s" \
     --seed "$s" -q "$@" > /dev/null
 done
 python3 - "$out" "$n" <<'PY'
