@@ -26,9 +26,9 @@ struct GaSettings {
     double rankingPressure = 1.5;            ///< expected offspring of the best (ranking)
     int elitism = 0;                         ///< rule sets copied unchanged (0 = SAMUEL)
     double crossoverRate = 1.0;
-    bool crossoverPairHomologs = true;  ///< a rule both parents hold goes once to each child
+    bool crossoverPairHomologs = true;   ///< a rule both parents hold goes once to each child
     bool crossoverPairVariants = false;  ///< so do one-gene variants of a rule (needs homologs)
-    int newRulesPerGeneration = 2;      ///< rule-operator applications per rule set
+    int newRulesPerGeneration = 2;       ///< rule-operator applications per rule set
     double mutateRate = 1, creepRate = 1, specializeRate = 1, generalizeRate = 1, coverRate = 1,
            avoidRate = 1, mergeRate = 1;
     double generalizeLevel = 0.1;  ///< SAMUEL-97 gen_level: generalize's window, range fraction×2
