@@ -20,6 +20,7 @@ set(CPACK_PACKAGING_INSTALL_PREFIX "/usr")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION "science")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # dependencies read off the linked libraries
+set(CPACK_STRIP_FILES ON)
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
     "Learn robot behaviours with SAMUEL's genetic algorithm.\n Rule sets evolve in a simulation of a Nomad 200 crossing a room of random boxes;\n the champion is deployed to a real robot.")
 include(CPack)
