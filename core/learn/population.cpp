@@ -43,7 +43,8 @@ void absorbTrials(Member& m, const std::vector<TrialRecord>& trials, const GaSet
             rs.rules[r].matches += tr.matched[r] ? 1 : 0;
             if (tr.active[r]) ++activeCount[r], ++rs.rules[r].fires;
         }
-        // Sample the readings at which each rule fired (reservoir per rule).
+        // Sample the readings at which each rule fired: the first few, then random
+        // replacements that grow rarer as the rule keeps firing in this trial.
         std::vector<int> seen(n, 0);
         for (const Firing& f : tr.firings) {
             if (f.rule < 0) continue;
