@@ -20,15 +20,15 @@ constexpr std::uint64_t mix64(std::uint64_t x) {
 
 /// Named random streams, so that e.g. training and test layouts never share seeds.
 enum class Stream : std::uint64_t {
+    // Explicit values: they feed deriveSeed, so renumbering would change every result.
     TrainLayout = 1,
-    TrainNoise,
-    Decision,
-    Breeding,
-    TestLayout50,
-    TestLayout200,
-    TestNoise,
-    Initial,
-    User,
+    Noise = 2,  ///< a trial's profile knobs, derived from its layout seed
+    Decision = 3,
+    Breeding = 4,
+    TestLayout50 = 5,
+    TestLayout200 = 6,
+    Initial = 8,
+    User = 9,
 };
 
 /// Seed derived from a master seed and a path of counters; order matters.

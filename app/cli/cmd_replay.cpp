@@ -30,7 +30,7 @@ Action addReplay(CLI::App& app) {
         const core::Task task;
         core::TrialSeeds seeds;
         seeds.layout = o->layoutSeed;
-        seeds.noise = core::deriveSeed(seeds.layout, core::Stream::TrainNoise);
+        seeds.noise = core::deriveSeed(seeds.layout, core::Stream::Noise);
         seeds.decision = core::deriveSeed(seeds.layout, core::Stream::Decision);
         core::Trace trace;
         core::runTrial(rs, task, profile, seeds, {}, &trace);

@@ -178,12 +178,6 @@ void EpisodePlayer::setExperiment(const core::Experiment& e) {
     rerun();
 }
 
-std::uint64_t EpisodePlayer::layoutSeed() const {
-    return core::trialSeeds(experiment_.masterSeed, core::Stream::User,
-                            {std::uint64_t(seedBox_->value())})
-        .layout;
-}
-
 void EpisodePlayer::watch(const core::RuleSet& rs, const QString& who, std::uint64_t trial) {
     QSignalBlocker block(seedBox_);
     seedBox_->setValue(int(trial));

@@ -40,8 +40,6 @@ public:
     void watch(const core::RuleSet& rs, const QString& who, std::uint64_t layoutSeed);
     /// Watches rs on the current trial seed.
     void watch(const core::RuleSet& rs, const QString& who);
-    /// The trial seed being watched.
-    std::uint64_t layoutSeed() const;
 
     void play();
     void pause();

@@ -114,7 +114,6 @@ std::optional<GenerationRecord> Learner::step(const std::atomic<bool>* cancel) {
     rec.minRules = *std::min_element(sizes.begin(), sizes.end());
     rec.maxRules = *std::max_element(sizes.begin(), sizes.end());
     rec.bestSuccesses = population_[order.front()].successes;
-    lastBest_ = population_[order.front()].rules;
     summaries_.clear();
     for (int i : order) {
         const Member& m = population_[i];

@@ -78,8 +78,6 @@ public:
     const std::vector<Member>& population() const { return population_; }
     /// Summaries of the population as last evaluated, best first.
     const std::vector<MemberSummary>& lastSummaries() const { return summaries_; }
-    /// The fittest rule set of the last evaluated generation.
-    const RuleSet& lastBest() const { return lastBest_; }
     /// Replaces member i's rule set between generations (e.g. an edited one from the GUI).
     void injectRuleSet(std::size_t i, RuleSet rs);
     void setThreads(int threads) { threads_ = threads; }
@@ -103,7 +101,6 @@ private:
     std::vector<GenerationRecord> curve_;
     Champion champion_;
     std::vector<MemberSummary> summaries_;
-    RuleSet lastBest_;
 };
 
 }  // namespace samuel::core

@@ -7,7 +7,7 @@ TrialSeeds trialSeeds(std::uint64_t master, Stream layoutStream,
     TrialSeeds s;
     s.layout = deriveSeed(master, layoutStream, path);
     // Noise and decisions hang off the layout seed, so a trial is reproducible from it alone.
-    s.noise = deriveSeed(s.layout, Stream::TrainNoise);
+    s.noise = deriveSeed(s.layout, Stream::Noise);
     s.decision = deriveSeed(s.layout, Stream::Decision);
     return s;
 }

@@ -32,7 +32,9 @@ SensorArray::SensorArray(const Task& task, const Layout& layout, const Profile& 
         if (noise && profile.ir.reflectanceMax > profile.ir.reflectanceMin)
             refl_[i] = noise->uniform(profile.ir.reflectanceMin, profile.ir.reflectanceMax);
     }
-    rayOnly_ = profile.sonar.model == "ray" && profile.ir.model == "ray" && profile.deterministic();
+    sonarBeam_ = profile.sonar.model == "beam";
+    irBeam_ = profile.ir.model == "beam";
+    rayOnly_ = !sonarBeam_ && !irBeam_ && profile.deterministic();
 }
 
 double SensorArray::cast(double x, double y, double dx, double dy, double* incidence,
@@ -76,10 +78,9 @@ double SensorArray::finish(const RangeSensorModel& m, double reading, double min
     return std::clamp(reading, minRange, maxRange);
 }
 
-double SensorArray::readRing(const RangeSensorModel& m, const Pose& pose, double dir,
+double SensorArray::readRing(const RangeSensorModel& m, bool beam, const Pose& pose, double dir,
                              double maxRange, double minRange, bool ir) {
     const double r = task_.robotRadius;
-    const bool beam = m.model == "beam";
     const int rays = beam ? m.beamRays : 1;
     const double width = units::degToRad(m.beamWidth);
     const double cutoff = units::degToRad(m.specularCutoff);
@@ -116,8 +117,8 @@ void SensorArray::read(const Pose& pose, RawSensors& out) {
     }
     for (int i = 0; i < kRangeSensors; ++i) {
         const double a = pose.theta + i * kSpacing;
-        out.sonar[i] = readRing(profile_.sonar, pose, a, kSonarMax, kSonarMin, false);
-        out.ir[i] = readRing(profile_.ir, pose, a, kIrMax, 0.0, true);
+        out.sonar[i] = readRing(profile_.sonar, sonarBeam_, pose, a, kSonarMax, kSonarMin, false);
+        out.ir[i] = readRing(profile_.ir, irBeam_, pose, a, kIrMax, 0.0, true);
     }
 }
 

@@ -50,8 +50,8 @@ public:
                 double* reflectance = nullptr) const;
 
 private:
-    double readRing(const RangeSensorModel& m, const Pose& pose, double dir, double maxRange,
-                    double minRange, bool ir);
+    double readRing(const RangeSensorModel& m, bool beam, const Pose& pose, double dir,
+                    double maxRange, double minRange, bool ir);
     double finish(const RangeSensorModel& m, double reading, double minRange, double maxRange);
 
     const Task& task_;
@@ -59,6 +59,8 @@ private:
     Rng* noise_;
     std::vector<double> x0_, y0_, x1_, y1_, refl_;
     bool rayOnly_;
+    bool sonarBeam_;  // models decided once, not per ray
+    bool irBeam_;
 };
 
 /// The virtual sensors of spec §3 from raw readings and the odometry pose.
