@@ -28,6 +28,8 @@ void readTask(ConfigReader& parent, Task& t) {
     o.number("large_side_in", t.obstacles.largeSide, 1, 1000);
     o.number("large_chance", t.obstacles.largeChance, 0, 1);
     o.number("clearance_in", t.obstacles.clearance, 0, 1000);
+    o.number("quarter_overlap", t.obstacles.quarterOverlap, 0, 0.5);
+    o.number("centre_fraction", t.obstacles.centreFraction, 0.05, 1);
     ConfigReader p(r.object("payoff"), "task.payoff", parent.errors());
     p.number("success_base", t.payoff.successBase, 0, 10);
     p.number("success_step_weight", t.payoff.successStepWeight, 0, 10);
@@ -79,10 +81,12 @@ void readGa(ConfigReader& parent, GaSettings& g) {
     r.number("subsume_factor", g.subsumeFactor, 0, 100);
     r.integer("max_rules", g.maxRules, 1, 100000);
     r.integer("seed_variant_mutations", g.seedVariantMutations, 0, 100);
+    r.boolean("specialize_all_attributes", g.specializeAllAttributes);
     r.choice("generation_mode", g.generationMode, {"single", "four_phase"});
     r.number("alpha", g.credit.alpha, 0, 1);
     r.number("beta", g.credit.beta, 0, 100);
     r.number("roulette_bias", g.interpreter.rouletteBias, 0, 100);
+    r.number("specificity_bid", g.interpreter.specificityBid, 0, 100);
     if (g.elitism >= g.populationSize)
         parent.errors().messages.push_back("key 'ga.elitism': must be below population_size");
 }
@@ -177,7 +181,9 @@ nlohmann::json experimentToJson(const Experiment& e) {
                    {"small_side_in", t.obstacles.smallSide},
                    {"large_side_in", t.obstacles.largeSide},
                    {"large_chance", t.obstacles.largeChance},
-                   {"clearance_in", t.obstacles.clearance}}},
+                   {"clearance_in", t.obstacles.clearance},
+                   {"quarter_overlap", t.obstacles.quarterOverlap},
+                   {"centre_fraction", t.obstacles.centreFraction}}},
                  {"payoff",
                   {{"success_base", t.payoff.successBase},
                    {"success_step_weight", t.payoff.successStepWeight},
@@ -217,10 +223,12 @@ nlohmann::json experimentToJson(const Experiment& e) {
                {"subsume_factor", g.subsumeFactor},
                {"max_rules", g.maxRules},
                {"seed_variant_mutations", g.seedVariantMutations},
+               {"specialize_all_attributes", g.specializeAllAttributes},
                {"generation_mode", g.generationMode},
                {"alpha", g.credit.alpha},
                {"beta", g.credit.beta},
-               {"roulette_bias", g.interpreter.rouletteBias}};
+               {"roulette_bias", g.interpreter.rouletteBias},
+               {"specificity_bid", g.interpreter.specificityBid}};
     j["protocol"] = {{"every", e.protocol.every},
                      {"candidates", e.protocol.candidates},
                      {"screen_trials", e.protocol.screenTrials},

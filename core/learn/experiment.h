@@ -31,6 +31,7 @@ struct GaSettings {
     int newRulesPerGeneration = 2;       ///< rule-operator applications per rule set
     double mutateRate = 1, creepRate = 1, specializeRate = 1, generalizeRate = 1, coverRate = 1,
            avoidRate = 1, mergeRate = 1;
+    bool specializeAllAttributes = false;  ///< specialize narrows open attributes too (SAMUEL)
     double generalizeLevel = 0.1;  ///< SAMUEL-97 gen_level: generalize's window, range fraction×2
     int incubation = 5;            ///< generations before a rule may be deleted
     double minActivity = 0.1;      ///< below this activity an old rule is deleted (act_threshold)

@@ -14,6 +14,10 @@ Interpreter::Interpreter(const RuleSet& rs, InterpreterOptions options)
             conds_.push_back({static_cast<std::uint8_t>(c.attr), c.loOpen, c.hiOpen, c.lo, c.hi});
     }
     begin_.push_back(static_cast<std::uint32_t>(conds_.size()));
+    bidScale_.assign(rs.rules.size(), 1.0);
+    if (options_.specificityBid > 0)
+        for (std::size_t r = 0; r < rs.rules.size(); ++r)
+            bidScale_[r] = 1 + options_.specificityBid * specificity(rs.rules[r]);
     active_.assign(rs.rules.size(), 0);
     matched_.assign(rs.rules.size(), 0);
     count_.assign(rs.rules.size(), 0);
@@ -68,7 +72,7 @@ Decision Interpreter::decide(const SensorState& s, const Action& previous) {
             const Rule& rule = rs_.rules[r];
             if (!rule.sets[a]) continue;
             const double v = rule.value[a];
-            const double st = rule.stats[a].strength;
+            const double st = rule.stats[a].strength * bidScale_[r];
             int k = 0;
             while (k < nv && vals[k] != v) ++k;
             if (k == nv) {
@@ -111,8 +115,8 @@ Decision Interpreter::decide(const SensorState& s, const Action& previous) {
             const Rule& rule = rs_.rules[r];
             if (!rule.sets[a] || rule.value[a] != chosen) continue;
             active_[r] |= static_cast<std::uint8_t>(1u << a);
-            if (firedRule < 0 || rule.stats[a].strength > firedStrength)
-                firedRule = r, firedStrength = rule.stats[a].strength;
+            const double bid = rule.stats[a].strength * bidScale_[r];
+            if (firedRule < 0 || bid > firedStrength) firedRule = r, firedStrength = bid;
         }
         if (a == static_cast<std::size_t>(Act::Speed)) {
             d.action.speed = chosen;
@@ -128,6 +132,18 @@ Decision Interpreter::decide(const SensorState& s, const Action& previous) {
     }
     ++step_;
     return d;
+}
+
+double specificity(const Rule& rule, const AttributeTable& table) {
+    double excluded = 0;
+    for (const Condition& c : rule.conditions) {
+        const AttributeInfo& info = table.attrs[static_cast<std::size_t>(c.attr)];
+        const double span = info.max - info.min;
+        if (span <= 0) continue;
+        const double width = c.lo <= c.hi ? c.hi - c.lo : (info.max - c.lo) + (c.hi - info.min);
+        excluded += 1 - std::clamp(width / span, 0.0, 1.0);
+    }
+    return excluded / static_cast<double>(kAttrCount);
 }
 
 void updateStats(ActionStats& s, double payoff, double alpha, double beta) {

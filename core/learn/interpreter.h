@@ -17,6 +17,10 @@ struct InterpreterOptions {
     /// 0: greedy on the highest bid with a random tie-break (SAMUEL-97's default);
     /// k > 0: roulette on bid^k.
     double rouletteBias = 0.0;
+    /// SAMUEL-97's specificity_bid: a rule bids strength·(1 + w·specificity), specificity being
+    /// the share of the sensor space its conditions exclude (0 for a rule without conditions).
+    /// 0 (the default) bids plain strength.
+    double specificityBid = 0.0;
     bool recordFirings = false;  ///< keep a Firing per step (for the rule operators)
 };
 
@@ -54,6 +58,7 @@ private:
     InterpreterOptions options_;
     std::vector<Flat> conds_;
     std::vector<std::uint32_t> begin_;  // rule r's conditions are conds_[begin_[r], begin_[r+1])
+    std::vector<double> bidScale_;      // 1 + w·specificity per rule
     std::vector<std::uint8_t> active_;
     std::vector<std::uint8_t> matched_;
     std::vector<int> matchSet_;
@@ -74,6 +79,10 @@ struct CreditOptions {
 /// for action a has a's μ, σ² and strength updated once.
 void shareProfit(RuleSet& rs, const std::vector<std::uint8_t>& active, double payoff,
                  const CreditOptions& options);
+
+/// The share of the sensor space a rule's conditions exclude, averaged over all attributes:
+/// 0 for a rule without conditions, 1 for one that pins every attribute to a point.
+double specificity(const Rule& rule, const AttributeTable& table = defaultAttributes());
 
 /// One statistic update: μ ← (1−α)μ + αr, σ² ← (1−α)σ² + α(μ_old−r)², strength = μ − β·σ.
 void updateStats(ActionStats& s, double payoff, double alpha, double beta);

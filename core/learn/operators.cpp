@@ -172,9 +172,21 @@ std::optional<Rule> creepRule(const Rule& r, const AttributeTable& t, Rng& rng) 
 }
 
 std::optional<Rule> specializeRule(const Rule& r, const SensorState& x, const AttributeTable& t,
-                                   Rng& rng) {
+                                   Rng& rng, bool allAttributes) {
     Rule c = offspring(r, "specialize");
-    if (r.conditions.empty()) {
+    if (allAttributes) {
+        for (std::size_t i = 0; i < kAttrCount; ++i) {
+            const auto a = static_cast<Attr>(i);
+            if (r.find(a)) continue;
+            const AttributeInfo& info = t[a];
+            const double v =
+                info.cyclic ? wrapValue(x[i], info) : std::clamp(x[i], info.min, info.max);
+            store(c, a,
+                  {snapOutward(info, (info.min + v) / 2, true),
+                   snapOutward(info, (info.max + v) / 2, false)},
+                  t);
+        }
+    } else if (r.conditions.empty()) {
         // Nothing to narrow: condition on a random attribute, half the range around the reading.
         const auto a = static_cast<Attr>(rng.below(kAttrCount));
         const AttributeInfo& info = t[a];

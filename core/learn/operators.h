@@ -15,10 +15,12 @@ namespace samuel::core {
 std::optional<Rule> mutateRule(const Rule& r, const AttributeTable& t, Rng& rng);
 /// creep: one bound or action moved by one grid step (half the time widening, half narrowing).
 std::optional<Rule> creepRule(const Rule& r, const AttributeTable& t, Rng& rng);
-/// specialize: every condition narrowed halfway toward the reading at which the rule fired;
-/// a rule without conditions gains one on a random attribute.
+/// specialize: every condition narrowed halfway toward the reading at which the rule fired.
+/// With allAttributes (SAMUEL's rules span every attribute), attributes the rule leaves open
+/// are narrowed the same way and gain a condition; otherwise a rule without conditions gains
+/// one on a random attribute.
 std::optional<Rule> specializeRule(const Rule& r, const SensorState& reading,
-                                   const AttributeTable& t, Rng& rng);
+                                   const AttributeTable& t, Rng& rng, bool allAttributes = false);
 /// generalize: every condition widened to cover a window of level/2 of its attribute's range
 /// centred on the reading (SAMUEL-97's gen_level; at least one grid step); conditions that
 /// then cover their whole range are dropped.

@@ -209,7 +209,8 @@ void applyOperators(Member& m, const GaSettings& ga, const AttributeTable& table
                 });
                 if (!cand.empty()) {
                     auto [r, e] = cand[rng.below(cand.size())];
-                    child = specializeRule(rules[r], e->sensors, table, rng);
+                    child = specializeRule(rules[r], e->sensors, table, rng,
+                                           ga.specializeAllAttributes);
                 }
                 break;
             case 3:  // generalize a strong rule around where it fired

@@ -57,11 +57,15 @@ private slots:
 
     void badValuesAreNamed() {
         const ConfigErrors e = parse(
-            R"({"ga": {"population_size": 1, "selection": "tournament", "alpha": "fast"},
-                "task": {"goal_x_in": 5000}, "protocol": {"every": 0}})");
+            R"({"ga": {"population_size": 1, "selection": "tournament", "alpha": "fast",
+                       "specificity_bid": -1, "specialize_all_attributes": 3},
+                "task": {"goal_x_in": 5000, "obstacles": {"quarter_overlap": 0.9}},
+                "protocol": {"every": 0}})");
         const std::string all = e.join("");
         for (const char* key :
-             {"ga.population_size", "ga.selection", "ga.alpha", "task.goal_x_in", "protocol.every"})
+             {"ga.population_size", "ga.selection", "ga.alpha", "ga.specificity_bid",
+              "ga.specialize_all_attributes", "task.goal_x_in", "task.obstacles.quarter_overlap",
+              "protocol.every"})
             QVERIFY2(all.find(key) != std::string::npos, key);
     }
 

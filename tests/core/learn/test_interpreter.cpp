@@ -86,6 +86,42 @@ private slots:
         QCOMPARE(in.active()[1], std::uint8_t(2));
     }
 
+    void specificityOfConditions() {
+        // bearing > 0 excludes half of bearing's range; forward_sonar < 60 excludes 3/4 of
+        // sonar's 0..240: (0.5 + 0.75) / 12 attributes.
+        const RuleSet rs = rules(
+            "IF bearing > 0 AND forward_sonar < 60 THEN turn = 20\n"
+            "IF bearing in [170, -170] THEN turn = 0\n"
+            "IF range >= 0 THEN turn = 0\n");
+        QCOMPARE(specificity(rs.rules[0]), (0.5 + 0.75) / double(kAttrCount));
+        QCOMPARE(specificity(rs.rules[1]), (1 - 20.0 / 360) / double(kAttrCount));
+        QCOMPARE(specificity(rs.rules[2]), 0.0);
+    }
+
+    void specificityBidLetsTheExceptionWin() {
+        // Equal strengths: plain bidding ties; with specificity_bid the narrower rule wins.
+        const RuleSet rs = rules(
+            "IF bearing > 0 THEN turn = 20\n"
+            "IF bearing > 0 AND forward_sonar < 60 THEN turn = -20\n");
+        InterpreterOptions o;
+        o.specificityBid = 4;
+        int exception = 0, plain = 0;
+        for (std::uint64_t seed = 0; seed < 50; ++seed) {
+            Interpreter withBias(rs, o);
+            withBias.beginEpisode(seed);
+            exception += withBias.decide(state(30, 30), {}).action.turn == -20.0;
+            Interpreter without(rs);
+            without.beginEpisode(seed);
+            plain += without.decide(state(30, 30), {}).action.turn == -20.0;
+        }
+        QCOMPARE(exception, 50);
+        QVERIFY(plain > 5 && plain < 45);
+        // Outside the exception's conditions the general rule still acts.
+        Interpreter in(rs, o);
+        in.beginEpisode(1);
+        QCOMPARE(in.decide(state(100, 30), {}).action.turn, 20.0);
+    }
+
     void everyRuleRecommendingTheWinnerIsActive() {
         const RuleSet rs = rules(
             "IF bearing > 0 THEN turn = 20 WITH turn(mu=0.5, var=0, strength=0.4)\n"

@@ -42,6 +42,37 @@ private slots:
         QCOMPARE(QString::fromStdString(r->op), QString("specialize"));
     }
 
+    void specializeAllAttributesNarrowsOpenOnes() {
+        // The guide's full-rule example in our attributes: an open attribute is narrowed
+        // halfway toward the reading like a constrained one (turn [-180, 180] with reading 0
+        // becomes [-90, 90]; here bearing, range 0..480 with reading 100 becomes [48, 300]).
+        const AttributeTable t = wideTable();
+        Rng rng(1);
+        SensorState x = reading(500);
+        x[size_t(Attr::Bearing)] = 0;
+        x[size_t(Attr::Range)] = 100;
+        const auto r = specializeRule(oneCondition(100, 1500), x, t, rng, true);
+        QVERIFY(r);
+        QCOMPARE(int(r->conditions.size()), int(kAttrCount));
+        const Condition* f = r->find(Attr::ForwardSonar);
+        QVERIFY(f);
+        QCOMPARE(f->lo, 300.0);
+        QCOMPARE(f->hi, 1000.0);
+        const Condition* b = r->find(Attr::Bearing);
+        QVERIFY(b);
+        QCOMPARE(b->lo, -90.0);
+        QCOMPARE(b->hi, 90.0);
+        const Condition* g = r->find(Attr::Range);
+        QVERIFY(g);
+        QCOMPARE(g->lo, 48.0);
+        QCOMPARE(g->hi, 300.0);
+        // Without the option only the rule's own condition changes.
+        Rng rng2(1);
+        const auto plain = specializeRule(oneCondition(100, 1500), x, t, rng2);
+        QVERIFY(plain);
+        QCOMPARE(int(plain->conditions.size()), 1);
+    }
+
     void creepMovesOneStep() {
         const AttributeTable t = wideTable();
         int widened = 0, narrowed = 0;
