@@ -19,6 +19,7 @@ add_library(samuel_core STATIC
   sim/sensors.cpp
   sim/world.cpp
   sim/episode.cpp
+  sim/baselines.cpp
 )
 target_include_directories(samuel_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(samuel_core PRIVATE SAMUEL_SOURCE_RESOURCES="${SAMUEL_RESOURCE_DIR}")

@@ -3,16 +3,21 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "learn/experiment.h"
 #include "learn/trials.h"
 #include "parallel.h"
 #include "rules/rule_text.h"
+#include "sim/baselines.h"
 
 namespace samuel::app::cli {
 
 Action addTest(CLI::App& app) {
-    auto* cmd = app.add_subcommand("test", "Test a rule set on random trials");
+    auto* cmd =
+        app.add_subcommand("test", "Test a rule set (or a baseline controller) on random trials");
     struct Opts {
         std::string rules;
+        std::string controller;
+        std::string experiment;
         int trials = 200;
         std::string profile = "paper";
         std::uint64_t seed = 1;
@@ -21,17 +26,38 @@ Action addTest(CLI::App& app) {
         int threads = 0;
     };
     auto o = std::make_shared<Opts>();
-    cmd->add_option("--rules", o->rules, "Rule file")->required();
+    std::string names;
+    for (auto n : core::baselineNames()) names += (names.empty() ? "" : ", ") + std::string(n);
+    auto* rulesOpt = cmd->add_option("--rules", o->rules, "Rule file");
+    auto* ctrlOpt = cmd->add_option("--controller", o->controller,
+                                    "A hand-coded baseline instead of rules: " + names);
+    rulesOpt->excludes(ctrlOpt);
+    cmd->add_option(
+        "--experiment", o->experiment,
+        "Take the task (and, without --profile, the test profile) from this experiment");
     cmd->add_option("--trials", o->trials, "Number of trials")->check(CLI::Range(1, 1000000));
-    cmd->add_option("--profile", o->profile, "Profile name or JSON file");
+    auto* profileOpt = cmd->add_option("--profile", o->profile, "Profile name or JSON file");
     cmd->add_option("--seed", o->seed, "Master seed of the trial layouts");
     cmd->add_flag("--learn", o->learn, "Let strengths learn between trials (runs sequentially)");
     cmd->add_flag("--json", o->json, "Print one JSON object");
     cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)");
     return [=]() {
-        core::RuleSet rs = core::loadRuleSet(o->rules);
-        const core::Profile profile = core::loadProfile(o->profile);
-        const core::Task task;
+        if (o->rules.empty() == o->controller.empty())
+            throw std::runtime_error("give --rules FILE or --controller NAME (" + names + ")");
+        if (!o->controller.empty() && !core::makeBaseline(o->controller))
+            throw std::runtime_error("unknown controller '" + o->controller + "'; known: " + names);
+        if (!o->controller.empty() && o->learn)
+            throw std::runtime_error("--learn needs --rules: a baseline has no strengths");
+        core::Task task;
+        std::string profileName = o->profile;
+        if (!o->experiment.empty()) {
+            const core::Experiment e = core::loadExperiment(o->experiment);
+            task = e.task;
+            if (profileOpt->count() == 0) profileName = e.testProfileName;
+        }
+        core::RuleSet rs = o->rules.empty() ? core::RuleSet{} : core::loadRuleSet(o->rules);
+        const core::Profile profile = core::loadProfile(profileName);
+        const std::string subject = o->rules.empty() ? o->controller : o->rules;
         std::vector<core::TrialSeeds> seeds(o->trials);
         for (int t = 0; t < o->trials; ++t)
             seeds[t] = core::trialSeeds(o->seed, core::Stream::User, {std::uint64_t(t)});
@@ -42,6 +68,13 @@ Action addTest(CLI::App& app) {
                 core::shareProfit(rs, rec.active, rec.result.payoff, {});
                 results[t] = rec.result;
             }
+        } else if (!o->controller.empty()) {
+            core::parallelFor(results.size(), o->threads, [&](std::size_t t) {
+                auto c = core::makeBaseline(o->controller);
+                results[t] =
+                    core::runEpisode(task, profile, core::generateLayout(task, seeds[t].layout), *c,
+                                     seeds[t].noise, seeds[t].decision);
+            });
         } else {
             core::parallelFor(results.size(), o->threads, [&](std::size_t t) {
                 results[t] = core::runTrial(rs, task, profile, seeds[t], {}).result;
@@ -57,7 +90,7 @@ Action addTest(CLI::App& app) {
                                {"outcome", core::outcomeName(results[t].outcome)},
                                {"steps", results[t].steps},
                                {"payoff", results[t].payoff}});
-            nlohmann::json j = {{"rules", o->rules},
+            nlohmann::json j = {{o->rules.empty() ? "controller" : "rules", subject},
                                 {"profile", profile.name},
                                 {"seed", o->seed},
                                 {"trials", sum.trials},
@@ -70,7 +103,7 @@ Action addTest(CLI::App& app) {
                                 {"per_trial", per}};
             std::cout << j.dump(2) << "\n";
         } else {
-            std::cout << std::fixed << std::setprecision(1) << o->rules << " on " << sum.trials
+            std::cout << std::fixed << std::setprecision(1) << subject << " on " << sum.trials
                       << " trials (" << profile.name << " profile, seed " << o->seed << "):\n"
                       << "  successes  " << sum.successes << " (" << 100 * sum.successRate()
                       << " %)\n"

@@ -109,6 +109,7 @@ EpisodeResult runEpisode(const Task& task, const Profile& profile, const Layout&
         sensors.read(now, raw);
         raw.tactile = tactile;
         const SensorState vs = virtualSensors(raw, odom, task, step, prev.speed);
+        controller.observe(raw);
         Decision d = controller.decide(vs, prev);
         d.action = limitAction(task, profile, d.action, prev);
         if (trace) trace->steps.push_back({step, now, odom, raw, vs, d});

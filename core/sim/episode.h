@@ -38,6 +38,8 @@ public:
     virtual ~Controller() = default;
     /// Called before each episode with a seed for the controller's own choices.
     virtual void beginEpisode(std::uint64_t seed) { (void)seed; }
+    /// Called before each decide with the raw rings; rule sets see only the virtual sensors.
+    virtual void observe(const RawSensors& raw) { (void)raw; }
     /// Decides the next action; `previous` is the action in force.
     virtual Decision decide(const SensorState& sensors, const Action& previous) = 0;
 };

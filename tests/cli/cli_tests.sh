@@ -61,6 +61,16 @@ case "$test" in
     "$samuel" test --rules "$res/seeds/dodge-and-seek.rules" --trials 5 --profile nowhere 2> "$tmp/e"; [[ $? -ne 0 ]] || fail "bad profile accepted"
     has "$tmp/e" "nowhere"
     exit 0 ;;
+  test_controller)
+    "$samuel" test --controller side-aware --experiment "$res/experiments/paper.experiment.json" --trials 20 --json > "$tmp/c.json" || fail "baseline test failed"
+    has "$tmp/c.json" '"controller": "side-aware"'
+    has "$tmp/c.json" '"profile": "paper"'
+    "$samuel" test --controller nosuch --trials 5 2> "$tmp/e"; [[ $? -eq 1 ]] || fail "unknown controller accepted"
+    has "$tmp/e" "unknown controller 'nosuch'"
+    "$samuel" test --trials 5 2> "$tmp/e"; [[ $? -eq 1 ]] || fail "neither --rules nor --controller accepted"
+    has "$tmp/e" "give --rules FILE or --controller NAME"
+    "$samuel" test --controller gap --learn --trials 5 2> "$tmp/e"; [[ $? -eq 1 ]] || fail "--learn accepted for a baseline"
+    exit 0 ;;
   learn_run)
     small 3 4
     "$samuel" learn --experiment "$tmp/small.experiment.json" --out "$tmp/run" > "$tmp/out" 2> "$tmp/progress" || fail "learn failed: $(cat "$tmp/progress")"
