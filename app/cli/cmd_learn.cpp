@@ -56,7 +56,14 @@ Action addLearn(CLI::App& app) {
             if (o->generations) e.ga.generations = *o->generations;
             if (!o->seeds.empty()) e.seedFiles = o->seeds;
             learner.emplace(std::move(e), std::vector<RuleSet>{}, o->threads);
-            dir.start(*learner);
+            const auto baselines = dir.start(*learner);
+            if (!o->quiet) {
+                std::string line = "baselines on the Figure-2 test trials:";
+                for (const auto& b : baselines)
+                    line +=
+                        "  " + b.name + " " + formatNumber(100 * b.summary.successRate()) + " %";
+                std::cerr << line << "\n";
+            }
         }
         const auto t0 = std::chrono::steady_clock::now();
         const int first = learner->generation();

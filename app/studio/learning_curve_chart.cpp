@@ -30,15 +30,16 @@ LearningCurveChart::LearningCurveChart(QWidget* parent) : QChartView(parent) {
     chart->setTitle("Learning curve (Figure 2)");
     chart->setMargins(QMargins(4, 4, 4, 4));
     chart->legend()->setAlignment(Qt::AlignBottom);
-    fig2_ = line("Success of the checkpoint's best, 200 trials (%)", QColor(30, 90, 200), 2.6);
+    // Short legend names: the chart shares the window's width with the population table.
+    fig2_ = line("Figure 2: success (%)", QColor(30, 90, 200), 2.6);
     fig2Points_ = new QScatterSeries;
     fig2Points_->setMarkerSize(8);
     fig2Points_->setColor(QColor(30, 90, 200));
     fig2Points_->setBorderColor(Qt::white);
     best_ = line("Best fitness", QColor(220, 120, 30), 1.6);
     mean_ = line("Mean fitness", QColor(140, 140, 140), 1.4);
-    paperStart_ = line("Paper: 72.5 % start", QColor(30, 90, 200, 110), 1.2, Qt::DashLine);
-    paperBest_ = line("Paper: 93.5 % best", QColor(30, 150, 60, 140), 1.2, Qt::DashLine);
+    paperStart_ = line("Paper 72.5 %", QColor(30, 90, 200, 110), 1.2, Qt::DashLine);
+    paperBest_ = line("Paper 93.5 %", QColor(30, 150, 60, 140), 1.2, Qt::DashLine);
     for (QAbstractSeries* s : std::initializer_list<QAbstractSeries*>{
              fig2_, fig2Points_, best_, mean_, paperStart_, paperBest_})
         chart->addSeries(s);
@@ -106,6 +107,50 @@ void LearningCurveChart::addRecord(const core::GenerationRecord& r, int generati
     if (!batch_.isActive()) batch_.start();
 }
 
+void LearningCurveChart::setBaselines(const std::vector<core::BaselineScore>& baselines) {
+    baselines_ = baselines;
+    for (QLineSeries* s : baselineLines_) {
+        chart()->removeSeries(s);
+        delete s;
+    }
+    baselineLines_.clear();
+    const QColor colours[] = {QColor(130, 60, 170, 170), QColor(0, 140, 140, 170)};
+    for (std::size_t i = 0; i < baselines_.size(); ++i) {
+        const auto& b = baselines_[i];
+        const double rate = 100 * b.summary.successRate();
+        const QString name = b.name == "gap"          ? "Gap seeker"
+                             : b.name == "side-aware" ? "Side-aware"
+                                                      : QString::fromStdString(b.name);
+        const QString sees = b.name == "gap" ? "reads the whole sonar ring"
+                                             : "reads the virtual sensors, like rules";
+        auto* s = line(QString("%1 %2 %").arg(name).arg(rate, 0, 'f', 1), colours[i % 2], 1.4,
+                       Qt::DotLine);
+        const int trials = b.summary.trials;
+        const QString id = QString::fromStdString(b.name);
+        connect(s, &QLineSeries::hovered, this, [=](const QPointF&, bool state) {
+            if (state)
+                QToolTip::showText(QCursor::pos(),
+                                   QString("Hand-coded baseline '%1' (%2):\n%3 % success on "
+                                           "the %4 test trials of the Figure-2 points")
+                                       .arg(id, sees)
+                                       .arg(rate, 0, 'f', 1)
+                                       .arg(trials));
+            else
+                QToolTip::hideText();
+        });
+        chart()->addSeries(s);
+        s->attachAxis(x_);
+        s->attachAxis(yPercent_);
+        baselineLines_.push_back(s);
+    }
+    redraw();
+}
+
+void LearningCurveChart::setBaselinesShown(bool on) {
+    showBaselines_ = on;
+    redraw();
+}
+
 void LearningCurveChart::setPaperOverlay(bool on) {
     overlay_ = on;
     redraw();
@@ -137,6 +182,13 @@ void LearningCurveChart::redraw() {
     paperBest_->setVisible(overlay_);
     for (auto* s : {paperStart_, paperBest_})
         for (auto* m : chart()->legend()->markers(s)) m->setVisible(overlay_);
+    for (std::size_t i = 0; i < baselineLines_.size(); ++i) {
+        const double y = 100 * baselines_[i].summary.successRate();
+        baselineLines_[i]->replace(showBaselines_ ? QList<QPointF>{{0, y}, {gx, y}}
+                                                  : QList<QPointF>{});
+        baselineLines_[i]->setVisible(showBaselines_);
+        for (auto* m : chart()->legend()->markers(baselineLines_[i])) m->setVisible(showBaselines_);
+    }
 }
 
 bool LearningCurveChart::exportImage(const QString& path) {

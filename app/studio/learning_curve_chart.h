@@ -28,6 +28,11 @@ public:
     /// Shows or hides the paper's 72.5 % and 93.5 % reference lines.
     void setPaperOverlay(bool on);
     bool paperOverlay() const { return overlay_; }
+    /// Sets the hand-coded baselines measured on the run's test trials (dotted lines).
+    void setBaselines(const std::vector<core::BaselineScore>& baselines);
+    /// Shows or hides the baseline lines.
+    void setBaselinesShown(bool on);
+    bool baselinesShown() const { return showBaselines_; }
 
     const std::vector<core::GenerationRecord>& curve() const { return curve_; }
     /// Number of Figure-2 points currently plotted.
@@ -44,6 +49,8 @@ private:
     std::vector<core::GenerationRecord> curve_;
     int generations_ = 50;
     bool overlay_ = true;
+    bool showBaselines_ = true;
+    std::vector<core::BaselineScore> baselines_;
     QTimer batch_;
     QLineSeries* fig2_ = nullptr;
     QScatterSeries* fig2Points_ = nullptr;
@@ -51,6 +58,7 @@ private:
     QLineSeries* mean_ = nullptr;
     QLineSeries* paperStart_ = nullptr;
     QLineSeries* paperBest_ = nullptr;
+    std::vector<QLineSeries*> baselineLines_;
     QValueAxis* x_ = nullptr;
     QValueAxis* yPercent_ = nullptr;
     QValueAxis* yFitness_ = nullptr;

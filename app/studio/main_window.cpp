@@ -65,6 +65,7 @@ MainWindow::MainWindow(QWidget* parent)
     QSettings settings;
     restoreGeometry(settings.value("window/geometry").toByteArray());
     overlayAct_->setChecked(settings.value("chart/paperOverlay", true).toBool());
+    baselinesAct_->setChecked(settings.value("chart/baselines", true).toBool());
     rebuildRecentMenu();
     if (!openExperiment(paperExperimentPath(), true)) setExperiment(core::Experiment{}, {});
     updateActions();
@@ -117,6 +118,14 @@ void MainWindow::buildActions() {
     connect(overlayAct_, &QAction::toggled, this, [this](bool on) {
         chart_->setPaperOverlay(on);
         QSettings().setValue("chart/paperOverlay", on);
+    });
+    baselinesAct_ = view->addAction("Hand-coded baselines on the chart");
+    baselinesAct_->setCheckable(true);
+    baselinesAct_->setToolTip(
+        "Success of two reactive controllers on the same test trials as the Figure-2 points");
+    connect(baselinesAct_, &QAction::toggled, this, [this](bool on) {
+        chart_->setBaselinesShown(on);
+        QSettings().setValue("chart/baselines", on);
     });
     QAction* regions = view->addAction("Obstacle regions in the room");
     regions->setCheckable(true);
@@ -218,6 +227,8 @@ void MainWindow::setExperiment(const core::Experiment& e, const QString& path) {
             .arg(e.masterSeed));
     setWindowTitle(QString("Samuel Studio — %1").arg(QString::fromStdString(e.name)));
     chart_->setCurve({}, e.ga.generations);
+    // Cheap (two controllers on the final test trials) and the same for every run of e.
+    chart_->setBaselines(core::measureBaselines(e));
     population_->setPopulation({}, 0);
     haveUpdate_ = false;
     player_->setExperiment(e);

@@ -74,6 +74,7 @@ private:
     QAction *newAct_, *openAct_, *saveAct_, *seedsAct_, *resumeDirAct_, *exportChartAct_,
         *exportCsvAct_;
     QAction *startAct_, *pauseAct_, *resumeAct_, *stepAct_, *stopAct_, *overlayAct_;
+    QAction* baselinesAct_ = nullptr;
     GenerationUpdate last_;
     bool haveUpdate_ = false;
     int selectedRow_ = -1;

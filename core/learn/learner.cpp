@@ -7,6 +7,7 @@
 
 #include "parallel.h"
 #include "rules/rule_text.h"
+#include "sim/baselines.h"
 
 namespace samuel::core {
 
@@ -60,19 +61,38 @@ bool Learner::evaluate(int phase, bool learn, bool record, const std::atomic<boo
     return true;
 }
 
-TrialSummary Learner::test(const RuleSet& rs, Stream stream, int n,
-                           const std::atomic<bool>* cancel) const {
+namespace {
+// n test trials of a stream with a fresh controller per trial (strengths never change).
+template <class MakeController>
+TrialSummary testTrials(const Experiment& e, Stream stream, int n, int threads,
+                        const std::atomic<bool>* cancel, const MakeController& make) {
     std::vector<EpisodeResult> results(n);
-    parallelFor(results.size(), threads_, [&](std::size_t t) {
+    parallelFor(results.size(), threads, [&](std::size_t t) {
         if (cancel && cancel->load()) return;
-        const TrialSeeds seeds = trialSeeds(experiment_.masterSeed, stream, {std::uint64_t(t)});
-        results[t] = runTrial(rs, experiment_.task, experiment_.testProfile, seeds,
-                              experiment_.ga.interpreter)
-                         .result;
+        const TrialSeeds seeds = trialSeeds(e.masterSeed, stream, {std::uint64_t(t)});
+        auto controller = make();
+        results[t] = runEpisode(e.task, e.testProfile, generateLayout(e.task, seeds.layout),
+                                *controller, seeds.noise, seeds.decision);
     });
     TrialSummary s;
     for (const auto& r : results) s.add(r);
     return s;
+}
+}  // namespace
+
+std::vector<BaselineScore> measureBaselines(const Experiment& e, int threads) {
+    std::vector<BaselineScore> out;
+    for (const char* name : {"gap", "side-aware"})
+        out.push_back({name, testTrials(e, Stream::TestLayout200, e.protocol.finalTrials, threads,
+                                        nullptr, [&] { return makeBaseline(name); })});
+    return out;
+}
+
+TrialSummary Learner::test(const RuleSet& rs, Stream stream, int n,
+                           const std::atomic<bool>* cancel) const {
+    return testTrials(experiment_, stream, n, threads_, cancel, [&] {
+        return std::make_unique<Interpreter>(rs, experiment_.ga.interpreter);
+    });
 }
 
 std::optional<GenerationRecord> Learner::step(const std::atomic<bool>* cancel) {

@@ -55,6 +55,17 @@ struct MemberSummary {
     RuleSet ruleSet;  ///< as evaluated (strengths after its evaluation)
 };
 
+/// A hand-coded reactive baseline measured on a run's test trials (docs/results.md).
+struct BaselineScore {
+    std::string name;
+    TrialSummary summary;
+};
+
+/// The baselines "gap" (whole sonar ring) and "side-aware" (virtual sensors) on the final
+/// test trials of experiment e, the layouts of every Figure-2 point: where a learned rule
+/// set stands against known reactive behaviour. Deterministic for any thread count.
+std::vector<BaselineScore> measureBaselines(const Experiment& e, int threads = 0);
+
 /// Runs an experiment generation by generation.
 class Learner {
 public:

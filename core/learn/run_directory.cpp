@@ -53,13 +53,26 @@ void RunDirectory::log(const std::string& line) {
     f << stamp << "  " << line << "\n";
 }
 
-void RunDirectory::start(const Learner& learner) {
-    writeFileAtomic(dir_ / "experiment.json",
-                    experimentToJson(learner.experiment()).dump(2) + "\n");
+std::vector<BaselineScore> RunDirectory::start(const Learner& learner) {
+    const Experiment& e = learner.experiment();
+    writeFileAtomic(dir_ / "experiment.json", experimentToJson(e).dump(2) + "\n");
     writeFileAtomic(dir_ / "checkpoint.json", learner.checkpointJson().dump() + "\n");
     writeFileAtomic(dir_ / "curve.csv", curveCsv(learner.curve()));
-    log("run started: experiment '" + learner.experiment().name + "', master seed " +
-        std::to_string(learner.experiment().masterSeed));
+    log("run started: experiment '" + e.name + "', master seed " + std::to_string(e.masterSeed));
+    const std::vector<BaselineScore> scores = measureBaselines(e);
+    nlohmann::json j = {{"trials", e.protocol.finalTrials}, {"baselines", nlohmann::json::array()}};
+    std::string line =
+        "baselines on the " + std::to_string(e.protocol.finalTrials) + " test trials:";
+    for (const auto& b : scores) {
+        j["baselines"].push_back({{"name", b.name},
+                                  {"success_rate", b.summary.successRate()},
+                                  {"collisions", b.summary.collisions},
+                                  {"timeouts", b.summary.timeouts}});
+        line += " " + b.name + " " + formatNumber(100 * b.summary.successRate()) + " %";
+    }
+    writeFileAtomic(dir_ / "baselines.json", j.dump(2) + "\n");
+    log(line);
+    return scores;
 }
 
 void RunDirectory::record(const Learner& learner, const GenerationRecord& rec, double elapsed) {

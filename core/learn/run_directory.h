@@ -1,6 +1,7 @@
 #pragma once
 /// The run directory of a learning run: experiment.json (resolved), curve.csv,
-/// champion.rules, checkpoint.json (rewritten atomically every generation) and run.log.
+/// champion.rules, checkpoint.json (rewritten atomically every generation), baselines.json
+/// (hand-coded reference behaviours on the same test trials) and run.log.
 
 #include <filesystem>
 #include <string>
@@ -16,8 +17,8 @@ public:
     /// resuming, so a finished run is never overwritten by accident.
     RunDirectory(std::filesystem::path dir, bool resuming);
 
-    /// Writes everything a new run starts with.
-    void start(const Learner& learner);
+    /// Writes everything a new run starts with; returns the baselines it measured.
+    std::vector<BaselineScore> start(const Learner& learner);
     /// Records one generation: checkpoint first, then curve and champion, then the log line.
     void record(const Learner& learner, const GenerationRecord& rec, double elapsedSeconds);
     /// Appends a line to run.log.

@@ -1,4 +1,6 @@
-// The chart: points per checkpoint, the paper overlay, PNG/SVG/CSV export.
+// The chart: points per checkpoint, the paper overlay, baselines, PNG/SVG/CSV export.
+#include <QLegendMarker>
+#include <QLineSeries>
 #include <QtTest>
 
 #include "app/studio/learning_curve_chart.h"
@@ -43,6 +45,37 @@ private slots:
         QCOMPARE(csv.readAll().count('\n'), 13);  // header + 12 rows
         chart.setPaperOverlay(false);
         QVERIFY(!chart.paperOverlay());
+    }
+
+    void baselinesAreLabelledLinesThatToggle() {
+        app::LearningCurveChart chart;
+        auto baselineSeries = [&] {
+            QList<QLineSeries*> out;
+            for (QAbstractSeries* s : chart.chart()->series())
+                if (s->name().startsWith("Gap seeker") || s->name().startsWith("Side-aware"))
+                    out.append(static_cast<QLineSeries*>(s));
+            return out;
+        };
+        core::BaselineScore gap{"gap", {}}, side{"side-aware", {}};
+        gap.summary.trials = side.summary.trials = 200;
+        gap.summary.successes = 177;
+        side.summary.successes = 160;
+        chart.setBaselines({gap, side});
+        auto lines = baselineSeries();
+        QCOMPARE(lines.size(), 2);
+        QCOMPARE(lines[0]->name(), QString("Gap seeker 88.5 %"));
+        QCOMPARE(lines[1]->name(), QString("Side-aware 80.0 %"));
+        QCOMPARE(lines[1]->count(), 2);
+        QCOMPARE(lines[1]->at(0).y(), 80.0);
+        // Setting them again replaces rather than adds.
+        chart.setBaselines({side});
+        QCOMPARE(baselineSeries().size(), 1);
+        chart.setBaselinesShown(false);
+        lines = baselineSeries();
+        QVERIFY(!lines[0]->isVisible());
+        QVERIFY(!chart.chart()->legend()->markers(lines[0]).first()->isVisible());
+        chart.setBaselinesShown(true);
+        QVERIFY(lines[0]->isVisible());
     }
 };
 

@@ -74,7 +74,9 @@ case "$test" in
   learn_run)
     small 3 4
     "$samuel" learn --experiment "$tmp/small.experiment.json" --out "$tmp/run" > "$tmp/out" 2> "$tmp/progress" || fail "learn failed: $(cat "$tmp/progress")"
-    for f in experiment.json curve.csv champion.rules checkpoint.json run.log; do [[ -s "$tmp/run/$f" ]] || fail "missing $f"; done
+    has "$tmp/progress" "baselines on the Figure-2 test trials:  gap"
+    has "$tmp/run/baselines.json" '"name": "side-aware"'
+    for f in experiment.json curve.csv champion.rules checkpoint.json run.log baselines.json; do [[ -s "$tmp/run/$f" ]] || fail "missing $f"; done
     has "$tmp/run/curve.csv" "generation,best_fitness,mean_fitness,worst_fitness,mean_rules"
     [[ $(wc -l < "$tmp/run/curve.csv") -eq 6 ]] || fail "curve.csv should have a header and 5 rows"
     has "$tmp/progress" "gen   4/4"
