@@ -5,6 +5,7 @@
 #include "cli/commands.h"
 #include "learn/trials.h"
 #include "rules/rule_text.h"
+#include "sim/baselines.h"
 #include "sim/units.h"
 
 namespace samuel::app::cli {
@@ -13,19 +14,27 @@ Action addReplay(CLI::App& app) {
     auto* cmd = app.add_subcommand("replay", "Run one trial and print every step");
     struct Opts {
         std::string rules;
+        std::string controller;
         std::string profile = "paper";
         std::uint64_t layoutSeed = 0;
         bool json = false;
     };
     auto o = std::make_shared<Opts>();
-    cmd->add_option("--rules", o->rules, "Rule file")->required();
+    auto* rulesOpt = cmd->add_option("--rules", o->rules, "Rule file");
+    cmd->add_option("--controller", o->controller, "A hand-coded baseline instead of rules")
+        ->excludes(rulesOpt);
     cmd->add_option("--layout-seed", o->layoutSeed,
                     "Layout seed (as printed by samuel test --json)")
         ->required();
     cmd->add_option("--profile", o->profile, "Profile name or JSON file");
     cmd->add_flag("--json", o->json, "Print one JSON object");
     return [=]() {
-        const core::RuleSet rs = core::loadRuleSet(o->rules);
+        if (o->rules.empty() == o->controller.empty())
+            throw std::runtime_error("give --rules FILE or --controller NAME");
+        auto baseline = o->controller.empty() ? nullptr : core::makeBaseline(o->controller);
+        if (!o->controller.empty() && !baseline)
+            throw std::runtime_error("unknown controller '" + o->controller + "'");
+        const core::RuleSet rs = o->rules.empty() ? core::RuleSet{} : core::loadRuleSet(o->rules);
         const core::Profile profile = core::loadProfile(o->profile);
         const core::Task task;
         core::TrialSeeds seeds;
@@ -33,7 +42,11 @@ Action addReplay(CLI::App& app) {
         seeds.noise = core::deriveSeed(seeds.layout, core::Stream::Noise);
         seeds.decision = core::deriveSeed(seeds.layout, core::Stream::Decision);
         core::Trace trace;
-        core::runTrial(rs, task, profile, seeds, {}, &trace);
+        if (baseline)
+            core::runEpisode(task, profile, core::generateLayout(task, seeds.layout), *baseline,
+                             seeds.noise, seeds.decision, &trace);
+        else
+            core::runTrial(rs, task, profile, seeds, {}, &trace);
         const auto& names = core::defaultAttributes().attrs;
         if (o->json) {
             nlohmann::json steps = nlohmann::json::array();
@@ -65,12 +78,18 @@ Action addReplay(CLI::App& app) {
             std::cout << std::setw(2) << s.step << "  (" << std::setw(5) << s.truePose.x << ", "
                       << std::setw(5) << s.truePose.y << ") hd " << std::setw(6)
                       << core::units::radToDeg(s.truePose.theta);
+            // Short labels that stay distinct (sonar groups bare, IR groups with _ir).
+            static const char* const kLabel[core::kAttrCount] = {
+                "fwd",     "left",     "rear", "right", "fwd_ir", "left_ir",
+                "rear_ir", "right_ir", "time", "speed", "range",  "bearing"};
             for (std::size_t a = 0; a < core::kAttrCount; ++a)
-                std::cout << " " << names[a].name.substr(0, 6) << "=" << s.sensors[a];
+                std::cout << " " << kLabel[a] << "=" << s.sensors[a];
             std::cout << " -> speed " << s.decision.action.speed << " turn "
-                      << s.decision.action.turn << " rules " << s.decision.speedRule << "/"
-                      << s.decision.turnRule
-                      << (s.decision.match == core::MatchKind::Partial ? " partial" : "") << "\n";
+                      << s.decision.action.turn;
+            if (!baseline)
+                std::cout << " rules " << s.decision.speedRule << "/" << s.decision.turnRule
+                          << (s.decision.match == core::MatchKind::Partial ? " partial" : "");
+            std::cout << "\n";
         }
         std::cout << core::outcomeName(trace.result.outcome) << " after " << trace.result.steps
                   << " steps, payoff " << std::setprecision(3) << trace.result.payoff << "\n";

@@ -71,6 +71,16 @@ case "$test" in
     has "$tmp/e" "give --rules FILE or --controller NAME"
     "$samuel" test --controller gap --learn --trials 5 2> "$tmp/e"; [[ $? -eq 1 ]] || fail "--learn accepted for a baseline"
     exit 0 ;;
+  replay)
+    "$samuel" replay --rules "$res/seeds/dodge-and-seek.rules" --layout-seed 4544504273300784341 > "$tmp/r" || fail "replay failed"
+    has "$tmp/r" "fwd_ir="
+    has "$tmp/r" " rules "
+    tail -1 "$tmp/r" | grep -Eq "^(success|collision|timeout) after [0-9]+ steps" || fail "no outcome line: $(tail -1 "$tmp/r")"
+    "$samuel" replay --controller gap --layout-seed 4544504273300784341 --json > "$tmp/r.json" || fail "baseline replay failed"
+    has "$tmp/r.json" '"trace"'
+    "$samuel" replay --layout-seed 1 2> "$tmp/e"; [[ $? -eq 1 ]] || fail "replay without rules accepted"
+    has "$tmp/e" "give --rules FILE or --controller NAME"
+    exit 0 ;;
   learn_run)
     small 3 4
     "$samuel" learn --experiment "$tmp/small.experiment.json" --out "$tmp/run" > "$tmp/out" 2> "$tmp/progress" || fail "learn failed: $(cat "$tmp/progress")"
