@@ -16,11 +16,19 @@
 
 #include "editor/rule_set_model.h"
 #include "learn/trials.h"
+#include "sim/baselines.h"
 #include "simview/room_view.h"
 
 namespace samuel::app {
 
 namespace {
+// What the Watch box offers, in its order, as watchRequested names them.
+const QStringList& watchChoices() {
+    static const QStringList choices = {"champion", "best", "selected", "baseline:gap",
+                                        "baseline:side-aware"};
+    return choices;
+}
+
 // Playback rates in decisions per second; the last is "as fast as it draws".
 constexpr int kRates[] = {1, 2, 5, 10, 20, 50, 0};
 constexpr int kRateCount = int(sizeof kRates / sizeof kRates[0]);
@@ -78,7 +86,8 @@ EpisodePlayer::EpisodePlayer(QWidget* parent) : QWidget(parent) {
     outcome_->setTextInteractionFlags(Qt::TextSelectableByMouse);
 
     watchBox_ = new QComboBox;
-    watchBox_->addItems({"Champion", "Best of last generation", "Selected in population"});
+    watchBox_->addItems({"Champion", "Best of last generation", "Selected in population",
+                         "Baseline: gap seeker (whole ring)", "Baseline: side-aware"});
     seedBox_ = new QSpinBox;
     seedBox_->setRange(0, 999999);
     seedBox_->setPrefix("trial ");
@@ -163,10 +172,8 @@ EpisodePlayer::EpisodePlayer(QWidget* parent) : QWidget(parent) {
     connect(seedBox_, &QSpinBox::valueChanged, this, [this] { rerun(); });
     connect(newTrial, &QToolButton::clicked, this,
             [this] { seedBox_->setValue(seedBox_->value() + 1); });
-    connect(watchBox_, &QComboBox::activated, this, [this](int i) {
-        static const char* what[] = {"champion", "best", "selected"};
-        emit watchRequested(what[i]);
-    });
+    connect(watchBox_, &QComboBox::activated, this,
+            [this](int i) { emit watchRequested(watchChoices().value(i)); });
     connect(sonar, &QCheckBox::toggled, room_, &simview::RoomView::setShowSonar);
     connect(ir, &QCheckBox::toggled, room_, &simview::RoomView::setShowIr);
     connect(path, &QCheckBox::toggled, room_, &simview::RoomView::setShowPath);
@@ -186,8 +193,24 @@ void EpisodePlayer::watch(const core::RuleSet& rs, const QString& who, std::uint
 
 void EpisodePlayer::watch(const core::RuleSet& rs, const QString& who) {
     rules_ = rs;
+    baseline_.clear();
     title_->setText(who);
     ruleModel_->setRuleSet(rs);
+    rerun();
+}
+
+void EpisodePlayer::setWatchChoice(const QString& what) {
+    QSignalBlocker block(watchBox_);
+    if (watchChoices().contains(what))
+        watchBox_->setCurrentIndex(int(watchChoices().indexOf(what)));
+}
+
+void EpisodePlayer::watchBaseline(const std::string& name, const QString& who) {
+    if (!core::makeBaseline(name)) return;
+    rules_ = core::RuleSet{};
+    baseline_ = name;
+    title_->setText(who);
+    ruleModel_->setRuleSet(rules_);
     rerun();
 }
 
@@ -196,8 +219,13 @@ void EpisodePlayer::rerun() {
     const core::TrialSeeds seeds = core::trialSeeds(experiment_.masterSeed, core::Stream::User,
                                                     {std::uint64_t(seedBox_->value())});
     trace_ = core::Trace{};
-    core::runTrial(rules_, experiment_.task, experiment_.testProfile, seeds,
-                   experiment_.ga.interpreter, &trace_);
+    if (auto baseline = baseline_.empty() ? nullptr : core::makeBaseline(baseline_))
+        core::runEpisode(experiment_.task, experiment_.testProfile,
+                         core::generateLayout(experiment_.task, seeds.layout), *baseline,
+                         seeds.noise, seeds.decision, &trace_);
+    else
+        core::runTrial(rules_, experiment_.task, experiment_.testProfile, seeds,
+                       experiment_.ga.interpreter, &trace_);
     const auto& r = trace_.result;
     outcome_->setText(
         QString("<b>%1</b> after %2 steps, payoff %3 — %4 profile<br><small>layout seed %5</small>")
@@ -232,9 +260,11 @@ void EpisodePlayer::showStep(int k) {
         for (std::size_t a = 0; a < core::kAttrCount; ++a)
             sensors_->item(int(a), 1)->setText(
                 QString::number(s.sensors[a], 'f', a == std::size_t(core::Attr::Time) ? 0 : 1));
-        sensors_->item(int(core::kAttrCount), 1)->setText(QString::number(s.decision.action.speed));
+        // One decimal: baselines command continuous rates, rules grid values.
+        sensors_->item(int(core::kAttrCount), 1)
+            ->setText(QString::number(s.decision.action.speed, 'f', 1));
         sensors_->item(int(core::kAttrCount) + 1, 1)
-            ->setText(QString::number(s.decision.action.turn));
+            ->setText(QString::number(s.decision.action.turn + 0.0, 'f', 1));
         const int rule = s.decision.turnRule >= 0 ? s.decision.turnRule : s.decision.speedRule;
         ruleModel_->setHighlight(rule, s.decision.match == core::MatchKind::Partial);
         if (rule >= 0) ruleTable_->scrollTo(ruleModel_->index(rule, 0));

@@ -40,6 +40,10 @@ public:
     void watch(const core::RuleSet& rs, const QString& who, std::uint64_t layoutSeed);
     /// Watches rs on the current trial seed.
     void watch(const core::RuleSet& rs, const QString& who);
+    /// Shows `what` (as in watchRequested) in the Watch box without emitting anything.
+    void setWatchChoice(const QString& what);
+    /// Watches a hand-coded baseline (core::makeBaseline name) on the current trial seed.
+    void watchBaseline(const std::string& name, const QString& who);
 
     void play();
     void pause();
@@ -52,7 +56,8 @@ public:
     simview::RoomView* roomView() const { return room_; }
 
 signals:
-    /// The user asked for a different thing to watch ("champion", "best", "selected").
+    /// The user asked for a different thing to watch ("champion", "best", "selected",
+    /// "baseline:gap", "baseline:side-aware").
     void watchRequested(const QString& what);
 
 private:
@@ -62,6 +67,7 @@ private:
 
     core::Experiment experiment_;
     core::RuleSet rules_;
+    std::string baseline_;  ///< when set, the baseline replaces rules_
     core::Trace trace_;
     int step_ = 0;
     bool autoPlay_ = false;

@@ -1,6 +1,7 @@
 // samuel-studio: the desktop application.
 //   samuel-studio [EXPERIMENT] [--run EXPERIMENT] [--out DIR] [--exit-when-done]
-//                 [--threads N] [--screenshot FILE [--screenshot-at GEN [--screenshot-delay MS]]]
+//                 [--threads N] [--watch WHAT]
+//                 [--screenshot FILE [--screenshot-at GEN [--screenshot-delay MS]]]
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QScreen>
@@ -33,7 +34,10 @@ int main(int argc, char** argv) {
                               "generation", "-1");
     QCommandLineOption shotDelay("screenshot-delay", "Milliseconds to wait after --screenshot-at.",
                                  "ms", "300");
-    cli.addOptions({run, out, exitWhenDone, threads, shot, shotAt, shotDelay});
+    QCommandLineOption watch(
+        "watch", "What the room view shows: champion, best, baseline:gap or baseline:side-aware.",
+        "what");
+    cli.addOptions({run, out, exitWhenDone, threads, watch, shot, shotAt, shotDelay});
     cli.process(app);
 
     samuel::app::MainWindow w;
@@ -41,6 +45,7 @@ int main(int argc, char** argv) {
     const QString experiment = cli.isSet(run) ? cli.value(run) : cli.positionalArguments().value(0);
     if (!experiment.isEmpty() && !w.openExperiment(experiment)) return 1;
     w.show();
+    if (cli.isSet(watch)) w.watch(cli.value(watch));
 
     const QString shotFile = cli.value(shot);
     const int shotGen = cli.value(shotAt).toInt();

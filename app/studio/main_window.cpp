@@ -295,10 +295,23 @@ void MainWindow::onGeneration(const GenerationUpdate& u) {
         QString("elapsed %1, about %2 left").arg(clock(u.elapsedSeconds), clock(left)));
     // Follow the champion when it changes, unless the user is watching a chosen member;
     // an unchanged champion keeps playing where it is.
-    if (first || (selectedRow_ < 0 && u.champion.generation != watchedChampion_)) watch("champion");
+    if (!watchingBaseline_ &&
+        (first || (selectedRow_ < 0 && u.champion.generation != watchedChampion_)))
+        watch("champion");
 }
 
 void MainWindow::watch(const QString& what) {
+    player_->setWatchChoice(what);
+    if (what.startsWith("baseline:")) {
+        // A fixed reference: it stays on show until the user picks something else.
+        watchingBaseline_ = true;
+        const QString name = what.mid(9);
+        player_->watchBaseline(
+            name.toStdString(),
+            QString("Baseline '%1': a hand-coded reactive controller, no rules").arg(name));
+        return;
+    }
+    watchingBaseline_ = false;
     if (!haveUpdate_) return;
     if (what == "selected") {
         if (const core::MemberSummary* m = population_->member(selectedRow_))

@@ -34,6 +34,9 @@ public:
     bool startRun(const QString& outDir = {});
     /// Continues the run in dir.
     bool resumeRun(const QString& dir);
+    /// Shows "champion", "best", "selected" (the population row chosen) or a baseline
+    /// ("baseline:gap", "baseline:side-aware") in the room view.
+    void watch(const QString& what);
 
     const core::Experiment& experiment() const { return experiment_; }
     LearnerController* controller() const { return controller_; }
@@ -50,7 +53,6 @@ private:
     void setExperiment(const core::Experiment& e, const QString& path);
     void updateActions();
     void onGeneration(const GenerationUpdate& u);
-    void watch(const QString& what);
     void addRecent(const QString& path);
     void rebuildRecentMenu();
     void saveExperimentAs();
@@ -79,7 +81,8 @@ private:
     bool haveUpdate_ = false;
     int selectedRow_ = -1;
     int watchedChampion_ = -1;  // generation of the champion on show
-    int firstGeneration_ = 0;   // of this session's updates, for the time-left estimate
+    bool watchingBaseline_ = false;
+    int firstGeneration_ = 0;  // of this session's updates, for the time-left estimate
 };
 
 }  // namespace samuel::app

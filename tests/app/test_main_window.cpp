@@ -9,6 +9,7 @@
 #include "app/studio/population_model.h"
 #include "learn/run_directory.h"
 #include "resources.h"
+#include "sim/baselines.h"
 
 using namespace samuel;
 
@@ -40,6 +41,24 @@ private slots:
         QVERIFY(w.experiment().seedFiles.size() >= 5);
         QCOMPARE(w.controller()->state(), app::LearnerController::State::Idle);
         QVERIFY(!w.player()->trace().steps.empty());  // the best seed is on show at once
+    }
+
+    void watchingABaselinePlaysItsEpisode() {
+        app::MainWindow w;
+        const core::Trace seedTrace = w.player()->trace();
+        emit w.player()->watchRequested("baseline:gap");
+        const core::Trace& t = w.player()->trace();
+        QVERIFY(!t.steps.empty());
+        QVERIFY(!(t == seedTrace));
+        for (const auto& s : t.steps) QCOMPARE(s.decision.turnRule, -1);  // no rules behind it
+        // The same trial as `samuel test --controller gap` trial 0 of stream User.
+        const core::Experiment& e = w.experiment();
+        const auto seeds = core::trialSeeds(e.masterSeed, core::Stream::User, {0});
+        auto gap = core::makeBaseline("gap");
+        const core::EpisodeResult r =
+            core::runEpisode(e.task, e.testProfile, core::generateLayout(e.task, seeds.layout),
+                             *gap, seeds.noise, seeds.decision);
+        QCOMPARE(t.result, r);
     }
 
     void smallRunEmitsRecordsAndTheChartGainsPoints() {
