@@ -33,7 +33,8 @@ Action addReplay(CLI::App& app) {
             throw std::runtime_error("give --rules FILE or --controller NAME");
         auto baseline = o->controller.empty() ? nullptr : core::makeBaseline(o->controller);
         if (!o->controller.empty() && !baseline)
-            throw std::runtime_error("unknown controller '" + o->controller + "'");
+            throw std::runtime_error("unknown controller '" + o->controller +
+                                     "'; known: " + core::baselineNameList());
         const core::RuleSet rs = o->rules.empty() ? core::RuleSet{} : core::loadRuleSet(o->rules);
         const core::Profile profile = core::loadProfile(o->profile);
         const core::Task task;

@@ -26,8 +26,7 @@ Action addTest(CLI::App& app) {
         int threads = 0;
     };
     auto o = std::make_shared<Opts>();
-    std::string names;
-    for (auto n : core::baselineNames()) names += (names.empty() ? "" : ", ") + std::string(n);
+    const std::string names = core::baselineNameList();
     auto* rulesOpt = cmd->add_option("--rules", o->rules, "Rule file");
     auto* ctrlOpt = cmd->add_option("--controller", o->controller,
                                     "A hand-coded baseline instead of rules: " + names);

@@ -66,6 +66,9 @@ MainWindow::MainWindow(QWidget* parent)
     restoreGeometry(settings.value("window/geometry").toByteArray());
     overlayAct_->setChecked(settings.value("chart/paperOverlay", true).toBool());
     baselinesAct_->setChecked(settings.value("chart/baselines", true).toBool());
+    // setChecked emits nothing when the state does not change: apply both explicitly.
+    chart_->setPaperOverlay(overlayAct_->isChecked());
+    chart_->setBaselinesShown(baselinesAct_->isChecked());
     rebuildRecentMenu();
     if (!openExperiment(paperExperimentPath(), true)) setExperiment(core::Experiment{}, {});
     updateActions();

@@ -81,6 +81,12 @@ std::vector<std::string_view> baselineNames() {
     return {"heading", "gap", "side-aware", "side-aware-no-compare"};
 }
 
+std::string baselineNameList() {
+    std::string out;
+    for (auto n : baselineNames()) out += (out.empty() ? "" : ", ") + std::string(n);
+    return out;
+}
+
 std::unique_ptr<Controller> makeBaseline(std::string_view name) {
     if (name == "heading") return std::make_unique<HeadingController>();
     if (name == "gap") return std::make_unique<GapController>();

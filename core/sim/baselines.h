@@ -62,6 +62,9 @@ private:
 /// Names accepted by makeBaseline: "heading", "gap", "side-aware", "side-aware-no-compare".
 std::vector<std::string_view> baselineNames();
 
+/// The names as one comma-separated list, for help texts and errors.
+std::string baselineNameList();
+
 /// A new controller by name, or nullptr for an unknown name.
 std::unique_ptr<Controller> makeBaseline(std::string_view name);
 
