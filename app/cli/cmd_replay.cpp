@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "learn/experiment.h"
 #include "learn/trials.h"
 #include "rules/rule_text.h"
 #include "sim/baselines.h"
@@ -15,6 +16,7 @@ Action addReplay(CLI::App& app) {
     struct Opts {
         std::string rules;
         std::string controller;
+        std::string experiment;
         std::string profile = "paper";
         std::uint64_t layoutSeed = 0;
         bool json = false;
@@ -26,7 +28,10 @@ Action addReplay(CLI::App& app) {
     cmd->add_option("--layout-seed", o->layoutSeed,
                     "Layout seed (as printed by samuel test --json)")
         ->required();
-    cmd->add_option("--profile", o->profile, "Profile name or JSON file");
+    auto* profileOpt = cmd->add_option("--profile", o->profile, "Profile name or JSON file");
+    cmd->add_option("--experiment", o->experiment,
+                    "Take the task, the interpreter settings and (without --profile) the test "
+                    "profile from this experiment");
     cmd->add_flag("--json", o->json, "Print one JSON object");
     return [=]() {
         if (o->rules.empty() == o->controller.empty())
@@ -36,8 +41,16 @@ Action addReplay(CLI::App& app) {
             throw std::runtime_error("unknown controller '" + o->controller +
                                      "'; known: " + core::baselineNameList());
         const core::RuleSet rs = o->rules.empty() ? core::RuleSet{} : core::loadRuleSet(o->rules);
-        const core::Profile profile = core::loadProfile(o->profile);
-        const core::Task task;
+        core::Task task;
+        core::InterpreterOptions interpreter;
+        std::string profileName = o->profile;
+        if (!o->experiment.empty()) {
+            const core::Experiment e = core::loadExperiment(o->experiment);
+            task = e.task;
+            interpreter = e.ga.interpreter;
+            if (profileOpt->count() == 0) profileName = e.testProfileName;
+        }
+        const core::Profile profile = core::loadProfile(profileName);
         core::TrialSeeds seeds;
         seeds.layout = o->layoutSeed;
         seeds.noise = core::deriveSeed(seeds.layout, core::Stream::Noise);
@@ -47,7 +60,7 @@ Action addReplay(CLI::App& app) {
             core::runEpisode(task, profile, core::generateLayout(task, seeds.layout), *baseline,
                              seeds.noise, seeds.decision, &trace);
         else
-            core::runTrial(rs, task, profile, seeds, {}, &trace);
+            core::runTrial(rs, task, profile, seeds, interpreter, &trace);
         const auto& names = core::defaultAttributes().attrs;
         if (o->json) {
             nlohmann::json steps = nlohmann::json::array();

@@ -33,7 +33,8 @@ Action addTest(CLI::App& app) {
     rulesOpt->excludes(ctrlOpt);
     cmd->add_option(
         "--experiment", o->experiment,
-        "Take the task (and, without --profile, the test profile) from this experiment");
+        "Take the task, the interpreter settings and (without --profile) the test profile from "
+        "this experiment");
     cmd->add_option("--trials", o->trials, "Number of trials")->check(CLI::Range(1, 1000000));
     auto* profileOpt = cmd->add_option("--profile", o->profile, "Profile name or JSON file");
     cmd->add_option("--seed", o->seed, "Master seed of the trial layouts");
@@ -48,10 +49,12 @@ Action addTest(CLI::App& app) {
         if (!o->controller.empty() && o->learn)
             throw std::runtime_error("--learn needs --rules: a baseline has no strengths");
         core::Task task;
+        core::InterpreterOptions interpreter;
         std::string profileName = o->profile;
         if (!o->experiment.empty()) {
             const core::Experiment e = core::loadExperiment(o->experiment);
             task = e.task;
+            interpreter = e.ga.interpreter;
             if (profileOpt->count() == 0) profileName = e.testProfileName;
         }
         core::RuleSet rs = o->rules.empty() ? core::RuleSet{} : core::loadRuleSet(o->rules);
@@ -63,7 +66,7 @@ Action addTest(CLI::App& app) {
         std::vector<core::EpisodeResult> results(o->trials);
         if (o->learn) {
             for (int t = 0; t < o->trials; ++t) {
-                auto rec = core::runTrial(rs, task, profile, seeds[t], {});
+                auto rec = core::runTrial(rs, task, profile, seeds[t], interpreter);
                 core::shareProfit(rs, rec.active, rec.result.payoff, {});
                 results[t] = rec.result;
             }
@@ -76,7 +79,7 @@ Action addTest(CLI::App& app) {
             });
         } else {
             core::parallelFor(results.size(), o->threads, [&](std::size_t t) {
-                results[t] = core::runTrial(rs, task, profile, seeds[t], {}).result;
+                results[t] = core::runTrial(rs, task, profile, seeds[t], interpreter).result;
             });
         }
         core::TrialSummary sum;

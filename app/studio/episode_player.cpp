@@ -21,13 +21,13 @@
 
 namespace samuel::app {
 
-namespace {
-// What the Watch box offers, in its order, as watchRequested names them.
-const QStringList& watchChoices() {
+const QStringList& EpisodePlayer::watchChoices() {
     static const QStringList choices = {"champion", "best", "selected", "baseline:gap",
                                         "baseline:side-aware"};
     return choices;
 }
+
+namespace {
 
 // Playback rates in decisions per second; the last is "as fast as it draws".
 constexpr int kRates[] = {1, 2, 5, 10, 20, 50, 0};

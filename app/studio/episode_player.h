@@ -3,6 +3,7 @@
 /// from real time to as fast as it draws, a timeline to scrub the recorded episode, and beside
 /// it the virtual sensors and the rule that fired, highlighted in the rule set.
 
+#include <QStringList>
 #include <QWidget>
 #include <cstdint>
 
@@ -40,6 +41,8 @@ public:
     void watch(const core::RuleSet& rs, const QString& who, std::uint64_t layoutSeed);
     /// Watches rs on the current trial seed.
     void watch(const core::RuleSet& rs, const QString& who);
+    /// What the Watch box offers, in its order, as watchRequested names them.
+    static const QStringList& watchChoices();
     /// Shows `what` (as in watchRequested) in the Watch box without emitting anything.
     void setWatchChoice(const QString& what);
     /// Watches a hand-coded baseline (core::makeBaseline name) on the current trial seed.

@@ -45,7 +45,11 @@ int main(int argc, char** argv) {
     const QString experiment = cli.isSet(run) ? cli.value(run) : cli.positionalArguments().value(0);
     if (!experiment.isEmpty() && !w.openExperiment(experiment)) return 1;
     w.show();
-    if (cli.isSet(watch)) w.watch(cli.value(watch));
+    if (cli.isSet(watch) && !w.watch(cli.value(watch))) {
+        std::fprintf(stderr, "samuel-studio: --watch: unknown '%s'\n",
+                     qPrintable(cli.value(watch)));
+        return 1;
+    }
 
     const QString shotFile = cli.value(shot);
     const int shotGen = cli.value(shotAt).toInt();

@@ -234,6 +234,8 @@ void MainWindow::setExperiment(const core::Experiment& e, const QString& path) {
     chart_->setBaselines(core::measureBaselines(e));
     population_->setPopulation({}, 0);
     haveUpdate_ = false;
+    watchingBaseline_ = false;
+    player_->setWatchChoice("champion");  // the seed on show until the champion exists
     player_->setExperiment(e);
     // Show the best seed straight away, so the room is never empty.
     if (!e.seedFiles.empty()) {
@@ -303,25 +305,27 @@ void MainWindow::onGeneration(const GenerationUpdate& u) {
         watch("champion");
 }
 
-void MainWindow::watch(const QString& what) {
-    player_->setWatchChoice(what);
+bool MainWindow::watch(const QString& what) {
+    if (!EpisodePlayer::watchChoices().contains(what)) return false;
     if (what.startsWith("baseline:")) {
+        const QString name = what.mid(9);
         // A fixed reference: it stays on show until the user picks something else.
         watchingBaseline_ = true;
-        const QString name = what.mid(9);
+        player_->setWatchChoice(what);
         player_->watchBaseline(
             name.toStdString(),
             QString("Baseline '%1': a hand-coded reactive controller, no rules").arg(name));
-        return;
+        return true;
     }
     watchingBaseline_ = false;
-    if (!haveUpdate_) return;
+    player_->setWatchChoice(what);
+    if (!haveUpdate_) return true;  // the seed stays on show; the first generation follows
     if (what == "selected") {
         if (const core::MemberSummary* m = population_->member(selectedRow_))
             player_->watch(m->ruleSet, QString("%1 (fitness %2)")
                                            .arg(QString::fromStdString(m->name))
                                            .arg(m->fitness, 0, 'f', 3));
-        return;
+        return true;
     }
     selectedRow_ = what == "champion" ? -1 : selectedRow_;
     if (what == "champion" && last_.champion.generation >= 0) {
@@ -336,6 +340,7 @@ void MainWindow::watch(const QString& what) {
                                       .arg(last_.record.generation)
                                       .arg(QString::fromStdString(m.name)));
     }
+    return true;
 }
 
 void MainWindow::updateActions() {

@@ -36,7 +36,8 @@ public:
     bool resumeRun(const QString& dir);
     /// Shows "champion", "best", "selected" (the population row chosen) or a baseline
     /// ("baseline:gap", "baseline:side-aware") in the room view.
-    void watch(const QString& what);
+    /// False (and nothing changes) for an unknown name.
+    bool watch(const QString& what);
 
     const core::Experiment& experiment() const { return experiment_; }
     LearnerController* controller() const { return controller_; }

@@ -5,6 +5,13 @@
 
 namespace samuel::core {
 
+namespace {
+// Specificity raises a bid; dividing keeps that true for the rare negative strength.
+double scaledBid(double strength, double scale) {
+    return strength >= 0 ? strength * scale : strength / scale;
+}
+}  // namespace
+
 Interpreter::Interpreter(const RuleSet& rs, InterpreterOptions options)
     : rs_(rs), options_(options) {
     begin_.reserve(rs.rules.size() + 1);
@@ -72,7 +79,7 @@ Decision Interpreter::decide(const SensorState& s, const Action& previous) {
             const Rule& rule = rs_.rules[r];
             if (!rule.sets[a]) continue;
             const double v = rule.value[a];
-            const double st = rule.stats[a].strength * bidScale_[r];
+            const double st = scaledBid(rule.stats[a].strength, bidScale_[r]);
             int k = 0;
             while (k < nv && vals[k] != v) ++k;
             if (k == nv) {
@@ -115,7 +122,7 @@ Decision Interpreter::decide(const SensorState& s, const Action& previous) {
             const Rule& rule = rs_.rules[r];
             if (!rule.sets[a] || rule.value[a] != chosen) continue;
             active_[r] |= static_cast<std::uint8_t>(1u << a);
-            const double bid = rule.stats[a].strength * bidScale_[r];
+            const double bid = scaledBid(rule.stats[a].strength, bidScale_[r]);
             if (firedRule < 0 || bid > firedStrength) firedRule = r, firedStrength = bid;
         }
         if (a == static_cast<std::size_t>(Act::Speed)) {

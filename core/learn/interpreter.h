@@ -17,8 +17,8 @@ struct InterpreterOptions {
     /// 0: greedy on the highest bid with a random tie-break (SAMUEL-97's default);
     /// k > 0: roulette on bid^k.
     double rouletteBias = 0.0;
-    /// SAMUEL-97's specificity_bid: a rule bids strength·(1 + w·specificity), specificity being
-    /// the share of the sensor space its conditions exclude (0 for a rule without conditions).
+    /// SAMUEL-97's specificity_bid: a rule bids strength·(1 + w·specificity) (see
+    /// specificity(); a negative strength is divided instead, so specificity always helps).
     /// 0 (the default) bids plain strength.
     double specificityBid = 0.0;
     bool recordFirings = false;  ///< keep a Firing per step (for the rule operators)
@@ -80,8 +80,9 @@ struct CreditOptions {
 void shareProfit(RuleSet& rs, const std::vector<std::uint8_t>& active, double payoff,
                  const CreditOptions& options);
 
-/// The share of the sensor space a rule's conditions exclude, averaged over all attributes:
-/// 0 for a rule without conditions, 1 for one that pins every attribute to a point.
+/// The fraction of each attribute's range a rule's conditions exclude, averaged over all
+/// attributes (unconstrained ones count 0): 0 for a rule without conditions, 1 for one that
+/// pins every attribute to a point.
 double specificity(const Rule& rule, const AttributeTable& table = defaultAttributes());
 
 /// One statistic update: μ ← (1−α)μ + αr, σ² ← (1−α)σ² + α(μ_old−r)², strength = μ − β·σ.

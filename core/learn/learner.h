@@ -92,6 +92,7 @@ public:
     /// Replaces member i's rule set between generations (e.g. an edited one from the GUI).
     void injectRuleSet(std::size_t i, RuleSet rs);
     void setThreads(int threads) { threads_ = threads; }
+    int threads() const { return threads_; }
 
     /// Everything needed to resume, as JSON (rule sets in the text format).
     nlohmann::json checkpointJson() const;

@@ -179,8 +179,13 @@ std::optional<Rule> specializeRule(const Rule& r, const SensorState& x, const At
             const auto a = static_cast<Attr>(i);
             if (r.find(a)) continue;
             const AttributeInfo& info = t[a];
-            const double v =
-                info.cyclic ? wrapValue(x[i], info) : std::clamp(x[i], info.min, info.max);
+            if (info.cyclic) {
+                // A cyclic attribute has no ends to move: half its circle, centred on v.
+                const double v = wrapValue(x[i], info), quarter = (info.max - info.min) / 4;
+                store(c, a, {v - quarter, v + quarter}, t);
+                continue;
+            }
+            const double v = std::clamp(x[i], info.min, info.max);
             store(c, a,
                   {snapOutward(info, (info.min + v) / 2, true),
                    snapOutward(info, (info.max + v) / 2, false)},

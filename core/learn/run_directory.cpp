@@ -59,7 +59,7 @@ std::vector<BaselineScore> RunDirectory::start(const Learner& learner) {
     writeFileAtomic(dir_ / "checkpoint.json", learner.checkpointJson().dump() + "\n");
     writeFileAtomic(dir_ / "curve.csv", curveCsv(learner.curve()));
     log("run started: experiment '" + e.name + "', master seed " + std::to_string(e.masterSeed));
-    const std::vector<BaselineScore> scores = measureBaselines(e);
+    const std::vector<BaselineScore> scores = measureBaselines(e, learner.threads());
     nlohmann::json j = {{"trials", e.protocol.finalTrials}, {"baselines", nlohmann::json::array()}};
     std::string line =
         "baselines on the " + std::to_string(e.protocol.finalTrials) + " test trials:";

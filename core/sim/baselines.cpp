@@ -10,8 +10,13 @@ double at(const SensorState& s, Attr a) {
     return s[static_cast<std::size_t>(a)];
 }
 
+double wrapDeg(double d) {
+    return std::remainder(d, 360.0);  // into [-180, 180]
+}
+
 // Turns toward a close flank are cut to straight ahead; very close ones push away.
 double guardFlanks(double turn, double left, double right, double flank) {
+    if (left < flank / 2 && right < flank / 2) return 0;  // squeezed: turn toward neither
     if (left < flank) turn = std::min(turn, left < flank / 2 ? -20.0 : 0.0);
     if (right < flank) turn = std::max(turn, right < flank / 2 ? 20.0 : 0.0);
     return turn;
@@ -29,11 +34,13 @@ Decision GapController::decide(const SensorState& s, const Action& previous) {
                           sonar[(k + 1) % kRangeSensors] > p_.clearSide &&
                           sonar[(k + kRangeSensors - 1) % kRangeSensors] > p_.clearSide;
         if (!open) continue;
-        const double dir = k * kSector > 180 ? k * kSector - 360 : k * kSector;
-        // Within an open sector any heading will do: take the one closest to the goal.
-        const double cand = std::clamp(bearing, dir - kSector / 2, dir + kSector / 2);
-        const double cost = std::fabs(cand - bearing);
-        if (cost < bestCost) bestCost = cost, target = cand;
+        const double dir = k * kSector;
+        // Within an open sector any heading will do: take the one closest to the goal,
+        // measuring the goal's offset from the sector's axis the short way round.
+        const double rel = wrapDeg(bearing - dir);
+        const double within = std::clamp(rel, -kSector / 2, kSector / 2);
+        const double cost = std::fabs(rel - within);
+        if (cost < bestCost) bestCost = cost, target = wrapDeg(dir + within);
     }
     Decision d;
     if (bestCost > 1e8) {

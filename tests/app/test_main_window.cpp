@@ -59,6 +59,13 @@ private slots:
             core::runEpisode(e.task, e.testProfile, core::generateLayout(e.task, seeds.layout),
                              *gap, seeds.noise, seeds.decision);
         QCOMPARE(t.result, r);
+        // Unknown names change nothing; opening an experiment puts its best seed back on show.
+        QVERIFY(!w.watch("baseline:nosuch"));
+        QVERIFY(!w.watch("nonsense"));
+        QCOMPARE(w.player()->trace().result, r);
+        QVERIFY(w.openExperiment(
+            QString::fromStdString(core::resourcePath("experiments/paper.experiment.json"))));
+        QVERIFY(w.player()->trace() == seedTrace);
     }
 
     void smallRunEmitsRecordsAndTheChartGainsPoints() {

@@ -65,11 +65,17 @@ case "$test" in
     "$samuel" test --controller side-aware --experiment "$res/experiments/paper.experiment.json" --trials 20 --json > "$tmp/c.json" || fail "baseline test failed"
     has "$tmp/c.json" '"controller": "side-aware"'
     has "$tmp/c.json" '"profile": "paper"'
+    # The experiment's task and test profile both reach the trials.
+    echo '{"name": "short", "test_profile": "reality", "task": {"max_steps": 30}}' > "$tmp/short.experiment.json"
+    "$samuel" test --controller gap --experiment "$tmp/short.experiment.json" --trials 10 --json > "$tmp/s.json" || fail "test --experiment failed"
+    has "$tmp/s.json" '"profile": "reality"'
+    ! grep -Eq '"steps": (3[1-9]|[4-9][0-9])' "$tmp/s.json" || fail "max_steps of the experiment ignored"
     "$samuel" test --controller nosuch --trials 5 2> "$tmp/e"; [[ $? -eq 1 ]] || fail "unknown controller accepted"
     has "$tmp/e" "unknown controller 'nosuch'"
     "$samuel" test --trials 5 2> "$tmp/e"; [[ $? -eq 1 ]] || fail "neither --rules nor --controller accepted"
     has "$tmp/e" "give --rules FILE or --controller NAME"
     "$samuel" test --controller gap --learn --trials 5 2> "$tmp/e"; [[ $? -eq 1 ]] || fail "--learn accepted for a baseline"
+    has "$tmp/e" "--learn needs --rules"
     exit 0 ;;
   replay)
     "$samuel" replay --rules "$res/seeds/dodge-and-seek.rules" --layout-seed 4544504273300784341 > "$tmp/r" || fail "replay failed"

@@ -57,6 +57,20 @@ private slots:
         g.observe(open);
         QCOMPARE(g.decide(s, {}).action.speed, 5.0);
         QCOMPARE(g.decide(s, {}).action.turn, 0.0);
+        // Only the rear sector open, the goal behind and slightly right: turn right, the
+        // short way round through -180.
+        RawSensors rear = open;
+        rear.sonar.fill(50);
+        rear.sonar[8] = 240;
+        g.observe(rear);
+        s[size_t(Attr::Bearing)] = -175;
+        QCOMPARE(g.decide(s, {}).action.turn, -40.0);
+        s[size_t(Attr::Bearing)] = 175;
+        QCOMPARE(g.decide(s, {}).action.turn, 40.0);
+        // Squeezed between two close flanks it turns toward neither.
+        open.ir[2] = open.ir[14] = 3;
+        g.observe(open);
+        QCOMPARE(g.decide(s, {}).action.turn, 0.0);
     }
 
     void successRatesOnThePaperTask() {
@@ -67,7 +81,7 @@ private slots:
         const double side = successRate("side-aware", task, 300);
         const double heading = successRate("heading", task, 300);
         qInfo("gap %.3f side-aware %.3f heading %.3f", gap, side, heading);
-        QVERIFY2(gap >= 0.83 && gap <= 0.95, qPrintable(QString::number(gap)));
+        QVERIFY2(gap >= 0.81 && gap <= 0.93, qPrintable(QString::number(gap)));
         QVERIFY2(side >= 0.73 && side <= 0.89, qPrintable(QString::number(side)));
         QVERIFY(heading < side && side < gap);
     }
