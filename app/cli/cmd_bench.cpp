@@ -82,7 +82,8 @@ double interpreterNsPerDecision(int reps) {
     return median(ns);
 }
 
-// Wall time of one whole paper experiment (every generation, checkpoints written).
+// Wall time of one whole paper experiment as `samuel learn` runs it: baselines, every
+// generation with its checkpoint, and the champion's fresh re-test.
 double paperRunSeconds(int threads) {
     core::Experiment e =
         core::loadExperiment(core::resourcePath("experiments/paper.experiment.json"));
@@ -94,6 +95,7 @@ double paperRunSeconds(int threads) {
     core::RunDirectory rd(dir, false);
     rd.start(learner);
     while (!learner.finished()) rd.record(learner, *learner.step(), 0.0);
+    rd.finish(learner);  // the champion's fresh re-test, as samuel learn ends
     const double s = std::chrono::duration<double>(Clock::now() - t0).count();
     std::filesystem::remove_all(dir);
     return s;

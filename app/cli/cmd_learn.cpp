@@ -60,8 +60,7 @@ Action addLearn(CLI::App& app) {
             if (!o->quiet) {
                 std::string line = "baselines on the Figure-2 test trials:";
                 for (const auto& b : baselines)
-                    line +=
-                        "  " + b.name + " " + formatNumber(100 * b.summary.successRate()) + " %";
+                    line += "  " + b.name + " " + percent(b.summary.successRate());
                 std::cerr << line << "\n";
             }
         }
@@ -91,12 +90,9 @@ Action addLearn(CLI::App& app) {
                 std::cerr << line << "\n";
             }
         }
-        const Champion& c = learner->champion();
-        std::cout << "champion: generation " << c.generation << ", "
-                  << formatNumber(100 * c.successRate) << " % on "
-                  << learner->experiment().protocol.finalTrials << " test trials -> "
+        const TrialSummary fresh = dir.finish(*learner);
+        std::cout << RunDirectory::championLine(*learner, fresh) << " -> "
                   << (dir.path() / "champion.rules").string() << "\n";
-        dir.log("run finished");
         return 0;
     };
 }

@@ -55,7 +55,7 @@ signals:
     void generationFinished(const samuel::app::GenerationUpdate& update);
     void pausedChanged(bool paused);
     void failed(const QString& message);
-    void completed();
+    void completed(const QString& championLine);
 
 protected:
     void run() override {
@@ -87,8 +87,9 @@ protected:
                 QMutexLocker lock(&mutex_);
                 if (stepsLeft_ > 0 && --stepsLeft_ == 0) paused_ = true;
             }
-            dir_->log("run finished");
-            emit completed();
+            const core::TrialSummary fresh = dir_->finish(*learner_);
+            emit completed(
+                QString::fromStdString(core::RunDirectory::championLine(*learner_, fresh)));
         } catch (const std::exception& e) {
             emit failed(QString::fromStdString(e.what()));
         }
@@ -137,9 +138,9 @@ void LearnerController::launch(std::unique_ptr<LearnerWorker> worker) {
         setState(State::Idle);
         emit failed(m);
     });
-    connect(worker_.get(), &LearnerWorker::completed, this, [this]() {
+    connect(worker_.get(), &LearnerWorker::completed, this, [this](const QString& line) {
         setState(State::Finished);
-        emit runFinished();
+        emit runFinished(line);
     });
     if (threads_) worker_->setThreads(threads_);
     setState(State::Running);

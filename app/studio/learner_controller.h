@@ -54,7 +54,8 @@ signals:
     void generationFinished(const samuel::app::GenerationUpdate& update);
     void stateChanged(samuel::app::LearnerController::State state);
     void failed(const QString& message);
-    void runFinished();
+    /// The run ended; championLine says how the champion did on fresh trials.
+    void runFinished(const QString& championLine);
 
 private:
     void launch(std::unique_ptr<LearnerWorker> worker);

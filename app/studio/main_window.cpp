@@ -57,8 +57,9 @@ MainWindow::MainWindow(QWidget* parent)
     });
     connect(controller_, &LearnerController::failed, this,
             [this](const QString& m) { QMessageBox::critical(this, "Run failed", m); });
-    connect(controller_, &LearnerController::runFinished, this, [this] {
-        statusBar()->showMessage("Run finished — results in " + controller_->runDirectory(), 0);
+    connect(controller_, &LearnerController::runFinished, this, [this](const QString& line) {
+        statusBar()->showMessage(
+            "Run finished — " + line + " — results in " + controller_->runDirectory(), 0);
     });
     connect(player_, &EpisodePlayer::watchRequested, this, &MainWindow::watch);
 

@@ -1,6 +1,7 @@
 #include "learn/run_directory.h"
 
 #include <chrono>
+#include <cstdio>
 #include <ctime>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -68,7 +69,7 @@ std::vector<BaselineScore> RunDirectory::start(const Learner& learner) {
                                   {"success_rate", b.summary.successRate()},
                                   {"collisions", b.summary.collisions},
                                   {"timeouts", b.summary.timeouts}});
-        line += " " + b.name + " " + formatNumber(100 * b.summary.successRate()) + " %";
+        line += " " + b.name + " " + percent(b.summary.successRate());
     }
     writeFileAtomic(dir_ / "baselines.json", j.dump(2) + "\n");
     log(line);
@@ -95,6 +96,38 @@ void RunDirectory::record(const Learner& learner, const GenerationRecord& rec, d
                 formatNumber(rec.test200SuccessRate);
     line += " elapsed " + formatNumber(elapsed) + " s";
     log(line);
+}
+
+std::string percent(double rate) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.1f %%", 100 * rate);
+    return buf;
+}
+
+TrialSummary RunDirectory::finish(const Learner& learner, int freshTrials) {
+    const Champion& c = learner.champion();
+    TrialSummary fresh;
+    if (c.generation >= 0) fresh = learner.test(c.rules, Stream::FreshTest, freshTrials);
+    const nlohmann::json j = {{"champion",
+                               {{"generation", c.generation},
+                                {"test_trials", learner.experiment().protocol.finalTrials},
+                                {"test_success_rate", c.successRate},
+                                {"fresh_trials", fresh.trials},
+                                {"fresh_success_rate", fresh.successRate()},
+                                {"fresh_collisions", fresh.collisions},
+                                {"fresh_timeouts", fresh.timeouts}}}};
+    writeFileAtomic(dir_ / "summary.json", j.dump(2) + "\n");
+    log("run finished: " + championLine(learner, fresh));
+    return fresh;
+}
+
+std::string RunDirectory::championLine(const Learner& learner, const TrialSummary& fresh) {
+    const Champion& c = learner.champion();
+    if (c.generation < 0) return "no champion";
+    return "champion from generation " + std::to_string(c.generation) + ", " +
+           percent(c.successRate) + " on the " +
+           std::to_string(learner.experiment().protocol.finalTrials) + " test trials, " +
+           percent(fresh.successRate()) + " on " + std::to_string(fresh.trials) + " fresh trials";
 }
 
 Learner RunDirectory::resume(const std::filesystem::path& dir, int threads) {

@@ -1,7 +1,8 @@
 #pragma once
 /// The run directory of a learning run: experiment.json (resolved), curve.csv,
 /// champion.rules, checkpoint.json (rewritten atomically every generation), baselines.json
-/// (hand-coded reference behaviours on the same test trials) and run.log.
+/// (hand-coded reference behaviours on the same test trials), summary.json (the champion
+/// re-tested on fresh trials, at the end) and run.log.
 
 #include <filesystem>
 #include <string>
@@ -9,6 +10,9 @@
 #include "learn/learner.h"
 
 namespace samuel::core {
+
+/// A success rate as a percentage with one decimal, e.g. "67.8 %".
+std::string percent(double rate);
 
 /// Writes a learner's progress to a folder. Used by `samuel learn` and the GUI alike.
 class RunDirectory {
@@ -21,6 +25,12 @@ public:
     std::vector<BaselineScore> start(const Learner& learner);
     /// Records one generation: checkpoint first, then curve and champion, then the log line.
     void record(const Learner& learner, const GenerationRecord& rec, double elapsedSeconds);
+    /// Ends a finished run: tests the champion on `freshTrials` layouts no checkpoint has
+    /// seen (its 200-trial score is the best of many on the same layouts, so biased upward),
+    /// writes summary.json and logs the result. Returns the fresh test.
+    TrialSummary finish(const Learner& learner, int freshTrials = 1000);
+    /// One line for people: the champion's generation, test score and fresh score.
+    static std::string championLine(const Learner& learner, const TrialSummary& fresh);
     /// Appends a line to run.log.
     void log(const std::string& line);
 

@@ -92,7 +92,9 @@ case "$test" in
     "$samuel" learn --experiment "$tmp/small.experiment.json" --out "$tmp/run" > "$tmp/out" 2> "$tmp/progress" || fail "learn failed: $(cat "$tmp/progress")"
     has "$tmp/progress" "baselines on the Figure-2 test trials:  gap"
     has "$tmp/run/baselines.json" '"name": "side-aware"'
-    for f in experiment.json curve.csv champion.rules checkpoint.json run.log baselines.json; do [[ -s "$tmp/run/$f" ]] || fail "missing $f"; done
+    has "$tmp/out" "% on 1000 fresh trials"
+    has "$tmp/run/summary.json" '"fresh_success_rate"'
+    for f in experiment.json curve.csv champion.rules checkpoint.json run.log baselines.json summary.json; do [[ -s "$tmp/run/$f" ]] || fail "missing $f"; done
     has "$tmp/run/curve.csv" "generation,best_fitness,mean_fitness,worst_fitness,mean_rules"
     [[ $(wc -l < "$tmp/run/curve.csv") -eq 6 ]] || fail "curve.csv should have a header and 5 rows"
     has "$tmp/progress" "gen   4/4"
@@ -117,6 +119,7 @@ case "$test" in
       fi
       cmp -s "$tmp/whole/curve.csv" "$tmp/cut/curve.csv" || fail "curve differs after kill at $delay s"
       cmp -s "$tmp/whole/champion.rules" "$tmp/cut/champion.rules" || fail "champion differs after kill at $delay s"
+      cmp -s "$tmp/whole/summary.json" "$tmp/cut/summary.json" || fail "summary differs after kill at $delay s"
     done
     exit 0 ;;
   bad_experiment)
