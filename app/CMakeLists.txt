@@ -7,6 +7,7 @@ add_executable(samuel
   cli/cmd_test.cpp
   cli/cmd_learn.cpp
   cli/cmd_replay.cpp
+  cli/trial_subject.cpp
 )
 target_include_directories(samuel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(samuel PRIVATE samuel_core CLI11::CLI11 samuel_warnings)

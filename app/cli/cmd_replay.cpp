@@ -3,10 +3,9 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "learn/experiment.h"
+#include "cli/trial_subject.h"
 #include "learn/trials.h"
 #include "rules/rule_text.h"
-#include "sim/baselines.h"
 #include "sim/units.h"
 
 namespace samuel::app::cli {
@@ -14,53 +13,25 @@ namespace samuel::app::cli {
 Action addReplay(CLI::App& app) {
     auto* cmd = app.add_subcommand("replay", "Run one trial and print every step");
     struct Opts {
-        std::string rules;
-        std::string controller;
-        std::string experiment;
-        std::string profile = "paper";
+        TrialSubjectOptions subject;
         std::uint64_t layoutSeed = 0;
         bool json = false;
     };
     auto o = std::make_shared<Opts>();
-    auto* rulesOpt = cmd->add_option("--rules", o->rules, "Rule file");
-    cmd->add_option("--controller", o->controller, "A hand-coded baseline instead of rules")
-        ->excludes(rulesOpt);
+    addTrialSubjectOptions(cmd, o->subject);
     cmd->add_option("--layout-seed", o->layoutSeed,
                     "Layout seed (as printed by samuel test --json)")
         ->required();
-    auto* profileOpt = cmd->add_option("--profile", o->profile, "Profile name or JSON file");
-    cmd->add_option("--experiment", o->experiment,
-                    "Take the task, the interpreter settings and (without --profile) the test "
-                    "profile from this experiment");
     cmd->add_flag("--json", o->json, "Print one JSON object");
     return [=]() {
-        if (o->rules.empty() == o->controller.empty())
-            throw std::runtime_error("give --rules FILE or --controller NAME");
-        auto baseline = o->controller.empty() ? nullptr : core::makeBaseline(o->controller);
-        if (!o->controller.empty() && !baseline)
-            throw std::runtime_error("unknown controller '" + o->controller +
-                                     "'; known: " + core::baselineNameList());
-        const core::RuleSet rs = o->rules.empty() ? core::RuleSet{} : core::loadRuleSet(o->rules);
-        core::Task task;
-        core::InterpreterOptions interpreter;
-        std::string profileName = o->profile;
-        if (!o->experiment.empty()) {
-            const core::Experiment e = core::loadExperiment(o->experiment);
-            task = e.task;
-            interpreter = e.ga.interpreter;
-            if (profileOpt->count() == 0) profileName = e.testProfileName;
-        }
-        const core::Profile profile = core::loadProfile(profileName);
+        const TrialSubject subject = resolveTrialSubject(o->subject);
+        const bool baseline = !subject.controller.empty();
         core::TrialSeeds seeds;
         seeds.layout = o->layoutSeed;
         seeds.noise = core::deriveSeed(seeds.layout, core::Stream::Noise);
         seeds.decision = core::deriveSeed(seeds.layout, core::Stream::Decision);
         core::Trace trace;
-        if (baseline)
-            core::runEpisode(task, profile, core::generateLayout(task, seeds.layout), *baseline,
-                             seeds.noise, seeds.decision, &trace);
-        else
-            core::runTrial(rs, task, profile, seeds, interpreter, &trace);
+        subject.run(seeds, &trace);
         const auto& names = core::defaultAttributes().attrs;
         if (o->json) {
             nlohmann::json steps = nlohmann::json::array();

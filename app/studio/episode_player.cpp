@@ -220,9 +220,7 @@ void EpisodePlayer::rerun() {
                                                     {std::uint64_t(seedBox_->value())});
     trace_ = core::Trace{};
     if (auto baseline = baseline_.empty() ? nullptr : core::makeBaseline(baseline_))
-        core::runEpisode(experiment_.task, experiment_.testProfile,
-                         core::generateLayout(experiment_.task, seeds.layout), *baseline,
-                         seeds.noise, seeds.decision, &trace_);
+        core::runTrial(*baseline, experiment_.task, experiment_.testProfile, seeds, &trace_);
     else
         core::runTrial(rules_, experiment_.task, experiment_.testProfile, seeds,
                        experiment_.ga.interpreter, &trace_);

@@ -71,8 +71,7 @@ TrialSummary testTrials(const Experiment& e, Stream stream, int n, int threads,
         if (cancel && cancel->load()) return;
         const TrialSeeds seeds = trialSeeds(e.masterSeed, stream, {std::uint64_t(t)});
         auto controller = make();
-        results[t] = runEpisode(e.task, e.testProfile, generateLayout(e.task, seeds.layout),
-                                *controller, seeds.noise, seeds.decision);
+        results[t] = runTrial(*controller, e.task, e.testProfile, seeds);
     });
     TrialSummary s;
     for (const auto& r : results) s.add(r);

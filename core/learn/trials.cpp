@@ -12,12 +12,17 @@ TrialSeeds trialSeeds(std::uint64_t master, Stream layoutStream,
     return s;
 }
 
+EpisodeResult runTrial(Controller& controller, const Task& task, const Profile& profile,
+                       const TrialSeeds& seeds, Trace* trace) {
+    return runEpisode(task, profile, generateLayout(task, seeds.layout), controller, seeds.noise,
+                      seeds.decision, trace);
+}
+
 TrialRecord runTrial(const RuleSet& rs, const Task& task, const Profile& profile,
                      const TrialSeeds& seeds, const InterpreterOptions& options, Trace* trace) {
     Interpreter interp(rs, options);
     TrialRecord rec;
-    rec.result = runEpisode(task, profile, generateLayout(task, seeds.layout), interp, seeds.noise,
-                            seeds.decision, trace);
+    rec.result = runTrial(interp, task, profile, seeds, trace);
     rec.active = interp.active();
     rec.matched = interp.matched();
     if (options.recordFirings) rec.firings = interp.firings();

@@ -30,6 +30,10 @@ struct TrialRecord {
     std::vector<Firing> firings;        ///< when recorded
 };
 
+/// Runs any controller on one trial: the trial's layout, noise and decision seeds.
+EpisodeResult runTrial(Controller& controller, const Task& task, const Profile& profile,
+                       const TrialSeeds& seeds, Trace* trace = nullptr);
+
 /// Runs rule set rs on one trial.
 TrialRecord runTrial(const RuleSet& rs, const Task& task, const Profile& profile,
                      const TrialSeeds& seeds, const InterpreterOptions& options,

@@ -1,0 +1,45 @@
+#pragma once
+/// What `samuel test` and `samuel replay` run (a rule set or a hand-coded baseline) and where
+/// (task, interpreter settings and profile, from the defaults or an experiment).
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "learn/interpreter.h"
+#include "learn/trials.h"
+#include "sim/profile.h"
+#include "sim/task.h"
+
+namespace samuel::app::cli {
+
+/// The options both commands share.
+struct TrialSubjectOptions {
+    std::string rules;
+    std::string controller;
+    std::string experiment;
+    std::string profile = "paper";
+    CLI::Option* profileOption = nullptr;  ///< to tell a given --profile from the default
+};
+
+/// Registers --rules, --controller, --experiment and --profile on cmd.
+void addTrialSubjectOptions(CLI::App* cmd, TrialSubjectOptions& o);
+
+/// The resolved subject and setting.
+struct TrialSubject {
+    core::RuleSet rules;     ///< empty when a baseline runs
+    std::string controller;  ///< the baseline's name, empty when rules run
+    std::string name;        ///< the rule file or the baseline, for output
+    core::Task task;
+    core::InterpreterOptions interpreter;
+    core::Profile profile;
+
+    /// Runs one trial of the subject (strengths frozen) and records it into trace if given.
+    core::EpisodeResult run(const core::TrialSeeds& seeds, core::Trace* trace = nullptr) const;
+};
+
+/// Checks that exactly one of --rules and --controller names something that exists, then
+/// loads the rules, the experiment's task and interpreter settings, and the profile (the
+/// experiment's test profile unless --profile was given). Throws with a clear message.
+TrialSubject resolveTrialSubject(const TrialSubjectOptions& o);
+
+}  // namespace samuel::app::cli
