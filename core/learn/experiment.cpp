@@ -76,13 +76,14 @@ void readGa(ConfigReader& parent, GaSettings& g) {
     r.number("activity_update", g.activityUpdate, 0, 1);
     r.number("activity_decay", g.activityDecay, 0, 1);
     r.number("new_rule_activity", g.newRuleActivity, 0, 1);
-    r.number("new_rule_penalty", g.newRulePenalty, 0, 1);
+    r.number("new_rule_penalty", g.newRulePenalty, -1, 1);
     r.number("delete_trigger", g.deleteTrigger, 0, 1);
     r.number("subsume_factor", g.subsumeFactor, 0, 100);
     r.integer("max_rules", g.maxRules, 1, 100000);
     r.integer("seed_variant_mutations", g.seedVariantMutations, 0, 100);
     r.boolean("specialize_all_attributes", g.specializeAllAttributes);
     r.choice("generation_mode", g.generationMode, {"single", "four_phase"});
+    r.boolean("paired_parents", g.pairedParents);
     r.number("alpha", g.credit.alpha, 0, 1);
     r.number("beta", g.credit.beta, 0, 100);
     r.number("roulette_bias", g.interpreter.rouletteBias, 0, 100);
@@ -225,6 +226,7 @@ nlohmann::json experimentToJson(const Experiment& e) {
                {"seed_variant_mutations", g.seedVariantMutations},
                {"specialize_all_attributes", g.specializeAllAttributes},
                {"generation_mode", g.generationMode},
+               {"paired_parents", g.pairedParents},
                {"alpha", g.credit.alpha},
                {"beta", g.credit.beta},
                {"roulette_bias", g.interpreter.rouletteBias},

@@ -45,6 +45,10 @@ struct GaSettings {
     int maxRules = 256;
     int seedVariantMutations = 3;  ///< mutations/creeps per automatically made seed variant
     std::string generationMode = "single";  ///< "single" (the paper) or "four_phase" (SAMUEL-97)
+    /// Instrument: also run each member's primary parent on the member's fitness trials, so
+    /// the operator ledger and the lineage hold paired gains (costs up to one more
+    /// evaluation per generation; with common layouts one per distinct parent).
+    bool pairedParents = false;
     CreditOptions credit;
     InterpreterOptions interpreter;
 };

@@ -20,6 +20,13 @@ Learner::Learner(Experiment experiment, std::vector<RuleSet> seeds, int threads)
         if (s.name.empty()) s.name = "seed";
     Rng rng(deriveSeed(experiment_.masterSeed, Stream::Initial));
     population_ = initialPopulation(seeds, experiment_.ga, defaultAttributes(), rng);
+    assignRuleIds();
+}
+
+void Learner::assignRuleIds() {
+    for (Member& m : population_)
+        for (Rule& r : m.rules.rules)
+            if (r.id == 0) r.id = nextRuleId_++;
 }
 
 bool Learner::evaluate(int phase, bool learn, bool record, const std::atomic<bool>* cancel) {
@@ -61,6 +68,59 @@ bool Learner::evaluate(int phase, bool learn, bool record, const std::atomic<boo
     return true;
 }
 
+bool Learner::evaluateParents(int phase, const std::atomic<bool>* cancel) {
+    const int n = static_cast<int>(population_.size());
+    const int trials = experiment_.ga.trialsPerEvaluation;
+    const bool common = experiment_.ga.commonLayouts;
+    // Which members need their own parent run: with common layouts one per distinct parent.
+    std::vector<int> runner(n, -1);
+    std::vector<int> jobs;
+    for (int i = 0; i < n; ++i) {
+        const Breeding& b = population_[i].breeding;
+        population_[i].paired = {};
+        if (b.parent.empty() || b.parent == population_[i].rules.name) continue;
+        int same = -1;
+        for (int j : jobs)
+            if (common && population_[j].breeding.parent == b.parent) same = j;
+        if (same >= 0) {
+            runner[i] = same;
+        } else {
+            runner[i] = i;
+            jobs.push_back(i);
+        }
+    }
+    std::vector<EpisodeResult> results(jobs.size() * trials);
+    std::atomic<bool> cancelled{false};
+    parallelFor(results.size(), threads_, [&](std::size_t k) {
+        if (cancel && cancel->load()) {
+            cancelled = true;
+            return;
+        }
+        const int i = jobs[k / trials];
+        const auto t = k % trials;
+        const TrialSeeds seeds = trialSeeds(experiment_.masterSeed, Stream::TrainLayout,
+                                            {std::uint64_t(generation_), std::uint64_t(phase),
+                                             std::uint64_t(common ? 0 : i), std::uint64_t(t)});
+        results[k] = runTrial(population_[i].breeding.parentRules, experiment_.task,
+                              experiment_.trainingProfile, seeds, experiment_.ga.interpreter)
+                         .result;
+    });
+    if (cancelled) return false;
+    for (int i = 0; i < n; ++i) {
+        if (runner[i] < 0) continue;
+        const auto job =
+            static_cast<std::size_t>(std::find(jobs.begin(), jobs.end(), runner[i]) - jobs.begin());
+        PairedScore& p = population_[i].paired;
+        p.measured = true;
+        for (int t = 0; t < trials; ++t) {
+            const EpisodeResult& r = results[job * trials + t];
+            p.payoff += r.payoff / trials;
+            p.successes += r.outcome == Outcome::Success;
+        }
+    }
+    return true;
+}
+
 namespace {
 // n test trials of a stream with a fresh controller per trial (strengths never change).
 template <class MakeController>
@@ -97,8 +157,12 @@ TrialSummary Learner::test(const RuleSet& rs, Stream stream, int n,
 std::optional<GenerationRecord> Learner::step(const std::atomic<bool>* cancel) {
     if (finished()) return std::nullopt;
     const std::vector<Member> before = population_;
+    std::optional<Ledger> ledgerSaved;
+    int idSaved = nextRuleId_;
     auto abort = [&]() {
         population_ = before;
+        if (ledgerSaved) ledger_ = *ledgerSaved;
+        nextRuleId_ = idSaved;
         return std::nullopt;
     };
     if (experiment_.ga.generationMode == "four_phase") {
@@ -110,9 +174,14 @@ std::optional<GenerationRecord> Learner::step(const std::atomic<bool>* cancel) {
         for (auto& m : population_) logs.push_back(m.log);
         if (!evaluate(3, false, false, cancel)) return abort();
         for (std::size_t i = 0; i < population_.size(); ++i) population_[i].log = logs[i];
+        if (experiment_.ga.pairedParents && !evaluateParents(3, cancel)) return abort();
     } else if (!evaluate(0, true, true, cancel)) {
         return abort();
+    } else if (experiment_.ga.pairedParents && !evaluateParents(0, cancel)) {
+        return abort();
     }
+    ledgerSaved = ledger_;
+    ledger_.observe(generation_, population_);
 
     GenerationRecord rec;
     rec.generation = generation_;
@@ -170,6 +239,7 @@ std::optional<GenerationRecord> Learner::step(const std::atomic<bool>* cancel) {
         Rng rng(deriveSeed(experiment_.masterSeed, Stream::Breeding, {std::uint64_t(generation_)}));
         population_ = breed(population_, experiment_.ga, defaultAttributes(), generation_ + 1,
                             baseline_, rng);
+        assignRuleIds();
     }
     rec.baseline = baseline_;
     curve_.push_back(rec);
@@ -205,13 +275,22 @@ RuleSet parseOrThrow(const std::string& text, const std::string& what) {
 nlohmann::json Learner::checkpointJson() const {
     nlohmann::json pop = nlohmann::json::array();
     for (const Member& m : population_)
-        pop.push_back({{"born", m.born}, {"rules", printRuleSet(m.rules)}});
+        pop.push_back({{"born", m.born},
+                       {"rules", printRuleSet(m.rules)},
+                       {"breeding",
+                        {{"parent", m.breeding.parent},
+                         {"mate", m.breeding.mate},
+                         {"ops", m.breeding.ops},
+                         {"deleted", m.breeding.deleted},
+                         {"parent_rules", printRuleSet(m.breeding.parentRules)}}}});
     nlohmann::json curve = nlohmann::json::array();
     for (const auto& r : curve_) curve.push_back(r);
     return {{"format", "samuel-checkpoint-1"},
             {"experiment", experimentToJson(experiment_)},
             {"generation", generation_},
             {"baseline", baseline_},
+            {"next_rule_id", nextRuleId_},
+            {"ledger", ledger_.toJson()},
             {"population", pop},
             {"curve", curve},
             {"champion",
@@ -231,10 +310,21 @@ Learner Learner::fromCheckpoint(const nlohmann::json& j, int threads) {
         l.threads_ = threads;
         l.generation_ = j.at("generation");
         l.baseline_ = j.at("baseline");
+        l.nextRuleId_ = j.value("next_rule_id", 1);
+        if (j.contains("ledger")) l.ledger_ = Ledger::fromJson(j.at("ledger"));
         for (const auto& m : j.at("population")) {
             Member mem;
             mem.born = m.at("born");
             mem.rules = parseOrThrow(m.at("rules"), "population");
+            if (m.contains("breeding")) {
+                const auto& b = m.at("breeding");
+                mem.breeding.parent = b.at("parent");
+                mem.breeding.mate = b.at("mate");
+                mem.breeding.ops = b.at("ops").get<std::vector<std::string>>();
+                mem.breeding.deleted = b.at("deleted");
+                const std::string parent = b.at("parent_rules");
+                if (!parent.empty()) mem.breeding.parentRules = parseOrThrow(parent, "parent");
+            }
             l.population_.push_back(std::move(mem));
         }
         for (const auto& r : j.at("curve")) l.curve_.push_back(r.get<GenerationRecord>());

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "learn/experiment.h"
+#include "learn/ledger.h"
 #include "learn/population.h"
 
 namespace samuel::core {
@@ -89,6 +90,8 @@ public:
     const std::vector<Member>& population() const { return population_; }
     /// Summaries of the population as last evaluated, best first.
     const std::vector<MemberSummary>& lastSummaries() const { return summaries_; }
+    /// The instruments: operator ledger, lineages, strengths (ledger.h).
+    const Ledger& ledger() const { return ledger_; }
     /// Replaces member i's rule set between generations (e.g. an edited one from the GUI).
     void injectRuleSet(std::size_t i, RuleSet rs);
     void setThreads(int threads) { threads_ = threads; }
@@ -104,6 +107,10 @@ public:
 private:
     Learner() = default;
     bool evaluate(int phaseSeed, bool learn, bool record, const std::atomic<bool>* cancel);
+    // Runs each member's primary parent on the member's trials of `phase` (the instrument).
+    bool evaluateParents(int phase, const std::atomic<bool>* cancel);
+    // Gives every rule without an identity the next one.
+    void assignRuleIds();
 
     Experiment experiment_;
     int threads_ = 0;
@@ -113,6 +120,8 @@ private:
     std::vector<GenerationRecord> curve_;
     Champion champion_;
     std::vector<MemberSummary> summaries_;
+    Ledger ledger_;
+    int nextRuleId_ = 1;
 };
 
 }  // namespace samuel::core

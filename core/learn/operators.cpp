@@ -89,6 +89,7 @@ Rule offspring(const Rule& parent, const char* op) {
     child.op = op;
     child.matches = child.fires = 0;
     child.activity = 1.0;
+    child.id = 0;  // a new rule: the learner gives it an identity
     return child;
 }
 

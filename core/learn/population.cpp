@@ -27,6 +27,8 @@ void absorbTrials(Member& m, const std::vector<TrialRecord>& trials, const GaSet
     m.successes = 0;
     m.log = EvaluationLog{};
     m.log.rules.assign(n, {});
+    m.log.activePayoff.assign(n, 0.0);
+    m.log.activeTrials.assign(n, 0);
     double sum = 0;
     std::vector<int> activeCount(n, 0);
     int best = -1;
@@ -41,7 +43,11 @@ void absorbTrials(Member& m, const std::vector<TrialRecord>& trials, const GaSet
         shareProfit(rs, tr.active, tr.result.payoff, credit);
         for (std::size_t r = 0; r < n; ++r) {
             rs.rules[r].matches += tr.matched[r] ? 1 : 0;
-            if (tr.active[r]) ++activeCount[r], ++rs.rules[r].fires;
+            if (tr.active[r]) {
+                ++activeCount[r], ++rs.rules[r].fires;
+                m.log.activePayoff[r] += tr.result.payoff;
+                ++m.log.activeTrials[r];
+            }
         }
         // Sample the readings at which each rule fired: the first few, then random
         // replacements that grow rarer as the rule keeps firing in this trial.
@@ -261,15 +267,19 @@ void applyOperators(Member& m, const GaSettings& ga, const AttributeTable& table
                                      [&](const Rule& r) { return r.sameBehaviour(*child); }) ||
                          std::any_of(added.begin(), added.end(),
                                      [&](const Rule& r) { return r.sameBehaviour(*child); });
-        if (!dup) added.push_back(std::move(*child));
+        if (!dup) {
+            m.breeding.ops.push_back(child->op);
+            added.push_back(std::move(*child));
+        }
     }
     for (auto& r : added) rules.push_back(std::move(r));
 }
 
-void deleteRules(RuleSet& rs, const GaSettings& ga, const AttributeTable& table, int generation,
-                 Rng& rng) {
+int deleteRules(RuleSet& rs, const GaSettings& ga, const AttributeTable& table, int generation,
+                Rng& rng) {
     auto& rules = rs.rules;
-    if (rules.size() <= 1) return;
+    if (rules.size() <= 1) return 0;
+    const std::size_t before = rules.size();
     std::vector<bool> drop(rules.size(), false);
     // SAMUEL-97 (del_trigger): small rule sets are left alone; every rule there may matter.
     const bool eligible = static_cast<double>(rules.size()) >= ga.deleteTrigger * ga.maxRules;
@@ -310,6 +320,7 @@ void deleteRules(RuleSet& rs, const GaSettings& ga, const AttributeTable& table,
     while (kept.size() > static_cast<std::size_t>(ga.maxRules))
         kept.erase(kept.begin() + static_cast<std::ptrdiff_t>(rng.below(kept.size())));
     rules = std::move(kept);
+    return static_cast<int>(before - rules.size());
 }
 
 std::vector<Member> breed(const std::vector<Member>& pop, const GaSettings& ga,
@@ -335,6 +346,9 @@ std::vector<Member> breed(const std::vector<Member>& pop, const GaSettings& ga,
         m.rules = pop[order[e]].rules;
         m.born = pop[order[e]].born;
         m.rules.origin = "elite " + pop[order[e]].rules.name;
+        m.breeding.parent = pop[order[e]].rules.name;
+        m.breeding.ops = {"elite"};
+        m.breeding.parentRules = pop[order[e]].rules;
         next.push_back(std::move(m));
     }
     const int want = n - static_cast<int>(next.size());
@@ -371,8 +385,13 @@ std::vector<Member> breed(const std::vector<Member>& pop, const GaSettings& ga,
                         if (c->log.rules[q].empty() &&
                             p->rules.rules[r].sameBehaviour(c->rules.rules[q]))
                             c->log.rules[q] = p->log.rules[r];
+            const Member& primary = c == &ca ? a : b;
+            c->breeding.parent = primary.rules.name;
+            if (c->rules.origin.rfind("cross", 0) == 0)
+                c->breeding.mate = (c == &ca ? b : a).rules.name;
+            c->breeding.parentRules = primary.rules;
             applyOperators(*c, ga, table, nextGeneration, ga.newRulesPerGeneration, rng);
-            deleteRules(c->rules, ga, table, nextGeneration, rng);
+            c->breeding.deleted = deleteRules(c->rules, ga, table, nextGeneration, rng);
             c->born = nextGeneration;
             c->rules.name = "g" + std::to_string(nextGeneration) + "-" + std::to_string(serial++);
             c->log = EvaluationLog{};

@@ -22,6 +22,24 @@ struct EvaluationLog {
     std::vector<double> payoffs;               ///< per trial
     std::vector<std::vector<Evidence>> rules;  ///< per rule: sampled firings
     std::vector<int> bestSequence;             ///< rules fired in step order, best episode
+    std::vector<double> activePayoff;          ///< per rule: summed payoff of its active trials
+    std::vector<int> activeTrials;             ///< per rule: trials in which it was active
+};
+
+/// How a member was made from the generation before (read by the instruments, ledger.h).
+struct Breeding {
+    std::string parent;            ///< the primary parent's name (empty in generation 0)
+    std::string mate;              ///< the crossover partner (empty when copied)
+    std::vector<std::string> ops;  ///< operators that added a rule, in order ("elite" for one)
+    int deleted = 0;               ///< rules the delete step removed
+    RuleSet parentRules;           ///< the primary parent as evaluated, for paired trials
+};
+
+/// The primary parent's score on the member's own trials (when measured).
+struct PairedScore {
+    bool measured = false;
+    double payoff = 0;  ///< the parent's mean payoff on the member's trials
+    int successes = 0;  ///< the parent's successes there
 };
 
 /// One individual.
@@ -32,6 +50,8 @@ struct Member {
     int successes = 0;   ///< successes in its last evaluation
     int trials = 0;
     EvaluationLog log;
+    Breeding breeding;
+    PairedScore paired;
 };
 
 /// Folds the trials of one rule set into its member: fitness, profit sharing in trial order,
@@ -50,8 +70,9 @@ void applyOperators(Member& m, const GaSettings& ga, const AttributeTable& table
                     int count, Rng& rng);
 
 /// Deletes weak, inactive and subsumed rules, then randomly down to the maximum (spec §6.4).
-void deleteRules(RuleSet& rs, const GaSettings& ga, const AttributeTable& table, int generation,
-                 Rng& rng);
+/// Returns how many rules it removed.
+int deleteRules(RuleSet& rs, const GaSettings& ga, const AttributeTable& table, int generation,
+                Rng& rng);
 
 /// Crossover of whole rules with clusters from each parent's best episode (spec §6.2).
 /// With pairHomologs, a rule held by both parents sends one copy to each child; with

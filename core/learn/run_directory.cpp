@@ -80,6 +80,7 @@ void RunDirectory::record(const Learner& learner, const GenerationRecord& rec, d
     // The checkpoint goes first: whatever a crash interrupts after it is rewritten on resume.
     writeFileAtomic(dir_ / "checkpoint.json", learner.checkpointJson().dump() + "\n");
     writeFileAtomic(dir_ / "curve.csv", curveCsv(learner.curve()));
+    writeInstruments(learner);
     const Champion& c = learner.champion();
     if (c.generation >= 0) {
         RuleSet rs = c.rules;
@@ -96,6 +97,15 @@ void RunDirectory::record(const Learner& learner, const GenerationRecord& rec, d
                 formatNumber(rec.test200SuccessRate);
     line += " elapsed " + formatNumber(elapsed) + " s";
     log(line);
+}
+
+void RunDirectory::writeInstruments(const Learner& learner) {
+    const Ledger& l = learner.ledger();
+    writeFileAtomic(dir_ / "operators.csv", Ledger::rowsCsv(l.rows()));
+    writeFileAtomic(dir_ / "strengths.csv", Ledger::strengthsCsv(l.strengths()));
+    const Champion& c = learner.champion();
+    if (c.generation >= 0)
+        writeFileAtomic(dir_ / "lineage.csv", Ledger::lineageCsv(l.lineage(c.rules.name)));
 }
 
 std::string percent(double rate) {

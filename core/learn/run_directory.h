@@ -2,7 +2,9 @@
 /// The run directory of a learning run: experiment.json (resolved), curve.csv,
 /// champion.rules, checkpoint.json (rewritten atomically every generation), baselines.json
 /// (hand-coded reference behaviours on the same test trials), summary.json (the champion
-/// re-tested on fresh trials, at the end) and run.log.
+/// re-tested on fresh trials, at the end), run.log, and the instruments (docs/instruments.md):
+/// operators.csv (the operator ledger), lineage.csv (the champion's ancestry) and
+/// strengths.csv (do strengths sort rules by the payoffs they see?).
 
 #include <filesystem>
 #include <string>
@@ -31,6 +33,8 @@ public:
     TrialSummary finish(const Learner& learner, int freshTrials = 1000);
     /// One line for people: the champion's generation, test score and fresh score.
     static std::string championLine(const Learner& learner, const TrialSummary& fresh);
+    /// Rewrites operators.csv, strengths.csv and lineage.csv from the learner's ledger.
+    void writeInstruments(const Learner& learner);
     /// Appends a line to run.log.
     void log(const std::string& line);
 

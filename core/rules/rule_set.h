@@ -51,6 +51,7 @@ struct Rule {
     double activity = 1.0;    ///< smoothed fraction of episodes in which it was active
     int born = 0;             ///< generation of creation
     std::string op = "seed";  ///< the operator (or source) that made it
+    int id = 0;  ///< identity within a run (0: none yet); copies share it, operators make new ones
 
     bool setsAction(Act a) const { return sets[static_cast<std::size_t>(a)]; }
     double actionValue(Act a) const { return value[static_cast<std::size_t>(a)]; }

@@ -378,13 +378,14 @@ private:
                 r.fires = whole();
             else if (t.text == "born")
                 r.born = whole();
+            else if (t.text == "id")
+                r.id = whole();
             else if (t.text == "activity")
                 r.activity = v;
             else
-                error(
-                    t,
-                    "unknown statistic '" + t.text +
-                        "'; expected speed(...), turn(...), matches, fires, activity, born or op");
+                error(t, "unknown statistic '" + t.text +
+                             "'; expected speed(...), turn(...), matches, fires, activity, born, "
+                             "id or op");
         }
     }
 
@@ -516,6 +517,7 @@ std::string printRule(const Rule& r, const AttributeTable& table, bool withStats
     if (r.activity != fresh.activity) st += " activity=" + formatNumber(r.activity);
     if (r.born != fresh.born) st += " born=" + std::to_string(r.born);
     if (r.op != fresh.op) st += " op=" + quote(r.op);
+    if (r.id != fresh.id) st += " id=" + std::to_string(r.id);
     if (!st.empty()) out += "\n    WITH" + st;
     return out;
 }

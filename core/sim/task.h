@@ -11,7 +11,7 @@ struct ObstacleSpec {
     double smallSide = 18.0;       ///< side of a small box, in
     double largeSide = 30.0;       ///< side of a large box, in
     double largeChance = 0.5;      ///< probability that a box is large
-    double quarterOverlap = 0.10;  ///< quarters extend this fraction of the side past the middle
+    double quarterOverlap = 0.05;  ///< quarters extend this fraction of the side past the middle
     double centreFraction = 0.40;  ///< the centre region spans this fraction of each side
     double clearance = 18.5;       ///< free distance from box to start/goal centre, in
     int maxAttempts = 200;         ///< placement attempts per box before re-drawing the region
@@ -30,10 +30,10 @@ struct PayoffSpec {
 struct Task {
     double roomWidth = 360.0;   ///< x extent, in (30 ft)
     double roomHeight = 288.0;  ///< y extent, in (24 ft)
-    double startX = 36.0;
+    double startX = 72.0;       ///< 6 ft from the west wall
     double startY = 144.0;
     double startHeading = 0.0;  ///< degrees, 0 = east
-    double goalX = 324.0;
+    double goalX = 288.0;       ///< 6 ft from the east wall
     double goalY = 144.0;
     double goalRadius = 18.0;
     int maxSteps = 80;            ///< decision steps at 1 Hz
