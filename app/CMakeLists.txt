@@ -19,6 +19,7 @@ if(SAMUEL_WITH_QT)
     studio/learner_controller.cpp
     studio/learning_curve_chart.cpp
     studio/population_model.cpp
+    studio/instruments_panel.cpp
     studio/episode_player.cpp
     studio/main_window.cpp
   )

@@ -16,6 +16,9 @@ struct GenerationUpdate {
     core::Champion champion;
     int generations = 0;  ///< total generations of the run
     double elapsedSeconds = 0;
+    std::vector<core::LedgerRow> operatorTotals;  ///< the operator ledger summed over the run
+    std::vector<core::LineageEntry> lineage;      ///< the champion's ancestors, oldest first
+    std::vector<core::StrengthRow> strengths;     ///< the strength check, one row a generation
 };
 
 }  // namespace samuel::app

@@ -83,6 +83,9 @@ protected:
                 u.champion = learner_->champion();
                 u.generations = learner_->experiment().ga.generations;
                 u.elapsedSeconds = elapsed;
+                u.operatorTotals = learner_->ledger().totals();
+                u.lineage = learner_->ledger().lineage(u.champion.rules.name);
+                u.strengths = learner_->ledger().strengths();
                 emit generationFinished(u);
                 QMutexLocker lock(&mutex_);
                 if (stepsLeft_ > 0 && --stepsLeft_ == 0) paused_ = true;

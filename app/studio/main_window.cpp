@@ -16,6 +16,7 @@
 #include <QSplitter>
 #include <QStandardPaths>
 #include <QStatusBar>
+#include <QTabWidget>
 #include <QTableView>
 #include <QToolBar>
 #include <QVBoxLayout>
@@ -23,6 +24,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/studio/episode_player.h"
+#include "app/studio/instruments_panel.h"
 #include "app/studio/learning_curve_chart.h"
 #include "app/studio/population_model.h"
 #include "resources.h"
@@ -183,9 +185,15 @@ void MainWindow::buildLayout() {
     popLayout->addWidget(popTitle);
     popLayout->addWidget(populationView_);
 
+    // The instruments sit beside the population: what the operators did to it.
+    instruments_ = new InstrumentsPanel;
+    auto* tabs = new QTabWidget;
+    tabs->setObjectName("populationTabs");
+    tabs->addTab(popBox, "Population");
+    tabs->addTab(instruments_, "Instruments");
     auto* bottom = new QSplitter(Qt::Horizontal);
     bottom->addWidget(chart_);
-    bottom->addWidget(popBox);
+    bottom->addWidget(tabs);
     bottom->setStretchFactor(0, 1);
     bottom->setStretchFactor(1, 1);
     auto* main = new QSplitter(Qt::Vertical);
@@ -234,6 +242,7 @@ void MainWindow::setExperiment(const core::Experiment& e, const QString& path) {
     // Cheap (two controllers on the final test trials) and the same for every run of e.
     chart_->setBaselines(core::measureBaselines(e));
     population_->setPopulation({}, 0);
+    instruments_->clear();
     haveUpdate_ = false;
     watchingBaseline_ = false;
     player_->setWatchChoice("champion");  // the seed on show until the champion exists
@@ -290,6 +299,7 @@ void MainWindow::onGeneration(const GenerationUpdate& u) {
     haveUpdate_ = true;
     chart_->addRecord(u.record, u.generations);
     population_->setPopulation(u.population, u.record.generation);
+    instruments_->setUpdate(u);
     generationLabel_->setText(
         QString("Generation %1 / %2").arg(u.record.generation).arg(u.generations));
     progress_->setRange(0, u.generations + 1);

@@ -19,6 +19,7 @@ namespace samuel::app {
 class EpisodePlayer;
 class LearningCurveChart;
 class PopulationModel;
+class InstrumentsPanel;
 
 /// The application window. GUI thread only.
 class MainWindow : public QMainWindow {
@@ -68,6 +69,7 @@ private:
     EpisodePlayer* player_;
     LearningCurveChart* chart_;
     PopulationModel* population_;
+    InstrumentsPanel* instruments_;
     QTableView* populationView_;
     QLabel* experimentLabel_;
     QLabel* generationLabel_;

@@ -1,2 +1,3 @@
 samuel_add_test(test_main_window test_main_window.cpp samuel_app)
 samuel_add_test(test_learning_curve_chart test_learning_curve_chart.cpp samuel_app)
+samuel_add_test(test_instruments_panel test_instruments_panel.cpp samuel_app)

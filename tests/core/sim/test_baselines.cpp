@@ -81,9 +81,10 @@ private slots:
         const double side = successRate("side-aware", task, 300);
         const double heading = successRate("heading", task, 300);
         qInfo("gap %.3f side-aware %.3f heading %.3f", gap, side, heading);
-        QVERIFY2(gap >= 0.81 && gap <= 0.93, qPrintable(QString::number(gap)));
-        QVERIFY2(side >= 0.73 && side <= 0.89, qPrintable(QString::number(side)));
-        QVERIFY(heading < side && side < gap);
+        // In the room of spec §4 both reach about 90 % on 1000 trials; heading about 72 %.
+        QVERIFY2(gap >= 0.85 && gap <= 0.96, qPrintable(QString::number(gap)));
+        QVERIFY2(side >= 0.85 && side <= 0.96, qPrintable(QString::number(side)));
+        QVERIFY2(heading >= 0.64 && heading <= 0.81, qPrintable(QString::number(heading)));
     }
 };
 

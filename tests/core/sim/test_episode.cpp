@@ -73,14 +73,14 @@ private slots:
 
     void successCollisionAndTimeoutEpisodes() {
         Task task;
-        task.goalRadius = 20;  // 268 in to go: no float rounding at a step boundary
+        task.goalRadius = 20;  // 196 in to go: no float rounding at a step boundary
         const Profile paper = loadProfile("paper");
-        // An empty room: straight at the goal succeeds in ceil(268/5) = 54 steps.
+        // An empty room: straight at the goal succeeds in ceil(196/5) = 40 steps.
         Constant straight({5, 0});
         const EpisodeResult ok = runEpisode(task, paper, Layout{}, straight, 1, 1);
         QCOMPARE(ok.outcome, Outcome::Success);
-        QCOMPARE(ok.steps, 54);
-        QCOMPARE(ok.payoff, 1 - 0.5 * 54 / 80.0);
+        QCOMPARE(ok.steps, 40);
+        QCOMPARE(ok.payoff, 1 - 0.5 * 40 / 80.0);
         // A box in the way: collision, payoff 0.
         Layout blocked;
         blocked.boxes.push_back({120, 144, 30});
