@@ -147,6 +147,16 @@ private slots:
         QCOMPARE(paired, e.ga.generations * e.ga.populationSize);
     }
 
+    void pairedTrialsChangeNothingTheLearnerDoes() {
+        Experiment off = small();
+        off.ga.pairedParents = false;
+        Learner a(small(), {}), b(off, {});
+        while (!a.finished()) a.step();
+        while (!b.finished()) b.step();
+        QVERIFY(a.curve() == b.curve());
+        QVERIFY(a.champion() == b.champion());
+    }
+
     void operatorsLeaveTracesAndResumeKeepsThem() {
         Learner whole(small(), {});
         while (!whole.finished()) whole.step();
