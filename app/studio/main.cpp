@@ -1,10 +1,11 @@
 // samuel-studio: the desktop application.
 //   samuel-studio [EXPERIMENT] [--run EXPERIMENT] [--out DIR] [--exit-when-done]
-//                 [--threads N] [--watch WHAT]
+//                 [--threads N] [--watch WHAT] [--tab population|instruments]
 //                 [--screenshot FILE [--screenshot-at GEN [--screenshot-delay MS]]]
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QScreen>
+#include <QTabWidget>
 #include <QTimer>
 #include <cstdio>
 
@@ -37,7 +38,9 @@ int main(int argc, char** argv) {
     QCommandLineOption watch(
         "watch", "What the room view shows: champion, best, baseline:gap or baseline:side-aware.",
         "what");
-    cli.addOptions({run, out, exitWhenDone, threads, watch, shot, shotAt, shotDelay});
+    QCommandLineOption tab("tab", "The tab beside the chart: population or instruments.", "name",
+                           "population");
+    cli.addOptions({run, out, exitWhenDone, threads, watch, shot, shotAt, shotDelay, tab});
     cli.process(app);
 
     samuel::app::MainWindow w;
@@ -45,6 +48,14 @@ int main(int argc, char** argv) {
     const QString experiment = cli.isSet(run) ? cli.value(run) : cli.positionalArguments().value(0);
     if (!experiment.isEmpty() && !w.openExperiment(experiment)) return 1;
     w.show();
+    if (auto* tabs = w.findChild<QTabWidget*>("populationTabs")) {
+        const QString name = cli.value(tab).toLower();
+        if (name != "population" && name != "instruments") {
+            std::fprintf(stderr, "samuel-studio: --tab: expected population or instruments\n");
+            return 1;
+        }
+        tabs->setCurrentIndex(name == "instruments" ? 1 : 0);
+    }
     if (cli.isSet(watch) && !w.watch(cli.value(watch))) {
         std::fprintf(stderr, "samuel-studio: --watch: unknown '%s'\n",
                      qPrintable(cli.value(watch)));
