@@ -57,10 +57,13 @@ void readGa(ConfigReader& parent, GaSettings& g) {
     r.number("baseline_rate", g.baselineRate, 0, 1);
     r.number("ranking_pressure", g.rankingPressure, 1, 2);
     r.integer("elitism", g.elitism, 0, 1000);
+    r.boolean("elite_memory", g.eliteMemory);
     r.number("crossover_rate", g.crossoverRate, 0, 1);
     r.boolean("crossover_pair_homologs", g.crossoverPairHomologs);
     r.boolean("crossover_pair_variants", g.crossoverPairVariants);
     r.integer("new_rules_per_generation", g.newRulesPerGeneration, 0, 100);
+    r.number("operator_chance", g.operatorChance, 0, 1);
+    r.number("shift_chance", g.shiftChance, 0, 1);
     ConfigReader o(r.object("operator_rates"), "ga.operator_rates", parent.errors());
     o.number("mutate", g.mutateRate, 0, 100);
     o.number("creep", g.creepRate, 0, 100);
@@ -82,12 +85,16 @@ void readGa(ConfigReader& parent, GaSettings& g) {
     r.integer("max_rules", g.maxRules, 1, 100000);
     r.integer("seed_variant_mutations", g.seedVariantMutations, 0, 100);
     r.boolean("specialize_all_attributes", g.specializeAllAttributes);
+    r.boolean("mutate_all_attributes", g.mutateAllAttributes);
     r.choice("generation_mode", g.generationMode, {"single", "four_phase"});
     r.boolean("paired_parents", g.pairedParents);
     r.number("alpha", g.credit.alpha, 0, 1);
     r.number("beta", g.credit.beta, 0, 100);
     r.number("roulette_bias", g.interpreter.rouletteBias, 0, 100);
     r.number("specificity_bid", g.interpreter.specificityBid, 0, 100);
+    std::string tieBreak = g.interpreter.episodeTieBreak ? "episode" : "step";
+    r.choice("tie_break", tieBreak, {"step", "episode"});
+    g.interpreter.episodeTieBreak = tieBreak == "episode";
     if (g.elitism >= g.populationSize)
         parent.errors().messages.push_back("key 'ga.elitism': must be below population_size");
 }
@@ -200,10 +207,13 @@ nlohmann::json experimentToJson(const Experiment& e) {
                {"baseline_rate", g.baselineRate},
                {"ranking_pressure", g.rankingPressure},
                {"elitism", g.elitism},
+               {"elite_memory", g.eliteMemory},
                {"crossover_rate", g.crossoverRate},
                {"crossover_pair_homologs", g.crossoverPairHomologs},
                {"crossover_pair_variants", g.crossoverPairVariants},
                {"new_rules_per_generation", g.newRulesPerGeneration},
+               {"operator_chance", g.operatorChance},
+               {"shift_chance", g.shiftChance},
                {"operator_rates",
                 {{"mutate", g.mutateRate},
                  {"creep", g.creepRate},
@@ -225,12 +235,14 @@ nlohmann::json experimentToJson(const Experiment& e) {
                {"max_rules", g.maxRules},
                {"seed_variant_mutations", g.seedVariantMutations},
                {"specialize_all_attributes", g.specializeAllAttributes},
+               {"mutate_all_attributes", g.mutateAllAttributes},
                {"generation_mode", g.generationMode},
                {"paired_parents", g.pairedParents},
                {"alpha", g.credit.alpha},
                {"beta", g.credit.beta},
                {"roulette_bias", g.interpreter.rouletteBias},
-               {"specificity_bid", g.interpreter.specificityBid}};
+               {"specificity_bid", g.interpreter.specificityBid},
+               {"tie_break", g.interpreter.episodeTieBreak ? "episode" : "step"}};
     j["protocol"] = {{"every", e.protocol.every},
                      {"candidates", e.protocol.candidates},
                      {"screen_trials", e.protocol.screenTrials},

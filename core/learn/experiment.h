@@ -25,13 +25,17 @@ struct GaSettings {
     double baselineRate = 0.1;               ///< moving baseline's rate
     double rankingPressure = 1.5;            ///< expected offspring of the best (ranking)
     int elitism = 0;                         ///< rule sets copied unchanged (0 = SAMUEL)
+    bool eliteMemory = false;  ///< an elite's fitness averages all its evaluations, not the last
     double crossoverRate = 1.0;
     bool crossoverPairHomologs = true;   ///< a rule both parents hold goes once to each child
     bool crossoverPairVariants = false;  ///< so do one-gene variants of a rule (needs homologs)
     int newRulesPerGeneration = 2;       ///< rule-operator applications per rule set
+    double operatorChance = 1.0;         ///< chance that a child gets them at all
+    double shiftChance = 0.0;            ///< chance that a child gets a shift (operators.h)
     double mutateRate = 1, creepRate = 1, specializeRate = 1, generalizeRate = 1, coverRate = 1,
            avoidRate = 1, mergeRate = 1;
     bool specializeAllAttributes = false;  ///< specialize narrows open attributes too (SAMUEL)
+    bool mutateAllAttributes = false;      ///< mutate may bound an open attribute (SAMUEL)
     double generalizeLevel = 0.1;  ///< SAMUEL-97 gen_level: generalize's window, range fraction×2
     int incubation = 5;            ///< generations before a rule may be deleted
     double minActivity = 0.1;      ///< below this activity an old rule is deleted (act_threshold)

@@ -37,6 +37,10 @@ void Interpreter::beginEpisode(std::uint64_t seed) {
     std::fill(matched_.begin(), matched_.end(), 0);
     firings_.clear();
     step_ = 0;
+    if (options_.episodeTieBreak) {
+        priority_.resize(rs_.rules.size());
+        for (auto& p : priority_) p = rng_->next();
+    }
 }
 
 Decision Interpreter::decide(const SensorState& s, const Action& previous) {
@@ -74,7 +78,9 @@ Decision Interpreter::decide(const SensorState& s, const Action& previous) {
         // Each distinct recommended value bids the highest strength among its rules.
         double vals[64];
         double bids[64];
+        std::uint64_t prio[64];
         int nv = 0;
+        const bool byEpisode = options_.episodeTieBreak && !priority_.empty();
         for (int r : matchSet_) {
             const Rule& rule = rs_.rules[r];
             if (!rule.sets[a]) continue;
@@ -82,11 +88,14 @@ Decision Interpreter::decide(const SensorState& s, const Action& previous) {
             const double st = scaledBid(rule.stats[a].strength, bidScale_[r]);
             int k = 0;
             while (k < nv && vals[k] != v) ++k;
+            const std::uint64_t pr = byEpisode ? priority_[static_cast<std::size_t>(r)] : 0;
             if (k == nv) {
                 if (nv == 64) continue;
-                vals[nv] = v, bids[nv] = st, ++nv;
-            } else {
-                bids[k] = std::max(bids[k], st);
+                vals[nv] = v, bids[nv] = st, prio[nv] = pr, ++nv;
+            } else if (st > bids[k]) {
+                bids[k] = st, prio[k] = pr;
+            } else if (st == bids[k]) {
+                prio[k] = std::max(prio[k], pr);
             }
         }
         if (nv == 0) continue;  // no rule sets this action: it keeps its previous value
@@ -105,6 +114,9 @@ Decision Interpreter::decide(const SensorState& s, const Action& previous) {
                 }
             }
             if (total <= 0) win = static_cast<int>(rng_->below(static_cast<std::uint64_t>(nv)));
+        } else if (byEpisode) {
+            for (int k = 1; k < nv; ++k)
+                if (bids[k] > bids[win] || (bids[k] == bids[win] && prio[k] > prio[win])) win = k;
         } else {
             int ties = 0;
             for (int k = 0; k < nv; ++k) {

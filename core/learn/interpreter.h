@@ -22,6 +22,10 @@ struct InterpreterOptions {
     /// 0 (the default) bids plain strength.
     double specificityBid = 0.0;
     bool recordFirings = false;  ///< keep a Firing per step (for the rule operators)
+    /// Ties between equal bids broken once per episode (a random order of the rules drawn at
+    /// its start) instead of at every step, so a rule and its tied variant take turns by
+    /// episode and profit sharing can tell them apart. false: SAMUEL-97's per-step coin.
+    bool episodeTieBreak = false;
 };
 
 /// One decision of an episode, as the rule operators need it.
@@ -63,6 +67,7 @@ private:
     std::vector<std::uint8_t> matched_;
     std::vector<int> matchSet_;
     std::vector<int> count_;
+    std::vector<std::uint64_t> priority_;  // per rule, this episode's tie-break order
     std::vector<Firing> firings_;
     std::optional<Rng> rng_;
     int step_ = 0;

@@ -54,6 +54,7 @@ bool Learner::evaluate(int phase, bool learn, bool record, const std::atomic<boo
                               seeds, opts);
     });
     if (cancelled) return false;
+
     for (int i = 0; i < n; ++i) {
         Rng rng(
             deriveSeed(experiment_.masterSeed, Stream::Breeding,
@@ -112,11 +113,13 @@ bool Learner::evaluateParents(int phase, const std::atomic<bool>* cancel) {
             static_cast<std::size_t>(std::find(jobs.begin(), jobs.end(), runner[i]) - jobs.begin());
         PairedScore& p = population_[i].paired;
         p.measured = true;
+        double sum = 0;  // summed as absorbTrials sums, so an unchanged child gains exactly 0
         for (int t = 0; t < trials; ++t) {
             const EpisodeResult& r = results[job * trials + t];
-            p.payoff += r.payoff / trials;
+            sum += r.payoff;
             p.successes += r.outcome == Outcome::Success;
         }
+        p.payoff = trials ? sum / trials : 0;
     }
     return true;
 }
@@ -277,6 +280,8 @@ nlohmann::json Learner::checkpointJson() const {
     for (const Member& m : population_)
         pop.push_back({{"born", m.born},
                        {"rules", printRuleSet(m.rules)},
+                       {"past_payoff", m.pastPayoff},
+                       {"past_trials", m.pastTrials},
                        {"breeding",
                         {{"parent", m.breeding.parent},
                          {"mate", m.breeding.mate},
@@ -316,6 +321,8 @@ Learner Learner::fromCheckpoint(const nlohmann::json& j, int threads) {
             Member mem;
             mem.born = m.at("born");
             mem.rules = parseOrThrow(m.at("rules"), "population");
+            mem.pastPayoff = m.value("past_payoff", 0.0);
+            mem.pastTrials = m.value("past_trials", 0);
             if (m.contains("breeding")) {
                 const auto& b = m.at("breeding");
                 mem.breeding.parent = b.at("parent");

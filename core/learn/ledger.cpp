@@ -78,6 +78,7 @@ void Ledger::observe(int generation, const std::vector<Member>& population) {
                     ++t.paired;
                     t.payoffGain += m.fitness - m.paired.payoff;
                     t.successGain += double(m.successes - m.paired.successes) / m.trials;
+                    t.better += m.fitness > m.paired.payoff;
                 }
             }
         }
@@ -140,6 +141,7 @@ std::vector<LedgerRow> Ledger::rows() const {
         r.paired = t.paired;
         r.payoffGain = t.paired ? t.payoffGain / t.paired : 0;
         r.successGain = t.paired ? t.successGain / t.paired : 0;
+        r.better = t.better;
     }
     for (const auto& [id, f] : fates_) {
         auto it = out.find({f.born, f.op});
@@ -170,6 +172,7 @@ std::vector<LedgerRow> Ledger::totals() const {
         if (r.fired >= 0) s.fired = std::max(s.fired, 0) + r.fired;
         if (r.survived >= 0) s.survived = std::max(s.survived, 0) + r.survived;
         s.paired += r.paired;
+        s.better += r.better;
         payoffSum[r.op] += r.payoffGain * r.paired;
         successSum[r.op] += r.successGain * r.paired;
     }
@@ -201,13 +204,15 @@ std::vector<LineageEntry> Ledger::lineage(const std::string& name) const {
 
 std::string Ledger::rowsCsv(const std::vector<LedgerRow>& rows) {
     std::string out =
-        "generation,operator,children,rules,fired,survived_5,paired,payoff_gain,success_gain\n";
+        "generation,operator,children,rules,fired,survived_5,paired,payoff_gain,success_gain,"
+        "better\n";
     auto opt = [](int v) { return v < 0 ? std::string() : std::to_string(v); };
     for (const LedgerRow& r : rows)
         out += std::to_string(r.generation) + "," + r.op + "," + std::to_string(r.children) + "," +
                std::to_string(r.rules) + "," + opt(r.fired) + "," + opt(r.survived) + "," +
                std::to_string(r.paired) + "," + (r.paired ? formatNumber(r.payoffGain) : "") + "," +
-               (r.paired ? formatNumber(r.successGain) : "") + "\n";
+               (r.paired ? formatNumber(r.successGain) : "") + "," + std::to_string(r.better) +
+               "\n";
     return out;
 }
 
@@ -239,8 +244,8 @@ nlohmann::json Ledger::toJson() const {
     for (const auto& [id, f] : fates_) fates.push_back({id, f.op, f.born, f.lastSeen, f.fired});
     nlohmann::json tallies = nlohmann::json::array();
     for (const auto& [k, t] : tallies_)
-        tallies.push_back(
-            {k.first, k.second, t.children, t.rules, t.paired, t.payoffGain, t.successGain});
+        tallies.push_back({k.first, k.second, t.children, t.rules, t.paired, t.payoffGain,
+                           t.successGain, t.better});
     nlohmann::json lineage = nlohmann::json::array();
     for (const auto& [n, e] : lineage_)
         lineage.push_back({e.generation, e.name, e.parent, e.mate, e.ops, e.deleted, e.fitness,
@@ -262,7 +267,7 @@ Ledger Ledger::fromJson(const nlohmann::json& j) {
         l.fates_[f.at(0).get<int>()] = {f.at(1), f.at(2), f.at(3), f.at(4)};
     for (const auto& t : j.at("tallies"))
         l.tallies_[{t.at(0).get<int>(), t.at(1).get<std::string>()}] = {t.at(2), t.at(3), t.at(4),
-                                                                        t.at(5), t.at(6)};
+                                                                        t.at(5), t.at(6), t.at(7)};
     for (const auto& e : j.at("lineage")) {
         LineageEntry x{e.at(0), e.at(1), e.at(2), e.at(3), e.at(4),  e.at(5),
                        e.at(6), e.at(7), e.at(8), e.at(9), e.at(10), e.at(11)};

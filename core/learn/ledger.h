@@ -23,6 +23,7 @@ struct LedgerRow {
     int paired = 0;          ///< touched members measured against their parent
     double payoffGain = 0;   ///< mean paired change of mean payoff, member minus parent
     double successGain = 0;  ///< mean paired change of success rate, member minus parent
+    int better = 0;          ///< paired members that beat their parent's payoff
 };
 
 /// One generation of the strength instrument.
@@ -83,6 +84,7 @@ private:
     struct Tally {
         int children = 0, rules = 0, paired = 0;
         double payoffGain = 0, successGain = 0;
+        int better = 0;
     };
     std::map<int, Fate> fates_;                             // by rule id
     std::map<std::pair<int, std::string>, Tally> tallies_;  // by (generation, op)

@@ -103,11 +103,30 @@ double snapOutward(const AttributeInfo& info, double v, bool lower) {
     return std::clamp(g, info.min, info.max);
 }
 
-std::optional<Rule> mutateRule(const Rule& r, const AttributeTable& t, Rng& rng) {
+std::optional<Rule> mutateRule(const Rule& r, const AttributeTable& t, Rng& rng,
+                               bool allAttributes) {
     Rule c = offspring(r, "mutate");
     const auto gs = genes(r);
-    if (gs.empty()) return std::nullopt;
-    const Gene g = gs[rng.below(gs.size())];
+    std::vector<Attr> open;
+    if (allAttributes)
+        for (std::size_t i = 0; i < kAttrCount; ++i)
+            if (!r.find(static_cast<Attr>(i))) open.push_back(static_cast<Attr>(i));
+    const std::size_t total = gs.size() + 2 * open.size();
+    if (total == 0) return std::nullopt;
+    const std::size_t pick = rng.below(total);
+    if (pick >= gs.size()) {
+        // A bound of an open attribute: the full interval with that end moved.
+        const Attr a = open[(pick - gs.size()) / 2];
+        const bool lower = (pick - gs.size()) % 2 == 0;
+        const AttributeInfo& info = t[a];
+        Condition n{a, info.min, info.max};
+        (lower ? n.lo : n.hi) = randomGrid(info, rng, info.min, info.max);
+        if (!info.cyclic && n.lo > n.hi) std::swap(n.lo, n.hi);
+        if (n.isFull(t) || (info.cyclic && n.lo == n.hi)) return std::nullopt;
+        c.setCondition(n);
+        return c;
+    }
+    const Gene g = gs[pick];
     if (g.cond < 0) {
         const AttributeInfo& info = t.acts[g.act];
         c.value[g.act] = randomGrid(info, rng, info.min, info.max);
@@ -339,6 +358,45 @@ std::optional<Rule> mergeRules(const Rule& a, const Rule& b, const AttributeTabl
     }
     if (c.sameBehaviour(a) || c.sameBehaviour(b)) return std::nullopt;
     return c;
+}
+
+bool shiftValue(RuleSet& rs, const AttributeTable& t, Rng& rng) {
+    struct Pick {
+        std::size_t rule;
+        Gene gene;
+    };
+    std::vector<Pick> all;
+    for (std::size_t r = 0; r < rs.rules.size(); ++r)
+        for (const Gene& g : genes(rs.rules[r])) all.push_back({r, g});
+    if (all.empty()) return false;
+    const Pick p = all[rng.below(all.size())];
+    const Rule& src = rs.rules[p.rule];
+    const double d = rng.chance(0.5) ? 1 : -1;
+    bool moved = false;
+    if (p.gene.cond < 0) {
+        const std::size_t a = p.gene.act;
+        const AttributeInfo& info = t.acts[a];
+        const double from = src.value[a];
+        const double to = std::clamp(from + d * info.step, info.min, info.max);
+        if (to == from) return false;
+        for (Rule& r : rs.rules)
+            if (r.sets[a] && r.value[a] == from) r.value[a] = to, moved = true;
+        return moved;
+    }
+    const Condition c = src.conditions[static_cast<std::size_t>(p.gene.cond)];
+    const AttributeInfo& info = t[c.attr];
+    const double from = p.gene.lower ? c.lo : c.hi;
+    const double to =
+        std::clamp(AttributeTable::snapTo(info, from + d * info.step), info.min, info.max);
+    if (to == from || info.cyclic) return false;
+    for (Rule& r : rs.rules)
+        for (Condition& k : r.conditions) {
+            if (k.attr != c.attr) continue;
+            // The same threshold, on either side: "x < 24" and "x >= 24" move together.
+            if (k.lo == from && !(k.hi < to)) k.lo = to, moved = true;
+            if (k.hi == from && !(k.lo > to)) k.hi = to, moved = true;
+        }
+    return moved;
 }
 
 bool subsumes(const Rule& g, const Rule& s, const AttributeTable& t) {

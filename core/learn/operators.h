@@ -11,8 +11,11 @@
 
 namespace samuel::core {
 
-/// mutate: one condition bound or action value set to a random legal grid value.
-std::optional<Rule> mutateRule(const Rule& r, const AttributeTable& t, Rng& rng);
+/// mutate: one condition bound or action value set to a random legal grid value. With
+/// allAttributes (SAMUEL's rules hold a condition on every attribute), a bound of an attribute
+/// the rule leaves open may be drawn too, which adds a one-sided condition on it.
+std::optional<Rule> mutateRule(const Rule& r, const AttributeTable& t, Rng& rng,
+                               bool allAttributes = false);
 /// creep: one bound or action moved by one grid step (half the time widening, half narrowing).
 std::optional<Rule> creepRule(const Rule& r, const AttributeTable& t, Rng& rng);
 /// specialize: every condition narrowed halfway toward the reading at which the rule fired.
@@ -34,6 +37,11 @@ std::optional<Rule> avoidRule(const Rule& r, const AttributeTable& t, Rng& rng);
 std::optional<Rule> mergeRules(const Rule& a, const Rule& b, const AttributeTable& t);
 /// True when rules a and b may merge: same actions and overlapping shared conditions.
 bool mergeable(const Rule& a, const Rule& b);
+
+/// shift: one value of the rule set — a condition bound or an action value — moved by one
+/// grid step in every rule that holds it, so a threshold or a turn rate shared by several
+/// rules moves as one. Changes rs in place; returns false when nothing moved.
+bool shiftValue(RuleSet& rs, const AttributeTable& t, Rng& rng);
 
 /// True when general's conditions contain specific's on every attribute.
 bool subsumes(const Rule& general, const Rule& specific, const AttributeTable& t);

@@ -64,6 +64,9 @@ void absorbTrials(Member& m, const std::vector<TrialRecord>& trials, const GaSet
         }
     }
     m.fitness = trials.empty() ? 0 : sum / trials.size();
+    // An elite carried over keeps the trials it was judged on before (elite_memory).
+    if (m.pastTrials > 0 && !trials.empty())
+        m.fitness = (m.pastPayoff + sum) / double(m.pastTrials + trials.size());
     if (best >= 0)
         for (const Firing& f : trials[best].firings)
             if (f.rule >= 0 && (m.log.bestSequence.empty() || m.log.bestSequence.back() != f.rule))
@@ -204,7 +207,7 @@ void applyOperators(Member& m, const GaSettings& ga, const AttributeTable& table
         std::optional<Rule> child;
         switch (op) {
             case 0:
-                child = mutateRule(rules[rng.below(parents)], table, rng);
+                child = mutateRule(rules[rng.below(parents)], table, rng, ga.mutateAllAttributes);
                 break;
             case 1:
                 child = creepRule(rules[rng.below(parents)], table, rng);
@@ -349,6 +352,11 @@ std::vector<Member> breed(const std::vector<Member>& pop, const GaSettings& ga,
         m.breeding.parent = pop[order[e]].rules.name;
         m.breeding.ops = {"elite"};
         m.breeding.parentRules = pop[order[e]].rules;
+        if (ga.eliteMemory) {
+            const Member& src = pop[order[e]];
+            m.pastTrials = src.pastTrials + src.trials;
+            m.pastPayoff = src.fitness * (src.pastTrials + src.trials);
+        }
         next.push_back(std::move(m));
     }
     const int want = n - static_cast<int>(next.size());
@@ -390,7 +398,13 @@ std::vector<Member> breed(const std::vector<Member>& pop, const GaSettings& ga,
             if (c->rules.origin.rfind("cross", 0) == 0)
                 c->breeding.mate = (c == &ca ? b : a).rules.name;
             c->breeding.parentRules = primary.rules;
-            applyOperators(*c, ga, table, nextGeneration, ga.newRulesPerGeneration, rng);
+            // A shared value moved everywhere it appears (shift_chance).
+            if (ga.shiftChance > 0 && rng.chance(ga.shiftChance) &&
+                shiftValue(c->rules, table, rng))
+                c->breeding.ops.push_back("shift");
+            // Most changes harm; operator_chance < 1 leaves some children without new rules.
+            if (ga.operatorChance >= 1 || rng.chance(ga.operatorChance))
+                applyOperators(*c, ga, table, nextGeneration, ga.newRulesPerGeneration, rng);
             c->breeding.deleted = deleteRules(c->rules, ga, table, nextGeneration, rng);
             c->born = nextGeneration;
             c->rules.name = "g" + std::to_string(nextGeneration) + "-" + std::to_string(serial++);

@@ -45,9 +45,11 @@ struct PairedScore {
 /// One individual.
 struct Member {
     RuleSet rules;
-    int born = 0;        ///< generation it was created
-    double fitness = 0;  ///< mean payoff of its last evaluation
-    int successes = 0;   ///< successes in its last evaluation
+    int born = 0;           ///< generation it was created
+    double fitness = 0;     ///< mean payoff of its last evaluation (with elite_memory: of all)
+    double pastPayoff = 0;  ///< summed payoffs of its earlier evaluations (an elite's)
+    int pastTrials = 0;     ///< trials of its earlier evaluations
+    int successes = 0;      ///< successes in its last evaluation
     int trials = 0;
     EvaluationLog log;
     Breeding breeding;

@@ -2,6 +2,7 @@
 #include <QtTest>
 
 #include <cmath>
+#include <set>
 
 #include "learn/interpreter.h"
 #include "rules/rule_text.h"
@@ -151,6 +152,43 @@ private slots:
             left += ta > 0;
         }
         QVERIFY2(left > 150 && left < 250, qPrintable(QString::number(left)));
+    }
+
+    void episodeTieBreakHoldsForAWholeEpisode() {
+        // Two tied rules: per-step coins mix them within an episode; the episode order picks
+        // one for every step of it, and different episodes still pick both.
+        const RuleSet rs = rules(
+            "IF bearing > 0 THEN turn = 20\n"
+            "IF bearing > 0 THEN turn = -20\n");
+        InterpreterOptions byEpisode;
+        byEpisode.episodeTieBreak = true;
+        int mixedSteps = 0, mixedEpisodes = 0, left = 0;
+        for (std::uint64_t seed = 0; seed < 200; ++seed) {
+            Interpreter step(rs), ep(rs, byEpisode);
+            step.beginEpisode(seed);
+            ep.beginEpisode(seed);
+            std::set<double> seenStep, seenEp;
+            for (int k = 0; k < 10; ++k) {
+                seenStep.insert(step.decide(state(100, 30), {}).action.turn);
+                seenEp.insert(ep.decide(state(100, 30), {}).action.turn);
+            }
+            mixedSteps += seenStep.size() > 1;
+            mixedEpisodes += seenEp.size() > 1;
+            left += *seenEp.begin() > 0;
+            // Only the rule whose value was chosen is active.
+            QCOMPARE(int(ep.active()[0] != 0) + int(ep.active()[1] != 0), 1);
+        }
+        QCOMPARE(mixedEpisodes, 0);
+        QVERIFY(mixedSteps > 190);
+        QVERIFY2(left > 70 && left < 130, qPrintable(QString::number(left)));
+        // A stronger rule still wins whatever the order.
+        RuleSet strong = rs;
+        strong.rules[1].stats[1].strength = 0.6;
+        for (std::uint64_t seed = 0; seed < 50; ++seed) {
+            Interpreter ep(strong, byEpisode);
+            ep.beginEpisode(seed);
+            QCOMPARE(ep.decide(state(100, 30), {}).action.turn, -20.0);
+        }
     }
 
     void rouletteFollowsBidPower() {

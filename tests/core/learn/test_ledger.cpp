@@ -157,6 +157,41 @@ private slots:
         QVERIFY(a.champion() == b.champion());
     }
 
+    void eliteMemoryAveragesEveryEvaluation() {
+        Member m;
+        m.rules.rules.push_back(ruleWith(1, "seed", 0, 0.5));
+        m.pastTrials = 20;
+        m.pastPayoff = 10;  // a mean of 0.5 over its earlier 20 trials
+        std::vector<TrialRecord> trials(20);
+        for (auto& t : trials) {
+            t.result.payoff = 1.0;
+            t.result.outcome = Outcome::Success;
+            t.active.assign(1, 1);
+            t.matched.assign(1, 1);
+        }
+        Rng rng(1);
+        absorbTrials(m, trials, small().ga, true, rng);
+        QCOMPARE(m.fitness, 0.75);
+        m.pastTrials = 0;
+        absorbTrials(m, trials, small().ga, true, rng);
+        QCOMPARE(m.fitness, 1.0);
+    }
+
+    void operatorChanceZeroMakesNoRules() {
+        Experiment e = small();
+        e.ga.operatorChance = 0;
+        e.ga.crossoverRate = 0;
+        Learner l(e, {});
+        while (!l.finished()) l.step();
+        for (const auto& r : l.ledger().rows()) QCOMPARE(r.op, std::string("unchanged"));
+        e.ga.operatorChance = 1;
+        Learner k(e, {});
+        while (!k.finished()) k.step();
+        bool made = false;
+        for (const auto& r : k.ledger().rows()) made = made || r.op != "unchanged";
+        QVERIFY(made);
+    }
+
     void operatorsLeaveTracesAndResumeKeepsThem() {
         Learner whole(small(), {});
         while (!whole.finished()) whole.step();

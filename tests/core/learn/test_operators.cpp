@@ -178,6 +178,70 @@ private slots:
         }
     }
 
+    void mutateAllAttributesAddsOneSidedConditions() {
+        const AttributeTable& t = defaultAttributes();
+        Rng rng(7);
+        int added = 0;
+        for (int i = 0; i < 400; ++i) {
+            const Rule r = oneCondition(30, 90);
+            const auto m = mutateRule(r, t, rng, true);
+            if (!m) continue;
+            QVERIFY(!m->sameBehaviour(r));
+            if (m->conditions.size() == 2) {
+                ++added;
+                const Condition& c = m->conditions[0].attr == Attr::ForwardSonar ? m->conditions[1]
+                                                                                 : m->conditions[0];
+                const AttributeInfo& info = t[c.attr];
+                // One end stays at the range's end: the new condition is one-sided.
+                QVERIFY(c.lo == info.min || c.hi == info.max);
+                QVERIFY(!c.isFull(t));
+            }
+        }
+        // 12 open attributes give 24 of the 27 genes: most mutations add a condition.
+        QVERIFY2(added > 250, qPrintable(QString::number(added)));
+        Rng plain(7);
+        for (int i = 0; i < 100; ++i) {
+            const auto m = mutateRule(oneCondition(30, 90), t, plain);
+            if (m) QVERIFY(m->conditions.size() <= 1);
+        }
+    }
+
+    void shiftMovesASharedValueEverywhere() {
+        ParseResult p = parseRuleSet(
+            "IF forward_sonar < 24 THEN turn = 40\n"
+            "IF forward_sonar >= 24 AND bearing > 10 THEN turn = 40\n"
+            "IF forward_sonar in [24, 60] THEN speed = 3\n"
+            "IF left_sonar < 24 THEN turn = -40\n");
+        QVERIFY(p.ok());
+        const AttributeTable& t = defaultAttributes();
+        int thresholds = 0, turns = 0;
+        for (std::uint64_t seed = 0; seed < 200; ++seed) {
+            RuleSet rs = p.ruleSet;
+            Rng rng(seed);
+            if (!shiftValue(rs, t, rng)) continue;
+            const Condition* a = rs.rules[0].find(Attr::ForwardSonar);
+            const Condition* b = rs.rules[1].find(Attr::ForwardSonar);
+            const Condition* c = rs.rules[2].find(Attr::ForwardSonar);
+            if (a->hi != 24) {
+                // The 24 in threshold moved one step in all three rules, and only there.
+                ++thresholds;
+                QVERIFY(a->hi == 18 || a->hi == 30);
+                QCOMPARE(b->lo, a->hi);
+                QCOMPARE(c->lo, a->hi);
+                QCOMPARE(rs.rules[3].find(Attr::LeftSonar)->hi, 24.0);
+            }
+            if (rs.rules[0].value[1] != 40) {
+                // turn = 40 can only move down, in both rules that hold it.
+                ++turns;
+                QCOMPARE(rs.rules[0].value[1], 35.0);
+                QCOMPARE(rs.rules[1].value[1], 35.0);
+                QCOMPARE(rs.rules[3].value[1], -40.0);
+            }
+        }
+        QVERIFY(thresholds > 10);
+        QVERIFY(turns > 5);
+    }
+
     void avoidChangesAnAction() {
         Rng rng(3);
         const Rule r = oneCondition(30, 90);
