@@ -20,6 +20,7 @@ if(SAMUEL_WITH_QT)
     studio/learning_curve_chart.cpp
     studio/population_model.cpp
     studio/instruments_panel.cpp
+    studio/rule_editor_window.cpp
     studio/episode_player.cpp
     studio/main_window.cpp
   )

@@ -2,6 +2,7 @@
 //   samuel-studio [EXPERIMENT] [--run EXPERIMENT] [--out DIR] [--exit-when-done]
 //                 [--threads N] [--watch WHAT] [--tab population|instruments]
 //                 [--screenshot FILE [--screenshot-at GEN [--screenshot-delay MS]]]
+//                 [--edit FILE.rules | FILE.rules]
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QScreen>
@@ -11,6 +12,7 @@
 
 #include "app/studio/learning_curve_chart.h"
 #include "app/studio/main_window.h"
+#include "app/studio/rule_editor_window.h"
 
 int main(int argc, char** argv) {
     QApplication app(argc, argv);
@@ -40,14 +42,40 @@ int main(int argc, char** argv) {
         "what");
     QCommandLineOption tab("tab", "The tab beside the chart: population or instruments.", "name",
                            "population");
-    cli.addOptions({run, out, exitWhenDone, threads, watch, shot, shotAt, shotDelay, tab});
+    QCommandLineOption edit("edit",
+                            "Open a rule-set file in the editor (with --screenshot: "
+                            "save the editor's window and exit).",
+                            "rules");
+    cli.addOptions({run, out, exitWhenDone, threads, watch, shot, shotAt, shotDelay, tab, edit});
     cli.process(app);
 
     samuel::app::MainWindow w;
     w.controller()->setThreads(cli.value(threads).toInt());
-    const QString experiment = cli.isSet(run) ? cli.value(run) : cli.positionalArguments().value(0);
+    // A .rules argument opens the editor on it; anything else is an experiment.
+    QString positional = cli.positionalArguments().value(0);
+    QString rulesFile = cli.value(edit);
+    if (rulesFile.isEmpty() && positional.endsWith(".rules"))
+        rulesFile = positional, positional.clear();
+    const QString experiment = cli.isSet(run) ? cli.value(run) : positional;
     if (!experiment.isEmpty() && !w.openExperiment(experiment)) return 1;
     w.show();
+    if (!rulesFile.isEmpty()) {
+        samuel::app::RuleEditorWindow* ed = w.openRuleEditor(rulesFile);
+        if (!ed) {
+            std::fprintf(stderr, "samuel-studio: cannot open %s\n", qPrintable(rulesFile));
+            return 1;
+        }
+        if (!cli.value(shot).isEmpty()) {
+            // The editor's own screenshot, once it is drawn; then exit.
+            const QString file = cli.value(shot);
+            QTimer::singleShot(cli.value(shotDelay).toInt() + 500, ed, [ed, file] {
+                ed->grab().save(file);
+                std::fprintf(stderr, "screenshot saved to %s\n", qPrintable(file));
+                QApplication::exit(0);
+            });
+            return app.exec();
+        }
+    }
     if (auto* tabs = w.findChild<QTabWidget*>("populationTabs")) {
         const QString name = cli.value(tab).toLower();
         if (name != "population" && name != "instruments") {

@@ -27,6 +27,7 @@
 #include "app/studio/instruments_panel.h"
 #include "app/studio/learning_curve_chart.h"
 #include "app/studio/population_model.h"
+#include "app/studio/rule_editor_window.h"
 #include "resources.h"
 #include "rules/rule_text.h"
 #include "simview/room_view.h"
@@ -79,6 +80,31 @@ MainWindow::MainWindow(QWidget* parent)
 
 MainWindow::~MainWindow() = default;
 
+RuleEditorWindow* MainWindow::openRuleEditor(const QString& path) {
+    auto* w = new RuleEditorWindow(this);
+    w->setAttribute(Qt::WA_DeleteOnClose);
+    if (path.isEmpty()) {
+        w->setUnsavedText(
+            "ruleset \"new\"\n\n# IF <sensor> <comparison> <value> AND ... THEN "
+            "speed = <in/s> AND turn = <deg/s>\nIF forward_sonar >= 24 THEN speed = 5 "
+            "AND turn = 0\n",
+            "new");
+    } else if (!w->openFile(path)) {
+        delete w;
+        return nullptr;
+    }
+    w->show();
+    return w;
+}
+
+RuleEditorWindow* MainWindow::editRuleSet(const core::RuleSet& rs, const QString& name) {
+    auto* w = new RuleEditorWindow(this);
+    w->setAttribute(Qt::WA_DeleteOnClose);
+    w->setUnsavedText(QString::fromStdString(core::printRuleSet(rs)), name);
+    w->show();
+    return w;
+}
+
 void MainWindow::buildActions() {
     QMenu* file = menuBar()->addMenu("&File");
     newAct_ = file->addAction("&New experiment (paper defaults)", this, [this] {
@@ -95,6 +121,21 @@ void MainWindow::buildActions() {
     recentMenu_ = file->addMenu("Open &recent");
     saveAct_ = file->addAction("&Save experiment as…", this, &MainWindow::saveExperimentAs);
     saveAct_->setShortcut(QKeySequence::SaveAs);
+    file->addSeparator();
+    file->addAction("New &rule set", this, [this] { openRuleEditor(); });
+    file->addAction("Open rule set in the &editor…", this, [this] {
+        const QString p = QFileDialog::getOpenFileName(
+            this, "Open rule set", QString::fromStdString(core::resourcePath("seeds")),
+            "Rule sets (*.rules)");
+        if (!p.isEmpty()) openRuleEditor(p);
+    });
+    file->addAction("Open the &champion in the editor", this, [this] {
+        if (!haveUpdate_ || last_.champion.generation < 0) {
+            statusBar()->showMessage("No champion yet: run at least one checkpoint", 4000);
+            return;
+        }
+        editRuleSet(last_.champion.rules, QString("champion-g%1").arg(last_.champion.generation));
+    });
     file->addSeparator();
     seedsAct_ = file->addAction("Choose &seed rule sets…", this, &MainWindow::chooseSeeds);
     resumeDirAct_ = file->addAction("Resume a run &directory…", this, [this] {
@@ -176,6 +217,12 @@ void MainWindow::buildLayout() {
                 selectedRow_ = i.row();
                 watch("selected");
             });
+    // Double-click a member: its rules in the editor, to study, change and save as a seed.
+    connect(populationView_, &QAbstractItemView::doubleClicked, this, [this](const QModelIndex& i) {
+        if (const core::MemberSummary* m = population_->member(i.row()))
+            editRuleSet(m->ruleSet, QString::fromStdString(m->name));
+    });
+    populationView_->setToolTip("Choose a row to watch it; double-click to open it in the editor");
 
     auto* popBox = new QWidget;
     auto* popLayout = new QVBoxLayout(popBox);
@@ -451,6 +498,12 @@ void MainWindow::exportCsv() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {
+    // Open editors ask about their unsaved rule sets first; one that is kept open keeps us.
+    for (RuleEditorWindow* ed : findChildren<RuleEditorWindow*>())
+        if (ed->isVisible() && !ed->close()) {
+            e->ignore();
+            return;
+        }
     // Stopping keeps the run directory and its checkpoint: the run can be resumed later.
     controller_->stop();
     QSettings().setValue("window/geometry", saveGeometry());

@@ -20,6 +20,7 @@ class EpisodePlayer;
 class LearningCurveChart;
 class PopulationModel;
 class InstrumentsPanel;
+class RuleEditorWindow;
 
 /// The application window. GUI thread only.
 class MainWindow : public QMainWindow {
@@ -39,6 +40,11 @@ public:
     /// ("baseline:gap", "baseline:side-aware") in the room view.
     /// False (and nothing changes) for an unknown name.
     bool watch(const QString& what);
+
+    /// Opens a rule-set file in a new editor window (an empty path: a new rule set).
+    RuleEditorWindow* openRuleEditor(const QString& path = {});
+    /// Opens a member's or the champion's rules in a new editor window, not yet saved.
+    RuleEditorWindow* editRuleSet(const core::RuleSet& rs, const QString& name);
 
     const core::Experiment& experiment() const { return experiment_; }
     LearnerController* controller() const { return controller_; }

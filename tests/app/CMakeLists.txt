@@ -1,3 +1,4 @@
 samuel_add_test(test_main_window test_main_window.cpp samuel_app)
 samuel_add_test(test_learning_curve_chart test_learning_curve_chart.cpp samuel_app)
 samuel_add_test(test_instruments_panel test_instruments_panel.cpp samuel_app)
+samuel_add_test(test_rule_editor_window test_rule_editor_window.cpp samuel_app)

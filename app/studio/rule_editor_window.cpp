@@ -1,0 +1,150 @@
+// The rule-set editor window: one file, its text view and the File actions.
+#include "app/studio/rule_editor_window.h"
+
+#include <QCloseEvent>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPlainTextEdit>
+#include <QSaveFile>
+#include <QStatusBar>
+#include <QTextDocument>
+
+#include "editor/rule_text_editor.h"
+
+namespace samuel::app {
+
+RuleEditorWindow::RuleEditorWindow(QWidget* parent) : QMainWindow(parent) {
+    setAttribute(Qt::WA_DeleteOnClose, false);
+    editor_ = new editor::RuleTextEditor;
+    setCentralWidget(editor_);
+    QTextDocument* doc = editor_->textEdit()->document();
+    connect(doc, &QTextDocument::modificationChanged, this, &QWidget::setWindowModified);
+    connect(editor_, &editor::RuleTextEditor::validated, this, [this](int errors, int warnings) {
+        statusBar()->showMessage(
+            errors + warnings == 0
+                ? QString("Valid rule set")
+                : QString("%1 error(s), %2 warning(s)").arg(errors).arg(warnings));
+    });
+
+    QMenu* file = menuBar()->addMenu("&File");
+    file->addAction("&New rule set", QKeySequence::New, this, [this] {
+        if (!maybeDiscard()) return;
+        path_.clear();
+        setUnsavedText("ruleset \"new\"\n\nIF forward_sonar >= 24 THEN speed = 5 AND turn = 0\n",
+                       "new");
+    });
+    file->addAction("&Open…", QKeySequence::Open, this, [this] {
+        if (!maybeDiscard()) return;
+        const QString p = QFileDialog::getOpenFileName(
+            this, "Open rule set", QFileInfo(path_).path(), "Rule sets (*.rules)");
+        if (!p.isEmpty()) openFile(p);
+    });
+    file->addAction("&Save", QKeySequence::Save, this, [this] { save(); });
+    file->addAction("Save &as…", QKeySequence::SaveAs, this, [this] {
+        QString p =
+            QFileDialog::getSaveFileName(this, "Save rule set", path_, "Rule sets (*.rules)");
+        if (p.isEmpty()) return;
+        if (!p.endsWith(".rules")) p += ".rules";
+        saveTo(p);
+    });
+    file->addAction("&Revert to saved", this, &RuleEditorWindow::revert);
+    file->addSeparator();
+    file->addAction("&Close", QKeySequence::Close, this, &QWidget::close);
+    QMenu* edit = menuBar()->addMenu("&Edit");
+    QPlainTextEdit* text = editor_->textEdit();
+    edit->addAction("&Undo", QKeySequence::Undo, text, &QPlainTextEdit::undo);
+    edit->addAction("&Redo", QKeySequence::Redo, text, &QPlainTextEdit::redo);
+    edit->addSeparator();
+    edit->addAction("Cu&t", QKeySequence::Cut, text, &QPlainTextEdit::cut);
+    edit->addAction("&Copy", QKeySequence::Copy, text, &QPlainTextEdit::copy);
+    edit->addAction("&Paste", QKeySequence::Paste, text, &QPlainTextEdit::paste);
+    edit->addAction("Select &all", QKeySequence::SelectAll, text, &QPlainTextEdit::selectAll);
+    resize(900, 700);
+    updateTitle();
+}
+
+bool RuleEditorWindow::openFile(const QString& path, bool quiet) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly | QIODevice::Text)) {
+        if (!quiet)
+            QMessageBox::warning(this, "Open rule set",
+                                 QString("%1: cannot read: %2").arg(path, f.errorString()));
+        return false;
+    }
+    path_ = path;
+    name_ = QFileInfo(path).fileName();
+    editor_->setText(QString::fromUtf8(f.readAll()));
+    updateTitle();
+    return true;
+}
+
+void RuleEditorWindow::setUnsavedText(const QString& text, const QString& name) {
+    path_.clear();
+    name_ = name;
+    editor_->setText(text);
+    // Text that exists in no file counts as unsaved.
+    editor_->textEdit()->document()->setModified(true);
+    updateTitle();
+}
+
+bool RuleEditorWindow::save() {
+    if (path_.isEmpty()) {
+        QString p = QFileDialog::getSaveFileName(this, "Save rule set", name_ + ".rules",
+                                                 "Rule sets (*.rules)");
+        if (p.isEmpty()) return false;
+        if (!p.endsWith(".rules")) p += ".rules";
+        return saveTo(p);
+    }
+    return saveTo(path_);
+}
+
+bool RuleEditorWindow::saveTo(const QString& path) {
+    // Written whole and then renamed: a failed save never leaves half a file behind.
+    QSaveFile f(path);
+    if (!f.open(QIODevice::WriteOnly | QIODevice::Text) || f.write(editor_->text().toUtf8()) < 0 ||
+        !f.commit()) {
+        QMessageBox::warning(this, "Save rule set",
+                             QString("%1: cannot write: %2").arg(path, f.errorString()));
+        return false;
+    }
+    path_ = path;
+    name_ = QFileInfo(path).fileName();
+    editor_->textEdit()->document()->setModified(false);
+    updateTitle();
+    const int errors = editor_->errorCount();
+    statusBar()->showMessage(
+        errors ? QString("Saved %1 — it still has %2 error(s)").arg(path).arg(errors)
+               : QString("Saved %1").arg(path));
+    emit saved(path);
+    return true;
+}
+
+void RuleEditorWindow::revert() {
+    if (path_.isEmpty()) return;
+    openFile(path_);
+}
+
+bool RuleEditorWindow::maybeDiscard() {
+    if (!isWindowModified() || !ask_) return true;
+    const auto answer = QMessageBox::question(
+        this, "Unsaved rule set", QString("Save the changes to %1?").arg(name_),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Save) return save();
+    return answer == QMessageBox::Discard;
+}
+
+void RuleEditorWindow::closeEvent(QCloseEvent* event) {
+    if (maybeDiscard())
+        event->accept();
+    else
+        event->ignore();
+}
+
+void RuleEditorWindow::updateTitle() {
+    setWindowTitle(QString("%1[*] — rule set editor").arg(name_.isEmpty() ? "untitled" : name_));
+}
+
+}  // namespace samuel::app

@@ -1,0 +1,53 @@
+#pragma once
+/// A window editing one rule-set file: the text editor with live validation, File actions
+/// (New, Open, Save, Save As, Revert), a modified marker and a prompt before unsaved edits
+/// are lost.
+
+#include <QMainWindow>
+
+namespace samuel::editor {
+class RuleTextEditor;
+}
+
+namespace samuel::app {
+
+/// One rule set in its own window. GUI thread only.
+class RuleEditorWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit RuleEditorWindow(QWidget* parent = nullptr);
+
+    /// Opens a file; false (with a message box unless quiet) when it cannot be read.
+    bool openFile(const QString& path, bool quiet = false);
+    /// Shows text that has no file yet (e.g. a member of the population), named `name`.
+    void setUnsavedText(const QString& text, const QString& name);
+    /// Saves to the current file (asks for one if there is none); false when not saved.
+    bool save();
+    /// Saves to `path` and makes it the current file.
+    bool saveTo(const QString& path);
+    /// Reloads the file, dropping edits.
+    void revert();
+
+    QString filePath() const { return path_; }
+    editor::RuleTextEditor* editor() const { return editor_; }
+    /// When true, closing with unsaved edits asks first (off in tests).
+    void setAskBeforeDiscarding(bool ask) { ask_ = ask; }
+
+signals:
+    /// A file was saved (its path).
+    void saved(const QString& path);
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
+private:
+    bool maybeDiscard();
+    void updateTitle();
+
+    editor::RuleTextEditor* editor_;
+    QString path_;
+    QString name_;
+    bool ask_ = true;
+};
+
+}  // namespace samuel::app

@@ -1,0 +1,235 @@
+// The rule-set text editor: highlighting, completion, live validation and a problems list.
+#include "editor/rule_text_editor.h"
+
+#include <QAbstractItemView>
+#include <QCompleter>
+#include <QFontDatabase>
+#include <QHelpEvent>
+#include <QKeyEvent>
+#include <QLabel>
+#include <QListWidget>
+#include <QPlainTextEdit>
+#include <QScrollBar>
+#include <QSplitter>
+#include <QStringListModel>
+#include <QTextBlock>
+#include <QTimer>
+#include <QToolTip>
+#include <QVBoxLayout>
+
+#include "editor/rule_highlighter.h"
+
+namespace samuel::editor {
+
+namespace {
+
+QStringList vocabulary() {
+    QStringList words{"IF", "AND", "THEN", "WITH", "in", "ruleset", "origin", "true"};
+    const core::AttributeTable& t = core::defaultAttributes();
+    for (const auto& a : t.attrs) words << QString::fromUtf8(a.name.data(), int(a.name.size()));
+    for (const auto& a : t.acts) words << QString::fromUtf8(a.name.data(), int(a.name.size()));
+    words.sort(Qt::CaseInsensitive);
+    return words;
+}
+
+QString describe(const core::Diagnostic& d) {
+    return QString("%1:%2  %3%4")
+        .arg(d.line)
+        .arg(d.column)
+        .arg(d.warning ? "warning: " : "")
+        .arg(QString::fromStdString(d.message));
+}
+
+}  // namespace
+
+RuleTextEditor::RuleTextEditor(QWidget* parent) : QWidget(parent) {
+    edit_ = new QPlainTextEdit;
+    edit_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+    edit_->setLineWrapMode(QPlainTextEdit::NoWrap);
+    edit_->setTabChangesFocus(false);
+    edit_->viewport()->installEventFilter(this);
+    edit_->installEventFilter(this);
+    highlighter_ = new RuleHighlighter(edit_->document());
+
+    problems_ = new QListWidget;
+    problems_->setObjectName("problems");
+    problems_->setToolTip("Errors and warnings of the rule set; click one to go there");
+    summary_ = new QLabel;
+    connect(problems_, &QListWidget::itemActivated, this, [this](QListWidgetItem* item) {
+        jumpTo(item->data(Qt::UserRole).toInt(), item->data(Qt::UserRole + 1).toInt());
+    });
+    connect(problems_, &QListWidget::itemClicked, this, [this](QListWidgetItem* item) {
+        jumpTo(item->data(Qt::UserRole).toInt(), item->data(Qt::UserRole + 1).toInt());
+    });
+
+    completer_ = new QCompleter(vocabulary(), this);
+    completer_->setCaseSensitivity(Qt::CaseInsensitive);
+    completer_->setWidget(edit_);
+    completer_->setCompletionMode(QCompleter::PopupCompletion);
+    connect(completer_, qOverload<const QString&>(&QCompleter::activated), this,
+            &RuleTextEditor::insertCompletion);
+
+    // Validation waits for a pause in typing, so the list does not flicker per keystroke.
+    pause_ = new QTimer(this);
+    pause_->setSingleShot(true);
+    pause_->setInterval(250);
+    connect(pause_, &QTimer::timeout, this, &RuleTextEditor::validateNow);
+    connect(edit_, &QPlainTextEdit::textChanged, this, [this] {
+        pause_->start();
+        emit textChanged();
+    });
+
+    auto* box = new QWidget;
+    auto* boxLayout = new QVBoxLayout(box);
+    boxLayout->setContentsMargins(0, 0, 0, 0);
+    boxLayout->addWidget(summary_);
+    boxLayout->addWidget(problems_);
+    auto* split = new QSplitter(Qt::Vertical);
+    split->addWidget(edit_);
+    split->addWidget(box);
+    split->setStretchFactor(0, 4);
+    split->setStretchFactor(1, 1);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(split);
+}
+
+void RuleTextEditor::setText(const QString& text) {
+    edit_->setPlainText(text);
+    edit_->document()->clearUndoRedoStacks();
+    edit_->document()->setModified(false);
+    validateNow();
+}
+
+QString RuleTextEditor::text() const {
+    return edit_->toPlainText();
+}
+
+int RuleTextEditor::errorCount() const {
+    int n = 0;
+    for (const auto& d : diagnostics_) n += !d.warning;
+    return n;
+}
+
+void RuleTextEditor::validateNow() {
+    pause_->stop();
+    const std::string text = edit_->toPlainText().toStdString();
+    core::ParseResult r = core::parseRuleSet(text);
+    diagnostics_ = r.diagnostics;
+    parsed_ = std::move(r.ruleSet);
+    highlighter_->setDiagnostics(diagnostics_);
+    problems_->clear();
+    int errors = 0, warnings = 0;
+    for (const core::Diagnostic& d : diagnostics_) {
+        auto* item = new QListWidgetItem(describe(d));
+        item->setData(Qt::UserRole, d.line);
+        item->setData(Qt::UserRole + 1, d.column);
+        item->setForeground(d.warning ? QColor(0x9a, 0x6a, 0x00) : QColor(0xb0, 0x10, 0x10));
+        problems_->addItem(item);
+        (d.warning ? warnings : errors) += 1;
+    }
+    summary_->setText(errors + warnings == 0
+                          ? QString("No problems — %1 rules").arg(parsed_.rules.size())
+                          : QString("<b>%1 error(s), %2 warning(s)</b>").arg(errors).arg(warnings));
+    emit validated(errors, warnings);
+}
+
+void RuleTextEditor::jumpTo(int line, int column) {
+    const QTextBlock block = edit_->document()->findBlockByNumber(std::max(0, line - 1));
+    if (!block.isValid()) return;
+    QTextCursor c(block);
+    c.movePosition(QTextCursor::Right, QTextCursor::MoveAnchor,
+                   std::clamp(column - 1, 0, std::max(0, block.length() - 1)));
+    edit_->setTextCursor(c);
+    edit_->centerCursor();
+    edit_->setFocus();
+}
+
+QString RuleTextEditor::messageAt(int line, int column) const {
+    QStringList out;
+    const QTextBlock block = edit_->document()->findBlockByNumber(line - 1);
+    const QString text = block.text();
+    for (const core::Diagnostic& d : diagnostics_) {
+        if (d.line != line) continue;
+        // The diagnostic covers its token: from its column to the next space.
+        int end = d.column - 1;
+        while (end < text.size() && !text[end].isSpace()) ++end;
+        if (column >= d.column && column <= std::max(d.column, end))
+            out << QString::fromStdString((d.warning ? "warning: " : "") + d.message);
+    }
+    return out.join("\n");
+}
+
+bool RuleTextEditor::eventFilter(QObject* watched, QEvent* event) {
+    if (watched == edit_->viewport() && event->type() == QEvent::ToolTip) {
+        auto* help = static_cast<QHelpEvent*>(event);
+        const QTextCursor c = edit_->cursorForPosition(help->pos());
+        const QString m = messageAt(c.blockNumber() + 1, c.positionInBlock() + 1);
+        if (m.isEmpty())
+            QToolTip::hideText();
+        else
+            QToolTip::showText(help->globalPos(), m, edit_);
+        return true;
+    }
+    if (watched == edit_ && event->type() == QEvent::KeyPress) {
+        auto* key = static_cast<QKeyEvent*>(event);
+        if (completer_->popup()->isVisible()) {
+            switch (key->key()) {
+                case Qt::Key_Enter:
+                case Qt::Key_Return:
+                case Qt::Key_Tab:
+                case Qt::Key_Escape:
+                    key->ignore();
+                    return true;  // the completer handles them
+                default:
+                    break;
+            }
+        }
+        const bool ctrlSpace =
+            key->key() == Qt::Key_Space && (key->modifiers() & Qt::ControlModifier);
+        if (ctrlSpace) {
+            complete();
+            return true;
+        }
+        const QString typed = key->text();
+        if (typed.isEmpty() || !(typed[0].isLetter() || typed[0] == '_')) {
+            completer_->popup()->hide();
+            return QWidget::eventFilter(watched, event);
+        }
+        QTimer::singleShot(0, this, [this] {
+            QTextCursor c = edit_->textCursor();
+            c.select(QTextCursor::WordUnderCursor);
+            if (c.selectedText().size() >= 3)
+                complete();
+            else
+                completer_->popup()->hide();
+        });
+    }
+    return QWidget::eventFilter(watched, event);
+}
+
+void RuleTextEditor::complete() {
+    QTextCursor c = edit_->textCursor();
+    c.select(QTextCursor::WordUnderCursor);
+    const QString prefix = c.selectedText();
+    completer_->setCompletionPrefix(prefix);
+    if (completer_->completionCount() == 0 ||
+        (completer_->completionCount() == 1 &&
+         completer_->currentCompletion().compare(prefix, Qt::CaseInsensitive) == 0)) {
+        completer_->popup()->hide();
+        return;
+    }
+    QRect r = edit_->cursorRect();
+    r.setWidth(completer_->popup()->sizeHintForColumn(0) +
+               completer_->popup()->verticalScrollBar()->sizeHint().width());
+    completer_->complete(r);
+}
+
+void RuleTextEditor::insertCompletion(const QString& word) {
+    QTextCursor c = edit_->textCursor();
+    c.select(QTextCursor::WordUnderCursor);
+    c.insertText(word);
+    edit_->setTextCursor(c);
+}
+
+}  // namespace samuel::editor

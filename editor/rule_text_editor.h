@@ -1,0 +1,68 @@
+#pragma once
+/// The text view of a rule set: the rule language with highlighting, completion of sensor and
+/// action names, and live validation whose problems are underlined where they are, shown on
+/// hover and listed below the text (a click jumps to the place).
+
+#include <QWidget>
+#include <vector>
+
+#include "rules/rule_text.h"
+
+class QListWidget;
+class QPlainTextEdit;
+class QTimer;
+class QCompleter;
+class QLabel;
+
+namespace samuel::editor {
+
+class RuleHighlighter;
+
+/// A rule-set text editor with a problems list. GUI thread only.
+class RuleTextEditor : public QWidget {
+    Q_OBJECT
+public:
+    explicit RuleTextEditor(QWidget* parent = nullptr);
+
+    /// Replaces the text (and clears undo history) and validates it at once.
+    void setText(const QString& text);
+    QString text() const;
+    /// The diagnostics of the last validation, in text order.
+    const std::vector<core::Diagnostic>& diagnostics() const { return diagnostics_; }
+    /// The rule set of the last validation (complete only when it has no errors).
+    const core::RuleSet& ruleSet() const { return parsed_; }
+    int errorCount() const;
+    /// Validates now instead of after the typing pause.
+    void validateNow();
+    /// Puts the cursor at a 1-based line and column.
+    void jumpTo(int line, int column);
+    /// The message at a 1-based line and column, or an empty string.
+    QString messageAt(int line, int column) const;
+
+    QPlainTextEdit* textEdit() const { return edit_; }
+    QListWidget* problemsList() const { return problems_; }
+
+signals:
+    /// After each validation.
+    void validated(int errors, int warnings);
+    /// The text changed (an edit, undo or redo).
+    void textChanged();
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
+private:
+    void complete();
+    void insertCompletion(const QString& word);
+
+    QPlainTextEdit* edit_;
+    QListWidget* problems_;
+    QLabel* summary_;
+    RuleHighlighter* highlighter_;
+    QTimer* pause_;
+    QCompleter* completer_;
+    std::vector<core::Diagnostic> diagnostics_;
+    core::RuleSet parsed_;
+};
+
+}  // namespace samuel::editor

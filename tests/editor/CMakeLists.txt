@@ -1,0 +1,1 @@
+samuel_add_test(test_rule_text_editor test_rule_text_editor.cpp samuel_editor)

@@ -1,0 +1,79 @@
+// The rule-set text editor: live validation at the right place, hover messages, jumps, undo.
+#include <QListWidget>
+#include <QPlainTextEdit>
+#include <QSignalSpy>
+#include <QTextBlock>
+#include <QtTest>
+
+#include "editor/rule_text_editor.h"
+#include "rules/rule_text.h"
+
+using namespace samuel;
+
+namespace {
+const char* kText =
+    "ruleset \"demo\"\n"
+    "IF forward_sonar < 24 AND bearing > 10 THEN turn = 20\n"
+    "IF front_ir < 5 THEN speed = -10\n"
+    "IF forward_sonr >= 24 THEN speed = 5 AND turn = 0\n";
+}
+
+class TestRuleTextEditor : public QObject {
+    Q_OBJECT
+private slots:
+    void problemsAreListedWhereTheParserPutsThem() {
+        editor::RuleTextEditor e;
+        e.setText(kText);
+        const core::ParseResult expected = core::parseRuleSet(kText);
+        QCOMPARE(e.diagnostics().size(), expected.diagnostics.size());
+        QCOMPARE(e.errorCount(), 1);
+        QCOMPARE(e.problemsList()->count(), 2);
+        // The warning (clamped -10) on line 3 and the unknown sensor on line 4, column 4.
+        const auto& err = e.diagnostics()[1];
+        QCOMPARE(err.line, 4);
+        QCOMPARE(err.column, 4);
+        QVERIFY(e.problemsList()->item(1)->text().startsWith("4:4"));
+        QVERIFY(e.messageAt(4, 6).contains("forward_sonr"));
+        QVERIFY(e.messageAt(2, 6).isEmpty());
+        QVERIFY(e.messageAt(3, 30).startsWith("warning:"));
+    }
+
+    void editsRevalidateAfterAPause() {
+        editor::RuleTextEditor e;
+        e.setText(kText);
+        QSignalSpy spy(&e, &editor::RuleTextEditor::validated);
+        QTextCursor c(e.textEdit()->document()->findBlockByNumber(3));
+        c.movePosition(QTextCursor::Right, QTextCursor::MoveAnchor, 3);
+        c.movePosition(QTextCursor::Right, QTextCursor::KeepAnchor, 12);
+        c.insertText("forward_sonar");
+        QVERIFY(spy.wait(2000));
+        QCOMPARE(spy.last().at(0).toInt(), 0);  // no error left
+        QCOMPARE(e.ruleSet().rules.size(), std::size_t(3));
+        // Undo brings the error back.
+        e.textEdit()->undo();
+        e.validateNow();
+        QCOMPARE(e.errorCount(), 1);
+    }
+
+    void clickingAProblemJumpsToIt() {
+        editor::RuleTextEditor e;
+        e.setText(kText);
+        QListWidgetItem* item = e.problemsList()->item(1);
+        emit e.problemsList()->itemClicked(item);
+        const QTextCursor c = e.textEdit()->textCursor();
+        QCOMPARE(c.blockNumber() + 1, 4);
+        QCOMPARE(c.positionInBlock() + 1, 4);
+    }
+
+    void validTextSaysSo() {
+        editor::RuleTextEditor e;
+        e.setText("IF forward_sonar >= 24 THEN speed = 5 AND turn = 0\n");
+        QCOMPARE(e.errorCount(), 0);
+        QCOMPARE(e.problemsList()->count(), 0);
+        QCOMPARE(e.ruleSet().rules.size(), std::size_t(1));
+        QVERIFY(!e.textEdit()->document()->isUndoAvailable());
+    }
+};
+
+QTEST_MAIN(TestRuleTextEditor)
+#include "test_rule_text_editor.moc"
