@@ -64,6 +64,7 @@ void readGa(ConfigReader& parent, GaSettings& g) {
     r.integer("new_rules_per_generation", g.newRulesPerGeneration, 0, 100);
     r.number("operator_chance", g.operatorChance, 0, 1);
     r.number("shift_chance", g.shiftChance, 0, 1);
+    r.integer("screen_trials", g.screenTrials, 0, 100000);
     ConfigReader o(r.object("operator_rates"), "ga.operator_rates", parent.errors());
     o.number("mutate", g.mutateRate, 0, 100);
     o.number("creep", g.creepRate, 0, 100);
@@ -214,6 +215,7 @@ nlohmann::json experimentToJson(const Experiment& e) {
                {"new_rules_per_generation", g.newRulesPerGeneration},
                {"operator_chance", g.operatorChance},
                {"shift_chance", g.shiftChance},
+               {"screen_trials", g.screenTrials},
                {"operator_rates",
                 {{"mutate", g.mutateRate},
                  {"creep", g.creepRate},

@@ -32,6 +32,9 @@ struct GaSettings {
     int newRulesPerGeneration = 2;       ///< rule-operator applications per rule set
     double operatorChance = 1.0;         ///< chance that a child gets them at all
     double shiftChance = 0.0;            ///< chance that a child gets a shift (operators.h)
+    /// Paired screening before fitness: each changed child and its parent play this many
+    /// layouts of their own; a child that scores less becomes its parent again (0: off).
+    int screenTrials = 0;
     double mutateRate = 1, creepRate = 1, specializeRate = 1, generalizeRate = 1, coverRate = 1,
            avoidRate = 1, mergeRate = 1;
     bool specializeAllAttributes = false;  ///< specialize narrows open attributes too (SAMUEL)

@@ -11,6 +11,11 @@
 
 namespace samuel::core {
 
+namespace {
+// The phase number of the screening trials (ga.screen_trials) in the training stream.
+constexpr std::uint64_t kScreenPhase = 9;
+}  // namespace
+
 Learner::Learner(Experiment experiment, std::vector<RuleSet> seeds, int threads)
     : experiment_(std::move(experiment)), threads_(threads) {
     if (seeds.empty())
@@ -65,6 +70,58 @@ bool Learner::evaluate(int phase, bool learn, bool record, const std::atomic<boo
         EvaluationLog kept = population_[i].log;
         absorbTrials(population_[i], mine, experiment_.ga, learn, rng);
         if (!record) population_[i].log = std::move(kept);
+    }
+    return true;
+}
+
+bool Learner::screenChildren(const std::atomic<bool>* cancel) {
+    const int n = static_cast<int>(population_.size());
+    const int trials = experiment_.ga.screenTrials;
+    if (trials <= 0 || generation_ == 0) return true;
+    // Each changed child and its primary parent on the same screening layouts (their own
+    // stream, apart from the fitness trials that selection will use).
+    std::vector<int> members;
+    for (int i = 0; i < n; ++i) {
+        const Breeding& b = population_[i].breeding;
+        if (!b.parent.empty() && b.parent != population_[i].rules.name) members.push_back(i);
+    }
+    std::vector<double> payoff(members.size() * 2 * trials);
+    std::atomic<bool> cancelled{false};
+    parallelFor(payoff.size(), threads_, [&](std::size_t k) {
+        if (cancel && cancel->load()) {
+            cancelled = true;
+            return;
+        }
+        const int i = members[k / (2 * trials)];
+        const bool parent = (k / trials) % 2 == 1;
+        const auto t = k % trials;
+        const TrialSeeds seeds =
+            trialSeeds(experiment_.masterSeed, Stream::TrainLayout,
+                       {std::uint64_t(generation_), kScreenPhase,
+                        std::uint64_t(experiment_.ga.commonLayouts ? 0 : i), std::uint64_t(t)});
+        const RuleSet& rs = parent ? population_[i].breeding.parentRules : population_[i].rules;
+        payoff[k] = runTrial(rs, experiment_.task, experiment_.trainingProfile, seeds,
+                             experiment_.ga.interpreter)
+                        .result.payoff;
+    });
+    if (cancelled) return false;
+    for (std::size_t m = 0; m < members.size(); ++m) {
+        double child = 0, parent = 0;
+        for (int t = 0; t < trials; ++t) {
+            child += payoff[(2 * m) * trials + t];
+            parent += payoff[(2 * m + 1) * trials + t];
+        }
+        if (child >= parent) continue;
+        // Worse than its parent on the same layouts: the child becomes its parent again.
+        Member& c = population_[members[m]];
+        const std::string name = c.rules.name;
+        c.rules = c.breeding.parentRules;
+        c.rules.name = name;
+        c.rules.origin = "screened back to " + c.breeding.parent;
+        c.breeding.mate.clear();
+        c.breeding.ops = {"screened"};
+        c.breeding.deleted = 0;
+        c.log = EvaluationLog{};
     }
     return true;
 }
@@ -168,6 +225,7 @@ std::optional<GenerationRecord> Learner::step(const std::atomic<bool>* cancel) {
         nextRuleId_ = idSaved;
         return std::nullopt;
     };
+    if (!screenChildren(cancel)) return abort();
     if (experiment_.ga.generationMode == "four_phase") {
         // SAMUEL-97: gather experience, re-evaluate, cluster, then fitness with strengths frozen.
         if (!evaluate(0, true, false, cancel) || !evaluate(1, true, false, cancel) ||

@@ -107,6 +107,9 @@ public:
 private:
     Learner() = default;
     bool evaluate(int phaseSeed, bool learn, bool record, const std::atomic<bool>* cancel);
+    // ga.screen_trials: a changed child worse than its parent on paired screening trials
+    // becomes its parent again, before the fitness evaluation.
+    bool screenChildren(const std::atomic<bool>* cancel);
     // Runs each member's primary parent on the member's trials of `phase` (the instrument).
     bool evaluateParents(int phase, const std::atomic<bool>* cancel);
     // Gives every rule without an identity the next one.

@@ -192,6 +192,25 @@ private slots:
         QVERIFY(made);
     }
 
+    void screeningSendsWorseChildrenBack() {
+        Experiment e = small();
+        e.ga.screenTrials = 5;
+        Learner one(e, {}, 1), two(e, {}, 2);
+        while (!one.finished()) one.step();
+        while (!two.finished()) two.step();
+        QVERIFY(one.curve() == two.curve());
+        int screened = 0, kept = 0;
+        for (const auto& r : one.ledger().rows()) {
+            if (r.op == "screened") screened += r.children;
+            if (r.op == "crossover") kept += r.children;
+        }
+        QVERIFY(screened > 0);
+        QVERIFY(kept > 0);
+        // A screened child is its parent again: on the fitness trials it gains exactly 0.
+        for (const auto& r : one.ledger().rows())
+            if (r.op == "screened") QCOMPARE(r.payoffGain, 0.0);
+    }
+
     void operatorsLeaveTracesAndResumeKeepsThem() {
         Learner whole(small(), {});
         while (!whole.finished()) whole.step();
