@@ -35,12 +35,15 @@ case "$what" in
     cmake --preset ci >/dev/null
     cmake --build --preset ci -j "$jobs"
     QT_QPA_PLATFORM=offscreen ctest --preset ci -j "$jobs"
-    # 3. The rule parser under libFuzzer for a bounded time.
+    # 3. The rule parser and the robot link's message decoder under libFuzzer, each for a
+    #    bounded time.
     cmake --preset fuzz >/dev/null
-    cmake --build --preset fuzz -j "$jobs" --target fuzz_rule_parser
-    mkdir -p build/fuzz/corpus
+    cmake --build --preset fuzz -j "$jobs" --target fuzz_rule_parser fuzz_robot_messages
+    mkdir -p build/fuzz/corpus build/fuzz/robot-corpus
     build/fuzz/tests/fuzz/fuzz_rule_parser -max_total_time="${SAMUEL_FUZZ_SECONDS:-60}" \
       -max_len=4096 build/fuzz/corpus resources/seeds
+    build/fuzz/tests/fuzz/fuzz_robot_messages -max_total_time="${SAMUEL_FUZZ_SECONDS:-60}" \
+      -max_len=4096 build/fuzz/robot-corpus tests/fuzz/robot-corpus
     echo "dev.sh test: all passed"
     ;;
   *)

@@ -3,3 +3,9 @@ add_executable(fuzz_rule_parser fuzz_rule_parser.cpp)
 target_compile_options(fuzz_rule_parser PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_options(fuzz_rule_parser PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_libraries(fuzz_rule_parser PRIVATE samuel_core)
+
+# libFuzzer target for the robot link's message decoder (core/robot).
+add_executable(fuzz_robot_messages fuzz_robot_messages.cpp)
+target_compile_options(fuzz_robot_messages PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_options(fuzz_robot_messages PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_libraries(fuzz_robot_messages PRIVATE samuel_core)

@@ -1,0 +1,115 @@
+#pragma once
+/// The robot link as data (architecture.md, "The robot link"): rosbridge v2 frames and the
+/// standard ROS messages the link carries, decoded into the simulator's own values and encoded
+/// from them. No sockets here: the transport lives in app/. REP-103 units on the wire (metres,
+/// radians, seconds), the paper's units (inches, degrees) inside; the conversion is here only.
+///
+/// Every decoder validates: bad JSON, a missing field, a wrong type, a non-finite number, an
+/// out-of-range value or a frame larger than the limit comes back as a reason, never as a
+/// crash or a silently wrong reading.
+
+#include <array>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "sim/episode.h"
+#include "sim/sensors.h"
+#include "sim/task.h"
+
+namespace samuel::core::robot {
+
+/// Topic names of the link (configurable; the defaults are the usual ROS ones).
+struct Topics {
+    std::string cmdVel = "/cmd_vel";  ///< geometry_msgs/Twist, host → robot
+    std::string sonar = "/sonar";     ///< sensor_msgs/LaserScan, 16 ranges
+    std::string ir = "/ir";           ///< sensor_msgs/LaserScan, 16 ranges
+    std::string bumper = "/bumper";   ///< std_msgs/UInt32, tactile bit mask
+    std::string odom = "/odom";       ///< nav_msgs/Odometry
+    std::string estop = "/estop";     ///< std_msgs/Bool
+};
+
+/// The largest frame accepted (bytes); a robot's frames are a few hundred.
+inline constexpr std::size_t kMaxFrameBytes = 64 * 1024;
+
+/// One rosbridge v2 frame, as far as the link needs it.
+struct Frame {
+    std::string op;         ///< "publish", "subscribe", "advertise", "call_service", ...
+    std::string topic;      ///< publish, subscribe, advertise, unadvertise, unsubscribe
+    std::string type;       ///< message or service type, when given
+    std::string service;    ///< call_service, service_response
+    std::string id;         ///< the frame's id, when given
+    nlohmann::json msg;     ///< publish: the message
+    nlohmann::json args;    ///< call_service: the arguments
+    nlohmann::json values;  ///< service_response: the values
+    bool result = true;     ///< service_response: success
+};
+
+/// A decoded value or the reason it was refused.
+template <class T>
+struct Decoded {
+    std::optional<T> value;
+    std::string error;  ///< empty when value is set
+    bool ok() const { return value.has_value(); }
+};
+
+/// Parses one rosbridge frame (a JSON object with a string "op").
+Decoded<Frame> decodeFrame(std::string_view text, std::size_t maxBytes = kMaxFrameBytes);
+
+/// A 16-range sensor_msgs/LaserScan of one ring, in inches, clamped to [minIn, maxIn]: +inf
+/// and readings beyond range_max mean nothing seen (maxIn), -inf one too close (minIn)
+/// (REP-117). Its geometry must be the ring of spec §2 (angle_min 0, increment 2π/16).
+Decoded<std::array<double, kRangeSensors>> decodeRing(const nlohmann::json& msg, double minIn,
+                                                      double maxIn);
+/// nav_msgs/Odometry: the pose in inches and radians, and the forward speed in in/s.
+struct Odometry {
+    Pose pose;
+    double speed = 0;
+};
+Decoded<Odometry> decodeOdometry(const nlohmann::json& msg);
+/// std_msgs/UInt32 with the tactile bits (bit k: segment k, 20 segments).
+Decoded<std::uint32_t> decodeBumper(const nlohmann::json& msg);
+/// std_msgs/Bool.
+Decoded<bool> decodeBool(const nlohmann::json& msg);
+/// geometry_msgs/Twist to an action in in/s and °/s, clamped to the task's limits.
+Decoded<Action> decodeTwist(const nlohmann::json& msg, const Task& task);
+
+/// geometry_msgs/Twist for an action (clamped to the task's limits first).
+nlohmann::json twistMessage(const Action& a, const Task& task);
+/// sensor_msgs/LaserScan for one ring's readings in inches.
+nlohmann::json ringMessage(const std::array<double, kRangeSensors>& rangesIn, double minIn,
+                           double maxIn, std::string_view frameId);
+/// nav_msgs/Odometry for a pose (inches, radians) and forward speed (in/s).
+nlohmann::json odometryMessage(const Odometry& o);
+/// std_msgs/UInt32 and std_msgs/Bool.
+nlohmann::json uint32Message(std::uint32_t v);
+nlohmann::json boolMessage(bool v);
+
+/// rosbridge v2 frames.
+nlohmann::json publishFrame(std::string_view topic, nlohmann::json msg);
+nlohmann::json advertiseFrame(std::string_view topic, std::string_view type);
+nlohmann::json subscribeFrame(std::string_view topic, std::string_view type);
+nlohmann::json callServiceFrame(std::string_view service, nlohmann::json args, std::string_view id);
+
+/// What the host knows of the robot, message by message.
+struct RobotState {
+    RawSensors raw;
+    Odometry odom;
+    bool estop = false;
+    bool haveSonar = false, haveIr = false, haveOdom = false;
+    /// True once every ring and the odometry have arrived: the rules may decide.
+    bool complete() const { return haveSonar && haveIr && haveOdom; }
+};
+
+/// Applies a published message on one of the link's topics to the state. Returns an empty
+/// string when applied (or on another topic, ignored); for a malformed message the state is
+/// unchanged and the reason comes back, naming the topic.
+std::string applyMessage(RobotState& state, const Topics& topics, const std::string& topic,
+                         const nlohmann::json& msg);
+
+/// The virtual sensors the rules see, from the robot's state (the core's own groupings).
+SensorState virtualSensorsOf(const RobotState& state, const Task& task, int step);
+
+}  // namespace samuel::core::robot

@@ -1,0 +1,41 @@
+// libFuzzer entry for the robot link's decoder: any bytes are a frame or a reason, never a
+// crash; an accepted message never leaves a non-finite or out-of-range reading in the state.
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <string_view>
+
+#include "robot/messages.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    using namespace samuel::core;
+    using namespace samuel::core::robot;
+    const std::string_view text(reinterpret_cast<const char*>(data), size);
+    const auto f = decodeFrame(text);
+    if (!f.ok()) {
+        if (f.error.empty()) std::abort();
+        return 0;
+    }
+    RobotState s;
+    const Topics topics;
+    const Task task;
+    // The message under every topic of the link: each decoder meets it.
+    for (const std::string* t :
+         {&topics.sonar, &topics.ir, &topics.bumper, &topics.odom, &topics.estop}) {
+        const std::string why = applyMessage(s, topics, *t, f.value->msg);
+        (void)why;
+    }
+    for (double v : s.raw.sonar)
+        if (!std::isfinite(v) || v < 0 || v > kSonarMax) std::abort();
+    for (double v : s.raw.ir)
+        if (!std::isfinite(v) || v < 0 || v > kIrMax) std::abort();
+    if (!std::isfinite(s.odom.pose.x) || !std::isfinite(s.odom.pose.theta) ||
+        !std::isfinite(s.odom.speed))
+        std::abort();
+    if (s.raw.tactile >= (1u << kTactileSegments)) std::abort();
+    const auto a = decodeTwist(f.value->msg, task);
+    if (a.ok() && (a.value->speed > task.maxSpeed || a.value->speed < task.minSpeed ||
+                   std::fabs(a.value->turn) > task.maxTurn))
+        std::abort();
+    return 0;
+}
