@@ -60,13 +60,16 @@ signals:
 protected:
     void run() override {
         const auto t0 = std::chrono::steady_clock::now();
+        std::chrono::steady_clock::duration pausedFor{};  // not counted as run time
         try {
             while (!learner_->finished()) {
                 {
                     // Between generations: apply queued requests, honour pause and stop.
                     QMutexLocker lock(&mutex_);
                     if (paused_) emit pausedChanged(true);
+                    const auto pauseStart = std::chrono::steady_clock::now();
                     while (paused_ && !stop_) wake_.wait(&mutex_);
+                    pausedFor += std::chrono::steady_clock::now() - pauseStart;
                     if (stop_) return;
                     for (auto& [i, rs] : injections_) learner_->injectRuleSet(std::size_t(i), rs);
                     injections_.clear();
@@ -75,7 +78,8 @@ protected:
                 const auto rec = learner_->step(&cancel_);
                 if (!rec) return;  // stopped mid-generation: the learner is unchanged
                 const double elapsed =
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0 - pausedFor)
+                        .count();
                 dir_->record(*learner_, *rec, elapsed);
                 GenerationUpdate u;
                 u.record = *rec;

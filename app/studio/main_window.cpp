@@ -266,6 +266,12 @@ bool MainWindow::openExperiment(const QString& path, bool quiet) {
         const core::Experiment e = core::loadExperiment(path.toStdString());
         setExperiment(e, path);
         addRecent(path);
+        if (!seedProblems_.isEmpty() && !quiet)
+            QMessageBox::warning(
+                this, "Seed rule sets with errors",
+                QString("The experiment opened, but its seed rule sets have errors; Start stays "
+                        "off until they are fixed (File → Open rule set in the editor):\n\n%1")
+                    .arg(seedProblems_.mid(0, 12).join("\n")));
         return true;
     } catch (const std::exception& ex) {
         if (!quiet)
@@ -277,14 +283,30 @@ bool MainWindow::openExperiment(const QString& path, bool quiet) {
 void MainWindow::setExperiment(const core::Experiment& e, const QString& path) {
     experiment_ = e;
     experimentPath_ = path;
+    // Seeds are checked when the experiment opens, not when a run starts.
+    seedProblems_.clear();
+    for (const std::string& f : e.seedFiles) {
+        const core::ParseResult r = core::parseRuleFile(f);
+        for (const core::Diagnostic& d : r.diagnostics)
+            if (!d.warning) seedProblems_ << QString::fromStdString(d.format(f));
+    }
+    statusBar()->clearMessage();
+    generationLabel_->setText("Ready");
     experimentLabel_->setText(
-        QString("Experiment <b>%1</b> — population %2, %3 trials, %4 generations, master seed %5")
+        QString("Experiment <b>%1</b> — population %2, %3 trials, %4 generations, master seed %5%6")
             .arg(QString::fromStdString(e.name))
             .arg(e.ga.populationSize)
             .arg(e.ga.trialsPerEvaluation)
             .arg(e.ga.generations)
-            .arg(e.masterSeed));
-    setWindowTitle(QString("Samuel Studio — %1").arg(QString::fromStdString(e.name)));
+            .arg(e.masterSeed)
+            .arg(seedProblems_.isEmpty()
+                     ? QString()
+                     : QString(" — <span style='color:#b01010'><b>%1 error(s) in the seed rule "
+                               "sets</b></span>")
+                           .arg(seedProblems_.size())));
+    experimentLabel_->setToolTip(seedProblems_.join("\n"));
+    // Qt appends the application's display name ("… — Samuel Studio") itself.
+    setWindowTitle(QString::fromStdString(e.name));
     chart_->setCurve({}, e.ga.generations);
     // Cheap (two controllers on the final test trials) and the same for every run of e.
     chart_->setBaselines(core::measureBaselines(e));
@@ -305,9 +327,16 @@ void MainWindow::setExperiment(const core::Experiment& e, const QString& path) {
     }
     progress_->setRange(0, e.ga.generations + 1);
     progress_->setValue(0);
+    updateActions();
 }
 
 bool MainWindow::startRun(const QString& outDir) {
+    if (!seedProblems_.isEmpty()) {
+        QMessageBox::warning(
+            this, "Cannot start the run",
+            "The seed rule sets have errors:\n\n" + seedProblems_.mid(0, 12).join("\n"));
+        return false;
+    }
     const QString dir = outDir.isEmpty()
                             ? defaultRunDir() + "/" + QString::fromStdString(experiment_.name) +
                                   "-" + QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss")
@@ -329,6 +358,9 @@ bool MainWindow::resumeRun(const QString& dir) {
         const core::Learner l = core::Learner::fromCheckpoint(cp);
         setExperiment(l.experiment(), {});
         chart_->setCurve(l.curve(), l.experiment().ga.generations);
+        // A finished (or half-done) run shows how far it got.
+        progress_->setValue(l.generation());
+        if (l.finished()) generationLabel_->setText("Finished");
     } catch (const std::exception& e) {
         QMessageBox::warning(this, "Cannot resume", QString::fromStdString(e.what()));
         return false;
@@ -405,7 +437,7 @@ void MainWindow::updateActions() {
     using S = LearnerController::State;
     const S s = controller_->state();
     const bool active = controller_->isActive();
-    startAct_->setEnabled(!active);
+    startAct_->setEnabled(!active && seedProblems_.isEmpty());
     pauseAct_->setEnabled(s == S::Running);
     resumeAct_->setEnabled(s == S::Paused);
     stepAct_->setEnabled(s == S::Paused);
@@ -414,10 +446,11 @@ void MainWindow::updateActions() {
     recentMenu_->setEnabled(!active);
     static const char* names[] = {"Ready", "Running", "Paused", "Finished"};
     if (!haveUpdate_ || s == S::Paused) generationLabel_->setText(names[int(s)]);
+    static const QString pausedText = "Paused between generations";
     if (s == S::Paused)
-        statusBar()->showMessage("Paused between generations", 0);
-    else if (s == S::Running)
-        statusBar()->clearMessage();
+        statusBar()->showMessage(pausedText, 0);
+    else if (s == S::Running || statusBar()->currentMessage() == pausedText)
+        statusBar()->clearMessage();  // after Stop the pause is over too
 }
 
 QString MainWindow::defaultRunDir() const {
@@ -448,10 +481,11 @@ void MainWindow::rebuildRecentMenu() {
 }
 
 void MainWindow::saveExperimentAs() {
-    const QString p =
+    QString p =
         QFileDialog::getSaveFileName(this, "Save experiment", QFileInfo(experimentPath_).path(),
                                      "Experiments (*.experiment.json)");
     if (p.isEmpty()) return;
+    if (!p.endsWith(".json")) p += ".experiment.json";
     try {
         core::writeFileAtomic(p.toStdString(), core::experimentToJson(experiment_).dump(2) + "\n");
         experimentPath_ = p;

@@ -47,6 +47,9 @@ public:
     RuleEditorWindow* editRuleSet(const core::RuleSet& rs, const QString& name);
 
     const core::Experiment& experiment() const { return experiment_; }
+    /// Errors in the current experiment's seed files ("file:line:column: message"); while
+    /// there are any, Start is disabled.
+    const QStringList& seedProblems() const { return seedProblems_; }
     LearnerController* controller() const { return controller_; }
     LearningCurveChart* chart() const { return chart_; }
     EpisodePlayer* player() const { return player_; }
@@ -76,6 +79,7 @@ private:
     LearningCurveChart* chart_;
     PopulationModel* population_;
     InstrumentsPanel* instruments_;
+    QStringList seedProblems_;  // errors in the experiment's seed files; Start is off while any
     QTableView* populationView_;
     QLabel* experimentLabel_;
     QLabel* generationLabel_;

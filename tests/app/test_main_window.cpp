@@ -1,5 +1,6 @@
 // The main window: opens on the paper's experiment; a small run emits its generation
 // records and the chart gains points; pause, resume and stop; stop leaves no thread.
+#include <QTemporaryDir>
 #include <QtTest>
 
 #include <nlohmann/json.hpp>
@@ -66,6 +67,35 @@ private slots:
         QVERIFY(w.openExperiment(
             QString::fromStdString(core::resourcePath("experiments/paper.experiment.json"))));
         QVERIFY(w.player()->trace() == seedTrace);
+    }
+
+    void seedErrorsShowAtOpenAndStartStaysOff() {
+        QTemporaryDir tmp;
+        const QString rules = tmp.filePath("bad.rules");
+        QFile r(rules);
+        QVERIFY(r.open(QIODevice::WriteOnly));
+        r.write("IF forward_sonr < 3 THEN turn = 20\n");
+        r.close();
+        const QString exp = tmp.filePath("bad.experiment.json");
+        QFile e(exp);
+        QVERIFY(e.open(QIODevice::WriteOnly));
+        e.write(R"({"name": "bad", "seeds": ["bad.rules"]})");
+        e.close();
+        app::MainWindow w;
+        QVERIFY(w.seedProblems().isEmpty());  // the paper's experiment
+        QVERIFY(w.openExperiment(exp, true));
+        QCOMPARE(w.seedProblems().size(), 1);
+        QVERIFY(w.seedProblems().front().contains("bad.rules:1:4"));
+        QAction* start = nullptr;
+        for (QAction* a : w.findChildren<QAction*>())
+            if (a->text() == "&Start") start = a;
+        QVERIFY(start);
+        QVERIFY(!start->isEnabled());
+        // A good experiment again: Start is back.
+        QVERIFY(w.openExperiment(
+            QString::fromStdString(core::resourcePath("experiments/paper.experiment.json")), true));
+        QVERIFY(w.seedProblems().isEmpty());
+        QVERIFY(start->isEnabled());
     }
 
     void smallRunEmitsRecordsAndTheChartGainsPoints() {
