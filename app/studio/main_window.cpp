@@ -7,11 +7,13 @@
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QGuiApplication>
 #include <QHeaderView>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressBar>
+#include <QScreen>
 #include <QSettings>
 #include <QSplitter>
 #include <QStandardPaths>
@@ -258,7 +260,11 @@ void MainWindow::buildLayout() {
     statusBar()->addPermanentWidget(generationLabel_);
     statusBar()->addPermanentWidget(progress_);
     statusBar()->addPermanentWidget(timeLabel_);
-    resize(1500, 950);
+    // The preferred size, but never more than the screen offers (a saved geometry wins).
+    QSize size(1500, 950);
+    if (const QScreen* screen = QGuiApplication::primaryScreen())
+        size = size.boundedTo(screen->availableGeometry().size());
+    resize(size);
 }
 
 bool MainWindow::openExperiment(const QString& path, bool quiet) {
