@@ -73,9 +73,11 @@ EpisodePlayer::EpisodePlayer(QWidget* parent) : QWidget(parent) {
     for (int r = 0; r < sensors_->rowCount(); ++r)
         sensors_->setItem(r, 1, new QTableWidgetItem("–"));
     sensors_->setMinimumWidth(230);
-    sensors_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    sensors_->setFixedHeight(sensors_->horizontalHeader()->sizeHint().height() +
-                             20 * sensors_->rowCount() + 4);
+    // Whole when there is room; on a small screen it scrolls instead of pushing the window
+    // taller than the screen.
+    sensors_->setMaximumHeight(sensors_->horizontalHeader()->sizeHint().height() +
+                               20 * sensors_->rowCount() + 4);
+    sensors_->setMinimumHeight(sensors_->horizontalHeader()->sizeHint().height() + 20 * 5);
 
     title_ = new QLabel("No rule set");
     QFont tf = title_->font();
@@ -146,10 +148,23 @@ EpisodePlayer::EpisodePlayer(QWidget* parent) : QWidget(parent) {
     rightLayout->setContentsMargins(0, 0, 0, 0);
     rightLayout->addWidget(title_);
     rightLayout->addWidget(outcome_);
-    rightLayout->addWidget(sensors_);
-    rightLayout->addWidget(
-        new QLabel("Rules (the one that fired is highlighted; amber = partial match)"));
-    rightLayout->addWidget(ruleTable_, 1);
+    auto* rulesBox = new QWidget;
+    auto* rulesLayout = new QVBoxLayout(rulesBox);
+    rulesLayout->setContentsMargins(0, 0, 0, 0);
+    auto* rulesLabel =
+        new QLabel("Rules (the one that fired is highlighted; amber = partial match)");
+    rulesLabel->setWordWrap(true);
+    rulesLayout->addWidget(rulesLabel);
+    rulesLayout->addWidget(ruleTable_, 1);
+    auto* rightSplit = new QSplitter(Qt::Vertical);
+    rightSplit->setChildrenCollapsible(false);
+    rightSplit->addWidget(sensors_);
+    rightSplit->addWidget(rulesBox);
+    rightSplit->setStretchFactor(0, 0);
+    rightSplit->setStretchFactor(1, 1);
+    rightSplit->setSizes({sensors_->maximumHeight(), 10 * sensors_->maximumHeight()});
+    rightLayout->addWidget(rightSplit, 1);
+    right->setMinimumWidth(380);
 
     auto* split = new QSplitter;
     split->addWidget(left);
