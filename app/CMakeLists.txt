@@ -29,6 +29,15 @@ if(SAMUEL_WITH_QT)
     PUBLIC samuel_core samuel_simview samuel_editor Qt6::Widgets Qt6::Charts Qt6::Svg
     PRIVATE samuel_warnings)
 
+  # The robot link's transport and the robot stand-in (rosbridge v2 over Qt WebSockets).
+  add_library(samuel_robotlink STATIC robot/robot_server.cpp)
+  target_include_directories(samuel_robotlink PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(samuel_robotlink PUBLIC samuel_core Qt6::Core Qt6::WebSockets
+                        PRIVATE samuel_warnings)
+  add_executable(samuel-robotd robotd/main.cpp)
+  target_link_libraries(samuel-robotd PRIVATE samuel_robotlink samuel_warnings)
+  install(TARGETS samuel-robotd RUNTIME DESTINATION bin)
+
   add_executable(samuel-studio studio/main.cpp)
   target_link_libraries(samuel-studio PRIVATE samuel_app samuel_warnings)
   install(TARGETS samuel-studio RUNTIME DESTINATION bin)

@@ -22,6 +22,7 @@ add_library(samuel_core STATIC
   sim/episode.cpp
   sim/baselines.cpp
   robot/messages.cpp
+  robot/stand_in.cpp
 )
 target_include_directories(samuel_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(samuel_core PRIVATE SAMUEL_SOURCE_RESOURCES="${SAMUEL_RESOURCE_DIR}")

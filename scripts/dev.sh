@@ -34,6 +34,8 @@ case "$what" in
     # 2. Everything, warnings as errors.
     cmake --preset ci >/dev/null
     cmake --build --preset ci -j "$jobs"
+    # The robot link's interop test uses the ecosystem's own client (npm roslib).
+    npm ci --prefix tests/robot --no-audit --no-fund --loglevel=error
     QT_QPA_PLATFORM=offscreen ctest --preset ci -j "$jobs"
     # 3. The rule parser and the robot link's message decoder under libFuzzer, each for a
     #    bounded time.

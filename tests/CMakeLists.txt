@@ -16,6 +16,15 @@ if(SAMUEL_WITH_QT)
   add_subdirectory(simview)
   add_subdirectory(editor)
   add_subdirectory(app)
+  # The robot link end to end, with the ecosystem's own client (npm roslib, tests/robot).
+  find_program(SAMUEL_NODE node)
+  if(SAMUEL_NODE)
+    add_test(NAME robotd_roslib_interop
+             COMMAND ${SAMUEL_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/robot/interop.test.js)
+    set_tests_properties(robotd_roslib_interop PROPERTIES
+      ENVIRONMENT "SAMUEL_ROBOTD=$<TARGET_FILE:samuel-robotd>;${SAMUEL_TEST_ENV}"
+      SKIP_RETURN_CODE 77 TIMEOUT 120)
+  endif()
 endif()
 add_subdirectory(cli)
 if(SAMUEL_FUZZ)

@@ -1,0 +1,176 @@
+// samuel-robotd's rosbridge v2 server over the robot stand-in.
+#include "app/robot/robot_server.h"
+
+#include <QWebSocket>
+#include <QWebSocketServer>
+
+#include "sim/sensors.h"
+
+namespace samuel::app {
+
+namespace {
+using nlohmann::json;
+constexpr int kTickMs = 20;  // real time between simulation steps
+const char* outcomeText(core::Outcome o) {
+    return o == core::Outcome::Success     ? "success"
+           : o == core::Outcome::Collision ? "collision"
+                                           : "timeout";
+}
+}  // namespace
+
+RobotServer::RobotServer(const core::Task& task, const core::Profile& profile, double timeScale,
+                         QObject* parent)
+    : QObject(parent),
+      task_(task),
+      robot_(task, profile, 1),
+      timeScale_(timeScale),
+      server_(new QWebSocketServer("samuel-robotd", QWebSocketServer::NonSecureMode, this)) {
+    connect(server_, &QWebSocketServer::newConnection, this, &RobotServer::onConnection);
+    connect(&timer_, &QTimer::timeout, this, &RobotServer::tick);
+    timer_.setTimerType(Qt::PreciseTimer);
+}
+
+RobotServer::~RobotServer() {
+    for (auto& [c, topics] : subscriptions_) c->abort();
+}
+
+bool RobotServer::listen(const QHostAddress& address, quint16 port, QString* error) {
+    if (!server_->listen(address, port)) {
+        if (error) *error = server_->errorString();
+        return false;
+    }
+    timer_.start(kTickMs);
+    return true;
+}
+
+quint16 RobotServer::port() const {
+    return server_->serverPort();
+}
+
+void RobotServer::onConnection() {
+    while (QWebSocket* c = server_->nextPendingConnection()) {
+        c->setParent(this);
+        subscriptions_[c];
+        emit logLine("client connected from " + c->peerAddress().toString());
+        connect(c, &QWebSocket::textMessageReceived, this,
+                [this, c](const QString& t) { onText(c, t); });
+        connect(c, &QWebSocket::binaryMessageReceived, this, [this, c](const QByteArray&) {
+            emit logLine("refused a binary frame (rosbridge JSON only)");
+            (void)c;
+        });
+        connect(c, &QWebSocket::disconnected, this, [this, c] {
+            subscriptions_.erase(c);
+            c->deleteLater();
+            // A client that goes away commands nothing: the watchdog stops the wheels.
+            emit logLine("client disconnected");
+        });
+    }
+}
+
+void RobotServer::send(QWebSocket* client, const json& frame) {
+    client->sendTextMessage(QString::fromStdString(frame.dump()));
+}
+
+void RobotServer::answer(QWebSocket* client, const core::robot::Frame& f, bool ok,
+                         const json& values) {
+    json r = {
+        {"op", "service_response"}, {"service", f.service}, {"values", values}, {"result", ok}};
+    if (!f.id.empty()) r["id"] = f.id;
+    send(client, r);
+}
+
+void RobotServer::onText(QWebSocket* client, const QString& text) {
+    const std::string bytes = text.toStdString();
+    const auto decoded = core::robot::decodeFrame(bytes);
+    if (!decoded.ok()) {
+        emit logLine("refused a frame: " + QString::fromStdString(decoded.error));
+        send(client, {{"op", "status"}, {"level", "error"}, {"msg", decoded.error}});
+        return;
+    }
+    const core::robot::Frame& f = *decoded.value;
+    if (f.op == "subscribe") {
+        subscriptions_[client].insert(QString::fromStdString(f.topic));
+    } else if (f.op == "unsubscribe") {
+        subscriptions_[client].remove(QString::fromStdString(f.topic));
+    } else if (f.op == "advertise" || f.op == "unadvertise") {
+        // Nothing to set up: the topics are fixed.
+    } else if (f.op == "publish") {
+        if (f.topic == topics_.cmdVel) {
+            const auto a = core::robot::decodeTwist(f.msg, task_);
+            if (a.ok())
+                robot_.command(*a.value);
+            else
+                emit logLine("refused /cmd_vel: " + QString::fromStdString(a.error));
+        } else if (f.topic == topics_.estop) {
+            const auto b = core::robot::decodeBool(f.msg);
+            if (b.ok() && *b.value) {
+                robot_.engageEstop();
+                emit logLine("e-stop engaged (latched)");
+            }
+        } else {
+            emit logLine("ignored a publish on " + QString::fromStdString(f.topic));
+        }
+    } else if (f.op == "call_service") {
+        if (f.service == "/samuel/start_trial") {
+            std::uint64_t seed = 0;
+            if (f.args.is_object() && f.args.contains("layout_seed") &&
+                f.args.at("layout_seed").is_number_unsigned())
+                seed = f.args.at("layout_seed").get<std::uint64_t>();
+            else if (f.args.is_object() && f.args.contains("layout_seed")) {
+                answer(client, f, false, {{"error", "layout_seed must be a whole number >= 0"}});
+                return;
+            }
+            robot_.startTrial(seed);
+            sinceSensors_ = 0;
+            emit logLine(QString("trial started on layout %1").arg(seed));
+            answer(client, f, true, {{"layout_seed", seed}});
+            publishSensors();
+        } else if (f.service == "/samuel/trial_status") {
+            const core::robot::TrialStatus s = robot_.status();
+            answer(client, f, true,
+                   {{"running", s.running},
+                    {"outcome", s.running ? "running" : outcomeText(s.outcome)},
+                    {"elapsed", s.elapsed},
+                    {"distance_m", s.distance * 0.0254},
+                    {"layout_seed", s.layoutSeed}});
+        } else if (f.service == "/samuel/clear_estop") {
+            robot_.clearEstop();
+            emit logLine("e-stop cleared");
+            answer(client, f, true, json::object());
+        } else {
+            answer(client, f, false, {{"error", "unknown service " + f.service}});
+        }
+    } else {
+        send(client, {{"op", "status"}, {"level", "warning"}, {"msg", "unsupported op " + f.op}});
+    }
+}
+
+void RobotServer::tick() {
+    const double dt = timeScale_ * kTickMs / 1000.0;
+    const bool wasRunning = robot_.status().running;
+    robot_.advance(dt);
+    sinceSensors_ += dt;
+    if (sinceSensors_ >= task_.decisionPeriod) {
+        sinceSensors_ -= task_.decisionPeriod;
+        publishSensors();
+    }
+    if (wasRunning && !robot_.status().running)
+        emit logLine(QString("trial ended: %1").arg(outcomeText(robot_.status().outcome)));
+}
+
+void RobotServer::publishSensors() {
+    const core::RawSensors raw = robot_.sense();
+    const std::pair<std::string, json> messages[] = {
+        {topics_.sonar,
+         core::robot::ringMessage(raw.sonar, core::kSonarMin, core::kSonarMax, "sonar")},
+        {topics_.ir, core::robot::ringMessage(raw.ir, 0, core::kIrMax, "ir")},
+        {topics_.bumper, core::robot::uint32Message(raw.tactile)},
+        {topics_.odom, core::robot::odometryMessage(robot_.odometry())},
+        {topics_.estop, core::robot::boolMessage(robot_.estopped())}};
+    for (auto& [client, topics] : subscriptions_)
+        for (const auto& [topic, msg] : messages)
+            if (topics.contains(QString::fromStdString(topic)))
+                send(client, core::robot::publishFrame(topic, msg));
+}
+
+}  // namespace samuel::app

@@ -1,0 +1,60 @@
+#pragma once
+/// The rosbridge v2 server of `samuel-robotd`: serves a core::robot::StandIn over WebSocket
+/// (docs/robot-protocol.md). Publishes the rings, bumper and odometry at the decision rate to
+/// subscribers, applies /cmd_vel and /estop, and offers the trial services. Everything runs on
+/// the thread that owns it (Qt's asynchronous sockets); simulated time advances on a timer,
+/// `timeScale` times faster than real time.
+
+#include <QHostAddress>
+#include <QObject>
+#include <QSet>
+#include <QTimer>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "robot/stand_in.h"
+
+class QWebSocket;
+class QWebSocketServer;
+
+namespace samuel::app {
+
+/// One robot, any number of clients.
+class RobotServer : public QObject {
+    Q_OBJECT
+public:
+    RobotServer(const core::Task& task, const core::Profile& profile, double timeScale,
+                QObject* parent = nullptr);
+    ~RobotServer() override;
+
+    /// Starts listening; false with the reason in `error` (e.g. the port is taken).
+    bool listen(const QHostAddress& address, quint16 port, QString* error);
+    quint16 port() const;
+    core::robot::StandIn& robot() { return robot_; }
+    const core::robot::Topics& topics() const { return topics_; }
+
+signals:
+    /// A line for the log (stderr in samuel-robotd): connections, refusals, trials.
+    void logLine(const QString& line);
+
+private:
+    void onConnection();
+    void onText(QWebSocket* client, const QString& text);
+    void tick();
+    void publishSensors();
+    void send(QWebSocket* client, const nlohmann::json& frame);
+    void answer(QWebSocket* client, const core::robot::Frame& f, bool ok,
+                const nlohmann::json& values);
+
+    core::Task task_;
+    core::robot::StandIn robot_;
+    core::robot::Topics topics_;
+    double timeScale_;
+    double sinceSensors_ = 0;
+    QWebSocketServer* server_;
+    QTimer timer_;
+    std::map<QWebSocket*, QSet<QString>> subscriptions_;  // client → topics
+};
+
+}  // namespace samuel::app

@@ -1,0 +1,58 @@
+// samuel-robotd: the robot stand-in, a rosbridge v2 server over a simulated Nomad 200.
+//   samuel-robotd [--port P] [--time-scale K] [--profile NAME|FILE]
+#include <QCommandLineParser>
+#include <QCoreApplication>
+#include <csignal>
+#include <cstdio>
+
+#include "app/robot/robot_server.h"
+#include "sim/profile.h"
+
+int main(int argc, char** argv) {
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setApplicationName("samuel-robotd");
+    QCommandLineParser cli;
+    cli.setApplicationDescription(
+        "The robot stand-in: a simulated Nomad 200 served over the rosbridge v2 protocol "
+        "(docs/robot-protocol.md).");
+    cli.addHelpOption();
+    QCommandLineOption port("port", "TCP port on 127.0.0.1.", "port", "9090");
+    QCommandLineOption scale("time-scale", "Simulated seconds per real second.", "k", "1");
+    QCommandLineOption profile("profile", "Simulation profile (name or file).", "profile",
+                               "reality");
+    cli.addOptions({port, scale, profile});
+    cli.process(app);
+    bool okPort = false, okScale = false;
+    const int p = cli.value(port).toInt(&okPort);
+    const double k = cli.value(scale).toDouble(&okScale);
+    if (!okPort || p < 0 || p > 65535) {
+        std::fprintf(stderr, "samuel-robotd: --port: expected 0..65535\n");
+        return 2;
+    }
+    if (!okScale || !(k > 0 && k <= 1000)) {
+        std::fprintf(stderr, "samuel-robotd: --time-scale: expected a number in (0, 1000]\n");
+        return 2;
+    }
+    samuel::core::Profile prof;
+    try {
+        prof = samuel::core::loadProfile(cli.value(profile).toStdString());
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "samuel-robotd: --profile: %s\n", e.what());
+        return 2;
+    }
+    samuel::app::RobotServer server(samuel::core::Task{}, prof, k);
+    QObject::connect(&server, &samuel::app::RobotServer::logLine, [](const QString& l) {
+        std::fprintf(stderr, "samuel-robotd: %s\n", qPrintable(l));
+    });
+    QString error;
+    if (!server.listen(QHostAddress::LocalHost, quint16(p), &error)) {
+        std::fprintf(stderr, "samuel-robotd: cannot listen on 127.0.0.1:%d: %s\n", p,
+                     qPrintable(error));
+        return 1;
+    }
+    std::fprintf(stderr, "samuel-robotd: listening on ws://127.0.0.1:%d (profile %s, time x%g)\n",
+                 int(server.port()), prof.name.c_str(), k);
+    // SIGINT and SIGTERM end the event loop cleanly.
+    for (int sig : {SIGINT, SIGTERM}) std::signal(sig, [](int) { QCoreApplication::quit(); });
+    return app.exec();
+}

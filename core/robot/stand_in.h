@@ -1,0 +1,71 @@
+#pragma once
+/// The simulated Nomad 200 behind `samuel-robotd`: a room, the robot and its rings, driven by
+/// velocity commands in simulated time, with the safety a real base has: commands clamped to
+/// the task's limits, a watchdog that stops the wheels when commands stop coming, and an
+/// e-stop that latches until cleared. No sockets and no clock: the caller advances time.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include "random.h"
+#include "robot/messages.h"
+#include "sim/layout.h"
+#include "sim/profile.h"
+#include "sim/world.h"
+
+namespace samuel::core::robot {
+
+/// One trial's state as the trial service reports it.
+struct TrialStatus {
+    bool running = false;
+    Outcome outcome = Outcome::Timeout;  ///< when not running: how it ended
+    double elapsed = 0;                  ///< simulated seconds since the trial started
+    double distance = 0;                 ///< in, robot centre to goal
+    std::uint64_t layoutSeed = 0;
+};
+
+/// The robot stand-in. Not thread-safe: one owner.
+class StandIn {
+public:
+    StandIn(const Task& task, const Profile& profile, std::uint64_t noiseSeed);
+    ~StandIn();
+
+    /// A new trial in the room of `layoutSeed` (as `samuel layout --seed`), robot at the start.
+    void startTrial(std::uint64_t layoutSeed);
+    /// A velocity command (in/s, °/s), clamped to the task's limits; it feeds the watchdog.
+    void command(const Action& a);
+    /// Engages the e-stop (latched: commands are ignored until clearEstop()).
+    void engageEstop();
+    void clearEstop();
+    bool estopped() const { return estop_; }
+    /// Advances simulated time: the robot drives with the last command (zero when the
+    /// watchdog has fired, the e-stop is on or the trial is over).
+    void advance(double seconds);
+
+    /// The rings at the robot's pose, and the tactile bits of the last contact.
+    RawSensors sense();
+    /// Pose and the forward speed actually applied.
+    Odometry odometry() const;
+    TrialStatus status() const { return status_; }
+    /// The command the wheels follow now (after clamping, watchdog and e-stop).
+    Action applied() const;
+
+    /// Seconds without a command after which the wheels stop.
+    double watchdogTimeout = 0.5;
+
+private:
+    Task task_;
+    Profile profile_;
+    Rng noise_;
+    Layout layout_;
+    std::unique_ptr<RobotWorld> world_;
+    std::unique_ptr<SensorArray> sensors_;
+    Action command_;
+    double sinceCommand_ = 1e9;
+    bool estop_ = false;
+    std::uint32_t tactile_ = 0;
+    TrialStatus status_;
+};
+
+}  // namespace samuel::core::robot

@@ -1,0 +1,82 @@
+// Interop test with the ecosystem's own rosbridge client: roslib (npm) against samuel-robotd.
+// Run: SAMUEL_ROBOTD=build/dev/app/samuel-robotd node --test tests/robot/interop.test.js
+'use strict';
+const { test, before, after } = require('node:test');
+const assert = require('node:assert');
+const { spawn } = require('node:child_process');
+const path = require('node:path');
+let ROSLIB;
+try {
+  ROSLIB = require('roslib');
+} catch (e) {
+  console.log('roslib is not installed: npm ci --prefix tests/robot (skipped)');
+  process.exit(77);
+}
+
+const robotd = process.env.SAMUEL_ROBOTD || path.join(__dirname, '../../build/dev/app/samuel-robotd');
+const port = 9300 + (process.pid % 500);
+const timeScale = 4; // simulated seconds per real second
+let daemon;
+let ros;
+
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+function call(name, type, args) {
+  const s = new ROSLIB.Service({ ros, name, serviceType: type });
+  return new Promise((resolve, reject) => s.callService(new ROSLIB.ServiceRequest(args), resolve, reject));
+}
+
+before(async () => {
+  daemon = spawn(robotd, ['--port', String(port), '--time-scale', String(timeScale)], { stdio: ['ignore', 'ignore', 'pipe'] });
+  // Wait for "listening" on stderr, at most 10 s.
+  await new Promise((resolve, reject) => {
+    const t = setTimeout(() => reject(new Error('samuel-robotd did not start')), 10000);
+    daemon.stderr.on('data', (d) => { if (String(d).includes('listening')) { clearTimeout(t); resolve(); } });
+    daemon.on('exit', (c) => reject(new Error('samuel-robotd exited with ' + c)));
+  });
+  ros = new ROSLIB.Ros({ url: `ws://127.0.0.1:${port}` });
+  await new Promise((resolve, reject) => { ros.on('connection', resolve); ros.on('error', reject); });
+});
+
+after(() => {
+  if (ros) ros.close();
+  if (daemon) daemon.kill('SIGTERM');
+});
+
+test('odometry moves under /cmd_vel, stops by the watchdog, and commands are clamped', async () => {
+  const started = await call('/samuel/start_trial', 'samuel/StartTrial', { layout_seed: 12345 });
+  assert.strictEqual(started.layout_seed, 12345);
+  let odom = null;
+  let sonar = null;
+  new ROSLIB.Topic({ ros, name: '/odom', messageType: 'nav_msgs/Odometry' }).subscribe((m) => { odom = m; });
+  new ROSLIB.Topic({ ros, name: '/sonar', messageType: 'sensor_msgs/LaserScan' }).subscribe((m) => { sonar = m; });
+  const cmd = new ROSLIB.Topic({ ros, name: '/cmd_vel', messageType: 'geometry_msgs/Twist' });
+  cmd.advertise();
+  await sleep(600);
+  assert.ok(odom, 'odometry arrives');
+  assert.ok(sonar && sonar.ranges.length === 16, 'the sonar ring has 16 ranges');
+  const x0 = odom.pose.pose.position.x;
+  // 5 m/s asked: the base clamps it to the task's 5 in/s (0.127 m/s). 50 ms real = 0.2 s simulated.
+  const drive = setInterval(() => cmd.publish(new ROSLIB.Message({ linear: { x: 5.0, y: 0, z: 0 }, angular: { x: 0, y: 0, z: 0 } })), 50);
+  await sleep(1500); // 6 s simulated
+  assert.ok(odom.twist.twist.linear.x <= 0.127 + 1e-9, 'speed clamped to the limit: ' + odom.twist.twist.linear.x);
+  const moved = odom.pose.pose.position.x - x0;
+  assert.ok(moved > 0.3 && moved < 0.9, 'moved about 6 s x 0.127 m/s: ' + moved);
+  clearInterval(drive);
+  // The watchdog: no command for 0.5 s simulated stops the wheels.
+  await sleep(600);
+  const xStop = odom.pose.pose.position.x;
+  assert.strictEqual(odom.twist.twist.linear.x, 0, 'wheels stopped');
+  await sleep(600);
+  assert.strictEqual(odom.pose.pose.position.x, xStop, 'no motion after the watchdog');
+  // The e-stop latches: commands are ignored until it is cleared.
+  new ROSLIB.Topic({ ros, name: '/estop', messageType: 'std_msgs/Bool' }).publish(new ROSLIB.Message({ data: true }));
+  const push = setInterval(() => cmd.publish(new ROSLIB.Message({ linear: { x: 0.1, y: 0, z: 0 }, angular: { x: 0, y: 0, z: 0 } })), 50);
+  await sleep(800);
+  assert.strictEqual(odom.pose.pose.position.x, xStop, 'no motion under the e-stop');
+  await call('/samuel/clear_estop', 'std_srvs/Trigger', {});
+  await sleep(800);
+  clearInterval(push);
+  assert.ok(odom.pose.pose.position.x > xStop, 'moves again once cleared');
+  const status = await call('/samuel/trial_status', 'samuel/TrialStatus', {});
+  assert.ok(['running', 'success', 'collision', 'timeout'].includes(status.outcome));
+});
