@@ -25,6 +25,11 @@ if(SAMUEL_WITH_QT)
       ENVIRONMENT "SAMUEL_ROBOTD=$<TARGET_FILE:samuel-robotd>;${SAMUEL_TEST_ENV}"
       SKIP_RETURN_CODE 77 TIMEOUT 120)
   endif()
+  add_test(NAME cli_deploy
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/robot/deploy_test.sh $<TARGET_FILE:samuel>
+                   $<TARGET_FILE:samuel-robotd> ${SAMUEL_RESOURCE_DIR})
+  set_tests_properties(cli_deploy PROPERTIES ENVIRONMENT "${SAMUEL_TEST_ENV}" TIMEOUT 120
+                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endif()
 add_subdirectory(cli)
 if(SAMUEL_FUZZ)

@@ -21,5 +21,9 @@ Action addReplay(CLI::App& app);
 Action addLearn(CLI::App& app);
 /// `samuel bench`: measure throughput on this machine.
 Action addBench(CLI::App& app);
+#ifdef SAMUEL_HAVE_ROBOTLINK
+/// `samuel deploy`: run a rule set on a robot over rosbridge (needs the Qt build).
+Action addDeploy(CLI::App& app);
+#endif
 
 }  // namespace samuel::app::cli

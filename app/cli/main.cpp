@@ -20,6 +20,9 @@ int main(int argc, char** argv) {
     add(addReplay);
     add(addLayout);
     add(addBench);
+#ifdef SAMUEL_HAVE_ROBOTLINK
+    add(addDeploy);
+#endif
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

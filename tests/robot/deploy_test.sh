@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# samuel deploy against samuel-robotd: two trials end to end, a JSON tally, a clean refusal
+# when no robot listens.  deploy_test.sh SAMUEL SAMUEL_ROBOTD RESOURCES
+set -euo pipefail
+samuel="$1" robotd="$2" res="$3"
+port=$((9800 + $$ % 150))
+"$robotd" --port "$port" --time-scale 20 2> /dev/null &
+pid=$!
+trap 'kill $pid 2>/dev/null || true' EXIT
+for _ in $(seq 50); do (exec 3<>/dev/tcp/127.0.0.1/$port) 2>/dev/null && break; sleep 0.1; done
+out="$("$samuel" deploy --rules "$res/seeds/dodge-and-seek.rules" --url "ws://127.0.0.1:$port" --trials 2 --json)"
+python3 - "$out" <<'PY'
+import json, sys
+d = json.loads(sys.argv[1])
+assert d["trials"] == 2, d
+assert all(t["outcome"] in ("success", "collision", "timeout") for t in d["per_trial"]), d
+assert all(t["decisions"] > 0 for t in d["per_trial"]), d
+assert 0 <= d["successes"] <= 2 and 0 <= d["simulated_successes"] <= 2
+print("deploy: %d / 2 on the robot, %d / 2 simulated" % (d["successes"], d["simulated_successes"]))
+PY
+kill $pid; wait $pid 2>/dev/null || true
+# Nobody listening: a clear error, exit 1, no hang.
+if "$samuel" deploy --rules "$res/seeds/dodge-and-seek.rules" --url "ws://127.0.0.1:$port" --trials 1 2> err.txt; then
+  echo "deploy without a robot should fail"; exit 1
+fi
+grep -q "cannot reach" err.txt || { cat err.txt; exit 1; }
+rm -f err.txt
+echo "1 passed, 0 failed"
