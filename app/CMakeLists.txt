@@ -21,12 +21,13 @@ if(SAMUEL_WITH_QT)
     studio/population_model.cpp
     studio/instruments_panel.cpp
     studio/rule_editor_window.cpp
+    studio/robot_panel.cpp
     studio/episode_player.cpp
     studio/main_window.cpp
   )
   target_include_directories(samuel_app PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(samuel_app
-    PUBLIC samuel_core samuel_simview samuel_editor Qt6::Widgets Qt6::Charts Qt6::Svg
+    PUBLIC samuel_core samuel_simview samuel_editor samuel_robotlink Qt6::Widgets Qt6::Charts Qt6::Svg
     PRIVATE samuel_warnings)
 
   # The robot link's transport and the robot stand-in (rosbridge v2 over Qt WebSockets).

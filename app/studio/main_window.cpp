@@ -5,6 +5,7 @@
 #include <QCloseEvent>
 #include <QDateTime>
 #include <QDir>
+#include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QGuiApplication>
@@ -29,6 +30,7 @@
 #include "app/studio/instruments_panel.h"
 #include "app/studio/learning_curve_chart.h"
 #include "app/studio/population_model.h"
+#include "app/studio/robot_panel.h"
 #include "app/studio/rule_editor_window.h"
 #include "resources.h"
 #include "rules/rule_text.h"
@@ -176,6 +178,7 @@ void MainWindow::buildActions() {
         chart_->setBaselinesShown(on);
         QSettings().setValue("chart/baselines", on);
     });
+    viewMenu_ = view;
     QAction* regions = view->addAction("Obstacle regions in the room");
     regions->setCheckable(true);
     connect(regions, &QAction::toggled, this,
@@ -251,6 +254,27 @@ void MainWindow::buildLayout() {
     main->setStretchFactor(0, 3);
     main->setStretchFactor(1, 2);
     setCentralWidget(main);
+
+    // The robot: connect, deploy the champion, tally, stop (docs/robot-protocol.md).
+    robot_ = new RobotPanel(experiment_.task, [this]() -> std::pair<core::RuleSet, QString> {
+        if (haveUpdate_ && last_.champion.generation >= 0)
+            return {last_.champion.rules,
+                    QString("the champion of generation %1").arg(last_.champion.generation)};
+        if (!experiment_.seedFiles.empty())
+            return {
+                core::loadRuleSet(experiment_.seedFiles.front()),
+                "the seed " +
+                    QFileInfo(QString::fromStdString(experiment_.seedFiles.front())).fileName()};
+        return {core::RuleSet{}, "an empty rule set"};
+    });
+    auto* dock = new QDockWidget("Robot", this);
+    dock->setObjectName("robotDock");
+    dock->setWidget(robot_);
+    addDockWidget(Qt::RightDockWidgetArea, dock);
+    dock->hide();  // View → Robot connection shows it
+    robotDockAct_ = dock->toggleViewAction();
+    robotDockAct_->setText("&Robot connection");
+    if (viewMenu_) viewMenu_->addAction(robotDockAct_);
 
     generationLabel_ = new QLabel("Ready");
     progress_ = new QProgressBar;

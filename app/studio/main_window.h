@@ -20,6 +20,7 @@ class EpisodePlayer;
 class LearningCurveChart;
 class PopulationModel;
 class InstrumentsPanel;
+class RobotPanel;
 class RuleEditorWindow;
 
 /// The application window. GUI thread only.
@@ -54,6 +55,7 @@ public:
     LearningCurveChart* chart() const { return chart_; }
     EpisodePlayer* player() const { return player_; }
     PopulationModel* populationModel() const { return population_; }
+    RobotPanel* robotPanel() const { return robot_; }
 
 protected:
     void closeEvent(QCloseEvent* e) override;
@@ -79,6 +81,9 @@ private:
     LearningCurveChart* chart_;
     PopulationModel* population_;
     InstrumentsPanel* instruments_;
+    RobotPanel* robot_ = nullptr;
+    QAction* robotDockAct_ = nullptr;
+    QMenu* viewMenu_ = nullptr;
     QStringList seedProblems_;  // errors in the experiment's seed files; Start is off while any
     QTableView* populationView_;
     QLabel* experimentLabel_;

@@ -1,0 +1,172 @@
+// The connection panel: connect, watch the robot's sensors, deploy, tally, stop.
+#include "app/studio/robot_panel.h"
+
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSettings>
+#include <QShortcut>
+#include <QSpinBox>
+#include <QUrl>
+#include <QVBoxLayout>
+
+#include "app/robot/robot_client.h"
+#include "learn/trials.h"
+
+namespace samuel::app {
+
+RobotPanel::RobotPanel(const core::Task& task,
+                       std::function<std::pair<core::RuleSet, QString>()> ruleSetToDeploy,
+                       QWidget* parent)
+    : QWidget(parent), source_(std::move(ruleSetToDeploy)), client_(new RobotClient(task, this)) {
+    url_ = new QLineEdit(QSettings().value("robot/url", "ws://127.0.0.1:9090").toString());
+    url_->setToolTip("The robot's rosbridge WebSocket (samuel-robotd, or rosbridge on a robot)");
+    connect_ = new QPushButton("Connect");
+    state_ = new QLabel("Not connected");
+    sensors_ = new QLabel("—");
+    sensors_->setWordWrap(true);
+    sensors_->setTextFormat(Qt::RichText);
+    trials_ = new QSpinBox;
+    trials_->setRange(1, 1000);
+    trials_->setValue(15);  // the paper's series
+    deploy_ = new QPushButton("Deploy champion");
+    deploy_->setToolTip(
+        "Runs the champion (or, before there is one, the best seed) on the robot, "
+        "decided here at 1 Hz, one trial per new layout");
+    stop_ = new QPushButton("STOP (Esc)");
+    stop_->setStyleSheet("QPushButton { background: #c62828; color: white; font-weight: bold; }");
+    log_ = new QListWidget;
+    tally_ = new QLabel("No trials yet");
+
+    auto* form = new QFormLayout;
+    auto* urlRow = new QHBoxLayout;
+    urlRow->addWidget(url_, 1);
+    urlRow->addWidget(connect_);
+    form->addRow("Robot", urlRow);
+    form->addRow("State", state_);
+    form->addRow("Sensors", sensors_);
+    auto* deployRow = new QHBoxLayout;
+    deployRow->addWidget(new QLabel("Trials"));
+    deployRow->addWidget(trials_);
+    deployRow->addWidget(deploy_, 1);
+    auto* layout = new QVBoxLayout(this);
+    layout->addLayout(form);
+    layout->addLayout(deployRow);
+    layout->addWidget(stop_);
+    layout->addWidget(tally_);
+    layout->addWidget(log_, 1);
+
+    auto* esc = new QShortcut(QKeySequence(Qt::Key_Escape), this);
+    esc->setContext(Qt::WindowShortcut);
+    connect(esc, &QShortcut::activated, this, &RobotPanel::stopRobot);
+    connect(stop_, &QPushButton::clicked, this, &RobotPanel::stopRobot);
+    connect(connect_, &QPushButton::clicked, this, [this] {
+        if (client_->isConnected())
+            client_->disconnectFrom();
+        else
+            connectToRobot();
+    });
+    connect(deploy_, &QPushButton::clicked, this, [this] { deploy(trials_->value()); });
+    connect(client_, &RobotClient::connected, this, &RobotPanel::updateState);
+    connect(client_, &RobotClient::disconnected, this, &RobotPanel::updateState);
+    connect(client_, &RobotClient::problem, this, [this](const QString& m) {
+        log_->addItem("⚠ " + m);
+        log_->scrollToBottom();
+        updateState();
+    });
+    connect(client_, &RobotClient::stateUpdated, this, [this] {
+        const core::SensorState s = client_->sensors();
+        auto v = [&](core::Attr a) { return QString::number(s[std::size_t(a)], 'f', 0); };
+        sensors_->setText(QString("sonar F %1 L %2 R %3 B %4 in · IR F %5 L %6 R %7 in<br>"
+                                  "range %8 in · bearing %9° · speed %10 in/s%11")
+                              .arg(v(core::Attr::ForwardSonar), v(core::Attr::LeftSonar),
+                                   v(core::Attr::RightSonar), v(core::Attr::RearSonar),
+                                   v(core::Attr::ForwardIr), v(core::Attr::LeftIr),
+                                   v(core::Attr::RightIr), v(core::Attr::Range),
+                                   v(core::Attr::Bearing))
+                              .arg(client_->state().odom.speed, 0, 'f', 1)
+                              .arg(client_->state().estop ? " · <b>E-STOP</b>" : ""));
+        updateState();
+    });
+    connect(client_, &RobotClient::trialFinished, this, &RobotPanel::onTrial);
+    updateState();
+}
+
+RobotPanel::~RobotPanel() = default;
+
+void RobotPanel::setUrl(const QString& url) {
+    url_->setText(url);
+}
+
+void RobotPanel::connectToRobot() {
+    QSettings().setValue("robot/url", url_->text());
+    state_->setText("Connecting…");
+    client_->connectTo(QUrl(url_->text()));
+}
+
+void RobotPanel::deploy(int trials) {
+    if (!client_->isConnected() || client_->trialRunning()) return;
+    auto [rs, name] = source_();
+    deploying_ = rs;
+    wanted_ = trials;
+    done_ = successes_ = 0;
+    log_->addItem(QString("Deploying %1 for %2 trial(s)").arg(name).arg(trials));
+    client_->clearEstop();
+    client_->runTrial(deploying_, core::trialSeeds(nextLayout_, core::Stream::User, {0}).layout);
+    updateState();
+}
+
+void RobotPanel::stopRobot() {
+    wanted_ = done_;  // no further trials
+    client_->stop();
+    log_->addItem("STOP: zero velocity and e-stop sent");
+    log_->scrollToBottom();
+    updateState();
+}
+
+void RobotPanel::onTrial(const RobotTrial& t) {
+    ++done_;
+    successes_ += t.outcome == "success";
+    log_->addItem(QString("Trial %1: %2 after %3 decisions (layout %4)")
+                      .arg(done_)
+                      .arg(QString::fromStdString(t.outcome))
+                      .arg(t.decisions)
+                      .arg(t.layoutSeed));
+    log_->scrollToBottom();
+    tally_->setText(QString("<b>%1</b> reached the goal").arg(tally()));
+    if (done_ < wanted_) {
+        client_->runTrial(
+            deploying_,
+            core::trialSeeds(nextLayout_, core::Stream::User, {std::uint64_t(done_)}).layout);
+    } else {
+        emit seriesFinished(successes_, done_);
+    }
+    updateState();
+}
+
+QString RobotPanel::tally() const {
+    return QString("%1 / %2").arg(successes_).arg(done_);
+}
+
+QString RobotPanel::stateText() const {
+    return state_->text();
+}
+
+void RobotPanel::updateState() {
+    const bool on = client_->isConnected();
+    connect_->setText(on ? "Disconnect" : "Connect");
+    url_->setEnabled(!on);
+    deploy_->setEnabled(on && !client_->trialRunning());
+    stop_->setEnabled(on);
+    QString s = on ? "Connected" : "Not connected";
+    if (on && client_->latencyMs() >= 0)
+        s += QString(" · round trip %1 ms").arg(client_->latencyMs(), 0, 'f', 1);
+    if (client_->trialRunning())
+        s += QString(" · trial %1 of %2 running").arg(done_ + 1).arg(wanted_);
+    state_->setText(s);
+}
+
+}  // namespace samuel::app

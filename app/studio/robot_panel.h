@@ -1,0 +1,67 @@
+#pragma once
+/// The connection panel: connect to a robot over rosbridge, see its sensors live, deploy a
+/// rule set for one trial or a series with a running tally, and stop it at any moment.
+
+#include <QWidget>
+#include <functional>
+
+#include "rules/rule_set.h"
+#include "sim/task.h"
+
+class QLabel;
+class QLineEdit;
+class QListWidget;
+class QPushButton;
+class QSpinBox;
+
+namespace samuel::app {
+
+class RobotClient;
+struct RobotTrial;
+
+/// A dock's content; GUI thread only.
+class RobotPanel : public QWidget {
+    Q_OBJECT
+public:
+    /// `ruleSetToDeploy` gives the rule set (and its name) the Deploy button sends.
+    RobotPanel(const core::Task& task,
+               std::function<std::pair<core::RuleSet, QString>()> ruleSetToDeploy,
+               QWidget* parent = nullptr);
+    ~RobotPanel() override;
+
+    void setUrl(const QString& url);
+    void connectToRobot();
+    /// Runs the rule set on `trials` new layouts.
+    void deploy(int trials);
+    /// Zero velocity and the e-stop, now.
+    void stopRobot();
+
+    RobotClient* client() const { return client_; }
+    /// "successes / trials" of the current series.
+    QString tally() const;
+    QString stateText() const;
+
+signals:
+    void seriesFinished(int successes, int trials);
+
+private:
+    void onTrial(const RobotTrial& t);
+    void updateState();
+
+    std::function<std::pair<core::RuleSet, QString>()> source_;
+    RobotClient* client_;
+    QLineEdit* url_;
+    QPushButton* connect_;
+    QLabel* state_;
+    QLabel* sensors_;
+    QSpinBox* trials_;
+    QPushButton* deploy_;
+    QPushButton* stop_;
+    QListWidget* log_;
+    QLabel* tally_;
+    core::RuleSet deploying_;
+    int wanted_ = 0, done_ = 0, successes_ = 0;
+    std::uint64_t nextLayout_ = 1;
+};
+
+}  // namespace samuel::app

@@ -1,0 +1,61 @@
+// The connection panel against an in-process samuel-robotd server: connect, deploy three
+// trials with a tally, and Stop in the middle of a trial.
+#include <QSignalSpy>
+#include <QtTest>
+
+#include "app/robot/robot_client.h"
+#include "app/robot/robot_server.h"
+#include "app/studio/robot_panel.h"
+#include "resources.h"
+#include "rules/rule_text.h"
+#include "sim/profile.h"
+
+using namespace samuel;
+
+class TestRobotPanel : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void connectDeployTallyStop() {
+        const core::Task task;
+        app::RobotServer server(task, core::loadProfile("paper"), 25.0);
+        QString error;
+        QVERIFY2(server.listen(QHostAddress::LocalHost, 0, &error), qPrintable(error));
+        const core::RuleSet seed =
+            core::loadRuleSet(core::resourcePath("seeds/dodge-and-seek.rules"));
+        app::RobotPanel panel(task, [&] { return std::pair{seed, QString("the seed")}; });
+        panel.setUrl(QString("ws://127.0.0.1:%1").arg(server.port()));
+        QSignalSpy connected(panel.client(), &app::RobotClient::connected);
+        panel.connectToRobot();
+        QVERIFY(connected.wait(5000));
+        QVERIFY(panel.stateText().startsWith("Connected"));
+        // Three trials: each ends on the robot's word, the tally counts them.
+        QSignalSpy finished(&panel, &app::RobotPanel::seriesFinished);
+        panel.deploy(3);
+        QVERIFY(finished.wait(60000));
+        QCOMPARE(finished.first().at(1).toInt(), 3);
+        const int successes = finished.first().at(0).toInt();
+        QCOMPARE(panel.tally(), QString("%1 / 3").arg(successes));
+        // SAMUEL_SCREENSHOT=FILE keeps a picture of the panel after the series.
+        if (const QByteArray shot = qgetenv("SAMUEL_SCREENSHOT"); !shot.isEmpty()) {
+            panel.resize(420, 520);
+            panel.grab().save(QString::fromLocal8Bit(shot));
+        }
+        // Stop mid-trial: zero velocity, e-stop latched on the robot, the trial ends "stopped".
+        QSignalSpy trial(panel.client(), &app::RobotClient::trialFinished);
+        panel.deploy(5);
+        QTest::qWait(300);
+        QVERIFY(panel.client()->trialRunning());
+        panel.stopRobot();
+        QVERIFY(!panel.client()->trialRunning());
+        QVERIFY(!trial.isEmpty());
+        QCOMPARE(QString::fromStdString(trial.last().at(0).value<app::RobotTrial>().outcome),
+                 QString("stopped"));
+        QTRY_VERIFY_WITH_TIMEOUT(server.robot().estopped(), 3000);
+        QCOMPARE(server.robot().applied().speed, 0.0);
+    }
+};
+
+QTEST_MAIN(TestRobotPanel)
+#include "test_robot_panel.moc"
