@@ -1,6 +1,8 @@
 // samuel-robotd's rosbridge v2 server over the robot stand-in.
 #include "app/robot/robot_server.h"
 
+#include <QCryptographicHash>
+#include <QDateTime>
 #include <QWebSocket>
 #include <QWebSocketServer>
 
@@ -22,6 +24,7 @@ RobotServer::RobotServer(const core::Task& task, const core::Profile& profile, d
                          QObject* parent)
     : QObject(parent),
       task_(task),
+      profile_(profile),
       robot_(task, profile, 1),
       timeScale_(timeScale),
       server_(new QWebSocketServer("samuel-robotd", QWebSocketServer::NonSecureMode, this)) {
@@ -60,6 +63,7 @@ void RobotServer::onConnection() {
         });
         connect(c, &QWebSocket::disconnected, this, [this, c] {
             subscriptions_.erase(c);
+            authenticated_.remove(c);
             c->deleteLater();
             // A client that goes away commands nothing: the watchdog stops the wheels.
             emit logLine("client disconnected");
@@ -88,6 +92,21 @@ void RobotServer::onText(QWebSocket* client, const QString& text) {
         return;
     }
     const core::robot::Frame& f = *decoded.value;
+    if (!secret_.isEmpty() && !authenticated_.contains(client)) {
+        // Nothing but `auth` until the client proves it knows the secret.
+        if (f.op == "auth" && authenticate(f, nlohmann::json::parse(bytes, nullptr, false))) {
+            authenticated_.insert(client);
+            emit logLine("client authenticated");
+            return;
+        }
+        emit logLine(f.op == "auth"
+                         ? "refused a bad auth; closing"
+                         : "refused '" + QString::fromStdString(f.op) + "' before auth; closing");
+        send(client, {{"op", "status"}, {"level", "error"}, {"msg", "authentication required"}});
+        client->close(QWebSocketProtocol::CloseCodePolicyViolated, "authentication required");
+        return;
+    }
+    if (f.op == "auth") return;  // an open server has nothing to check
     if (f.op == "subscribe") {
         subscriptions_[client].insert(QString::fromStdString(f.topic));
     } else if (f.op == "unsubscribe") {
@@ -97,9 +116,16 @@ void RobotServer::onText(QWebSocket* client, const QString& text) {
     } else if (f.op == "publish") {
         if (f.topic == topics_.cmdVel) {
             const auto a = core::robot::decodeTwist(f.msg, task_);
-            if (a.ok())
-                robot_.command(*a.value);
-            else
+            if (a.ok()) {
+                // The command reaches the wheels after the link's delay (the e-stop does not
+                // wait: it is the base's own).
+                const core::Action cmd = *a.value;
+                const int ms = linkDelayMs();
+                if (ms <= 0)
+                    robot_.command(cmd);
+                else
+                    QTimer::singleShot(ms, this, [this, cmd] { robot_.command(cmd); });
+            } else
                 emit logLine("refused /cmd_vel: " + QString::fromStdString(a.error));
         } else if (f.topic == topics_.estop) {
             const auto b = core::robot::decodeBool(f.msg);
@@ -145,6 +171,30 @@ void RobotServer::onText(QWebSocket* client, const QString& text) {
     }
 }
 
+bool RobotServer::authenticate(const core::robot::Frame&, const nlohmann::json& j) {
+    // rosauth: mac = sha512(secret + client + dest + rand + t + level + end), t and end in
+    // seconds; a MAC whose validity has ended is refused.
+    if (!j.is_object()) return false;
+    auto str = [&](const char* k) {
+        return j.contains(k) && j.at(k).is_string()
+                   ? QString::fromStdString(j.at(k).get<std::string>())
+                   : QString();
+    };
+    auto num = [&](const char* k) -> std::optional<std::int64_t> {
+        if (!j.contains(k) || !j.at(k).is_number_integer()) return std::nullopt;
+        return j.at(k).get<std::int64_t>();
+    };
+    const auto t = num("t"), end = num("end");
+    const QString mac = str("mac");
+    if (!t || !end || mac.isEmpty()) return false;
+    const QString text = secret_ + str("client") + str("dest") + str("rand") + QString::number(*t) +
+                         str("level") + QString::number(*end);
+    const QString want =
+        QCryptographicHash::hash(text.toUtf8(), QCryptographicHash::Sha512).toHex();
+    if (want != mac.toLower()) return false;
+    return *end >= QDateTime::currentSecsSinceEpoch();
+}
+
 void RobotServer::tick() {
     const double dt = timeScale_ * kTickMs / 1000.0;
     const bool wasRunning = robot_.status().running;
@@ -167,10 +217,28 @@ void RobotServer::publishSensors() {
         {topics_.bumper, core::robot::uint32Message(raw.tactile)},
         {topics_.odom, core::robot::odometryMessage(robot_.odometry())},
         {topics_.estop, core::robot::boolMessage(robot_.estopped())}};
+    const int ms = linkDelayMs();
     for (auto& [client, topics] : subscriptions_)
         for (const auto& [topic, msg] : messages)
-            if (topics.contains(QString::fromStdString(topic)))
-                send(client, core::robot::publishFrame(topic, msg));
+            if (topics.contains(QString::fromStdString(topic))) {
+                const json frame = core::robot::publishFrame(topic, msg);
+                if (ms <= 0) {
+                    send(client, frame);
+                } else {
+                    // A client that leaves meanwhile is gone from subscriptions_.
+                    QWebSocket* c = client;
+                    QTimer::singleShot(ms, this, [this, c, frame] {
+                        if (subscriptions_.count(c)) send(c, frame);
+                    });
+                }
+            }
+}
+
+int RobotServer::linkDelayMs() {
+    if (profile_.delay <= 0) return 0;
+    double d = profile_.delay;
+    if (profile_.delayJitter > 0) d += link_.uniform(-profile_.delayJitter, profile_.delayJitter);
+    return int(std::max(0.0, d) / timeScale_ * 1000.0);
 }
 
 }  // namespace samuel::app

@@ -31,6 +31,9 @@ public:
     /// Starts listening; false with the reason in `error` (e.g. the port is taken).
     bool listen(const QHostAddress& address, quint16 port, QString* error);
     quint16 port() const;
+    /// With a secret, clients must authenticate (rosbridge `auth`, the rosauth MAC) before
+    /// they can read or command anything; empty: open.
+    void setSecret(const QString& secret) { secret_ = secret; }
     core::robot::StandIn& robot() { return robot_; }
     const core::robot::Topics& topics() const { return topics_; }
 
@@ -47,14 +50,22 @@ private:
     void answer(QWebSocket* client, const core::robot::Frame& f, bool ok,
                 const nlohmann::json& values);
 
+    // The profile's link: how long a message takes on the wire, in real milliseconds.
+    int linkDelayMs();
+
     core::Task task_;
+    core::Profile profile_;
+    core::Rng link_{2};
     core::robot::StandIn robot_;
     core::robot::Topics topics_;
     double timeScale_;
     double sinceSensors_ = 0;
     QWebSocketServer* server_;
     QTimer timer_;
+    bool authenticate(const core::robot::Frame& f, const nlohmann::json& raw);
     std::map<QWebSocket*, QSet<QString>> subscriptions_;  // client → topics
+    QSet<QWebSocket*> authenticated_;
+    QString secret_;
 };
 
 }  // namespace samuel::app

@@ -1,5 +1,5 @@
 // samuel-robotd: the robot stand-in, a rosbridge v2 server over a simulated Nomad 200.
-//   samuel-robotd [--port P] [--time-scale K] [--profile NAME|FILE]
+//   samuel-robotd [--port P] [--secret S] [--time-scale K] [--profile NAME|FILE]
 #include <QCommandLineParser>
 #include <QCoreApplication>
 #include <csignal>
@@ -20,7 +20,9 @@ int main(int argc, char** argv) {
     QCommandLineOption scale("time-scale", "Simulated seconds per real second.", "k", "1");
     QCommandLineOption profile("profile", "Simulation profile (name or file).", "profile",
                                "reality");
-    cli.addOptions({port, scale, profile});
+    QCommandLineOption secret("secret",
+                              "Require rosbridge auth (the rosauth MAC) with this secret.", "s");
+    cli.addOptions({port, scale, profile, secret});
     cli.process(app);
     bool okPort = false, okScale = false;
     const int p = cli.value(port).toInt(&okPort);
@@ -44,6 +46,7 @@ int main(int argc, char** argv) {
     QObject::connect(&server, &samuel::app::RobotServer::logLine, [](const QString& l) {
         std::fprintf(stderr, "samuel-robotd: %s\n", qPrintable(l));
     });
+    server.setSecret(cli.value(secret));
     QString error;
     if (!server.listen(QHostAddress::LocalHost, quint16(p), &error)) {
         std::fprintf(stderr, "samuel-robotd: cannot listen on 127.0.0.1:%d: %s\n", p,

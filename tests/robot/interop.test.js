@@ -80,3 +80,49 @@ test('odometry moves under /cmd_vel, stops by the watchdog, and commands are cla
   const status = await call('/samuel/trial_status', 'samuel/TrialStatus', {});
   assert.ok(['running', 'success', 'collision', 'timeout'].includes(status.outcome));
 });
+
+test('with a secret, an unauthenticated client reads nothing and moves nothing', async () => {
+  const crypto = require('node:crypto');
+  const secret = 'bench-secret';
+  const p2 = port + 1;
+  const guarded = spawn(robotd, ['--port', String(p2), '--time-scale', String(timeScale), '--secret', secret], { stdio: ['ignore', 'ignore', 'pipe'] });
+  try {
+    await new Promise((resolve, reject) => {
+      const t = setTimeout(() => reject(new Error('no start')), 10000);
+      guarded.stderr.on('data', (d) => { if (String(d).includes('listening')) { clearTimeout(t); resolve(); } });
+    });
+    const connect = () => new Promise((resolve, reject) => {
+      const r = new ROSLIB.Ros({ url: `ws://127.0.0.1:${p2}` });
+      r.on('connection', () => resolve(r));
+      r.on('error', reject);
+    });
+    // The authenticated observer: the rosauth MAC over the secret.
+    const owner = await connect();
+    const t = Math.floor(Date.now() / 1000);
+    const end = t + 600;
+    const mac = crypto.createHash('sha512').update(secret + 'owner' + 'robot' + 'r4nd' + t + 'admin' + end).digest('hex');
+    owner.authenticate(mac, 'owner', 'robot', 'r4nd', t, 'admin', end);
+    await sleep(200);
+    const s = new ROSLIB.Service({ ros: owner, name: '/samuel/start_trial', serviceType: 'samuel/StartTrial' });
+    await new Promise((resolve, reject) => s.callService(new ROSLIB.ServiceRequest({ layout_seed: 12345 }), resolve, reject));
+    let odom = null;
+    new ROSLIB.Topic({ ros: owner, name: '/odom', messageType: 'nav_msgs/Odometry' }).subscribe((m) => { odom = m; });
+    await sleep(600);
+    assert.ok(odom, 'the authenticated client reads the odometry');
+    const x0 = odom.pose.pose.position.x;
+    // The stranger: no auth. It hears nothing and its commands move nothing.
+    const stranger = await connect();
+    let heard = 0;
+    new ROSLIB.Topic({ ros: stranger, name: '/odom', messageType: 'nav_msgs/Odometry' }).subscribe(() => { heard++; });
+    const cmd = new ROSLIB.Topic({ ros: stranger, name: '/cmd_vel', messageType: 'geometry_msgs/Twist' });
+    const push = setInterval(() => cmd.publish(new ROSLIB.Message({ linear: { x: 0.1, y: 0, z: 0 }, angular: { x: 0, y: 0, z: 0 } })), 50);
+    await sleep(1000);
+    clearInterval(push);
+    assert.strictEqual(heard, 0, 'the stranger read nothing');
+    assert.strictEqual(odom.pose.pose.position.x, x0, 'the stranger moved nothing');
+    stranger.close();
+    owner.close();
+  } finally {
+    guarded.kill('SIGTERM');
+  }
+});
