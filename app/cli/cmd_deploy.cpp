@@ -19,6 +19,7 @@ Action addDeploy(CLI::App& app) {
     struct Opts {
         std::string rules;
         std::string url = "ws://127.0.0.1:9090";
+        std::string secret;
         int trials = 15;
         std::uint64_t seed = 1;
         double timeout = 600;
@@ -27,6 +28,7 @@ Action addDeploy(CLI::App& app) {
     auto o = std::make_shared<Opts>();
     cmd->add_option("--rules", o->rules, "Rule file to deploy")->required();
     cmd->add_option("--url", o->url, "The robot's rosbridge WebSocket URL");
+    cmd->add_option("--secret", o->secret, "Authenticate with this secret (rosauth MAC)");
     cmd->add_option("--trials", o->trials, "Trials, each on a new layout (the paper: 15)")
         ->check(CLI::Range(1, 10000));
     cmd->add_option("--seed", o->seed, "Master seed of the trial layouts (as samuel test)");
@@ -42,11 +44,14 @@ Action addDeploy(CLI::App& app) {
         QCoreApplication qapp(argc, argv);
         const core::Task task;
         RobotClient client(task);
+        client.setSecret(QString::fromStdString(o->secret));
         std::vector<RobotTrial> done;
         std::string failure;
         QTimer guard;
         guard.setSingleShot(true);
+        bool broken = false;
         auto next = [&] {
+            if (broken) return;
             if (int(done.size()) == o->trials) return QCoreApplication::exit(0);
             // The same layouts as `samuel test --seed S` on trial t.
             const auto seeds = core::trialSeeds(o->seed, core::Stream::User, {done.size()});
@@ -56,6 +61,7 @@ Action addDeploy(CLI::App& app) {
         QObject::connect(&client, &RobotClient::connected, &qapp, next);
         QObject::connect(&client, &RobotClient::trialFinished, &qapp, [&](const RobotTrial& t) {
             guard.stop();
+            if (broken) return;
             done.push_back(t);
             if (!o->json)
                 std::cerr << "trial " << done.size() << "/" << o->trials << ": layout "
@@ -73,7 +79,9 @@ Action addDeploy(CLI::App& app) {
         });
         QObject::connect(&client, &RobotClient::disconnected, &qapp, [&] {
             if (int(done.size()) < o->trials) {
-                failure = "the robot closed the connection";
+                broken = true;
+                failure = "the robot closed the connection" +
+                          std::string(o->secret.empty() ? " (does it want --secret?)" : "");
                 QCoreApplication::exit(1);
             }
         });

@@ -1,6 +1,9 @@
 // The host side of the robot link: topics in, a rule set's commands out.
 #include "app/robot/robot_client.h"
 
+#include <QCryptographicHash>
+#include <QDateTime>
+#include <QRandomGenerator>
 #include <QWebSocket>
 
 namespace samuel::app {
@@ -17,6 +20,26 @@ RobotClient::RobotClient(const core::Task& task, QObject* parent)
     qRegisterMetaType<RobotTrial>();
     connect(socket_, &QWebSocket::connected, this, [this] {
         connected_ = true;
+        if (!secret_.isEmpty()) {
+            // rosauth: mac = sha512(secret + client + dest + rand + t + level + end).
+            const qint64 t = QDateTime::currentSecsSinceEpoch(), end = t + 24 * 3600;
+            const QString rand = QString::number(QRandomGenerator::system()->generate64(), 16);
+            const QString client = "samuel-studio", dest = "robot", level = "admin";
+            const QString mac =
+                QCryptographicHash::hash((secret_ + client + dest + rand + QString::number(t) +
+                                          level + QString::number(end))
+                                             .toUtf8(),
+                                         QCryptographicHash::Sha512)
+                    .toHex();
+            send({{"op", "auth"},
+                  {"mac", mac.toStdString()},
+                  {"client", client.toStdString()},
+                  {"dest", dest.toStdString()},
+                  {"rand", rand.toStdString()},
+                  {"t", t},
+                  {"level", level.toStdString()},
+                  {"end", end}});
+        }
         for (const std::string* t :
              {&topics.sonar, &topics.ir, &topics.bumper, &topics.odom, &topics.estop})
             send(core::robot::subscribeFrame(*t, ""));
@@ -28,12 +51,13 @@ RobotClient::RobotClient(const core::Task& task, QObject* parent)
         const bool was = connected_;
         connected_ = false;
         repeat_.stop();
+        // The connection first, then the trial it cut short.
+        if (was) emit disconnected();
         if (running_) {
             running_ = false;
             trial_.outcome = "stopped";
             emit trialFinished(trial_);
         }
-        if (was) emit disconnected();
     });
     connect(socket_, &QWebSocket::textMessageReceived, this, &RobotClient::onText);
     connect(socket_, qOverload<QAbstractSocket::SocketError>(&QWebSocket::error), this,

@@ -32,6 +32,8 @@ public:
     explicit RobotClient(const core::Task& task, QObject* parent = nullptr);
     ~RobotClient() override;
 
+    /// With a secret, the client authenticates first (rosbridge `auth`, the rosauth MAC).
+    void setSecret(const QString& secret) { secret_ = secret; }
     void connectTo(const QUrl& url);
     void disconnectFrom();
     bool isConnected() const { return connected_; }
@@ -80,6 +82,7 @@ private:
     QElapsedTimer callClock_;
     double latencyMs_ = -1;
     int nextId_ = 1;
+    QString secret_;
 };
 
 }  // namespace samuel::app

@@ -117,8 +117,9 @@ void RobotServer::onText(QWebSocket* client, const QString& text) {
         if (f.topic == topics_.cmdVel) {
             const auto a = core::robot::decodeTwist(f.msg, task_);
             if (a.ok()) {
-                // The command reaches the wheels after the link's delay (the e-stop does not
-                // wait: it is the base's own).
+                // The command reaches the wheels after the link's delay, or is lost (the
+                // e-stop does neither: it is the base's own).
+                if (lost()) return;
                 const core::Action cmd = *a.value;
                 const int ms = linkDelayMs();
                 if (ms <= 0)
@@ -221,6 +222,7 @@ void RobotServer::publishSensors() {
     for (auto& [client, topics] : subscriptions_)
         for (const auto& [topic, msg] : messages)
             if (topics.contains(QString::fromStdString(topic))) {
+                if (lost()) continue;
                 const json frame = core::robot::publishFrame(topic, msg);
                 if (ms <= 0) {
                     send(client, frame);
@@ -232,6 +234,10 @@ void RobotServer::publishSensors() {
                     });
                 }
             }
+}
+
+bool RobotServer::lost() {
+    return profile_.linkLoss > 0 && link_.chance(profile_.linkLoss);
 }
 
 int RobotServer::linkDelayMs() {

@@ -52,6 +52,8 @@ private:
 
     // The profile's link: how long a message takes on the wire, in real milliseconds.
     int linkDelayMs();
+    // True when the profile's link loses this message.
+    bool lost();
 
     core::Task task_;
     core::Profile profile_;

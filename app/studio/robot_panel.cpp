@@ -24,6 +24,10 @@ RobotPanel::RobotPanel(const core::Task& task,
     : QWidget(parent), source_(std::move(ruleSetToDeploy)), client_(new RobotClient(task, this)) {
     url_ = new QLineEdit(QSettings().value("robot/url", "ws://127.0.0.1:9090").toString());
     url_->setToolTip("The robot's rosbridge WebSocket (samuel-robotd, or rosbridge on a robot)");
+    secret_ = new QLineEdit(QSettings().value("robot/secret").toString());
+    secret_->setEchoMode(QLineEdit::Password);
+    secret_->setPlaceholderText("none");
+    secret_->setToolTip("The robot's rosbridge secret, when it requires authentication");
     connect_ = new QPushButton("Connect");
     state_ = new QLabel("Not connected");
     sensors_ = new QLabel("—");
@@ -46,6 +50,7 @@ RobotPanel::RobotPanel(const core::Task& task,
     urlRow->addWidget(url_, 1);
     urlRow->addWidget(connect_);
     form->addRow("Robot", urlRow);
+    form->addRow("Secret", secret_);
     form->addRow("State", state_);
     form->addRow("Sensors", sensors_);
     auto* deployRow = new QHBoxLayout;
@@ -103,6 +108,8 @@ void RobotPanel::setUrl(const QString& url) {
 
 void RobotPanel::connectToRobot() {
     QSettings().setValue("robot/url", url_->text());
+    QSettings().setValue("robot/secret", secret_->text());
+    client_->setSecret(secret_->text());
     state_->setText("Connecting…");
     client_->connectTo(QUrl(url_->text()));
 }
@@ -159,6 +166,7 @@ void RobotPanel::updateState() {
     const bool on = client_->isConnected();
     connect_->setText(on ? "Disconnect" : "Connect");
     url_->setEnabled(!on);
+    secret_->setEnabled(!on);
     deploy_->setEnabled(on && !client_->trialRunning());
     stop_->setEnabled(on);
     QString s = on ? "Connected" : "Not connected";

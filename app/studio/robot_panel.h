@@ -51,6 +51,7 @@ private:
     std::function<std::pair<core::RuleSet, QString>()> source_;
     RobotClient* client_;
     QLineEdit* url_;
+    QLineEdit* secret_;
     QPushButton* connect_;
     QLabel* state_;
     QLabel* sensors_;

@@ -76,6 +76,7 @@ Profile profileFromJson(const nlohmann::json& j, ConfigErrors& errors) {
         ConfigReader l(r.object("link"), "link", errors);
         l.number("delay_s", p.delay, 0.0, 0.9);
         l.number("jitter_s", p.delayJitter, 0.0, 0.9);
+        l.number("loss", p.linkLoss, 0.0, 0.5);
     }
     {
         ConfigReader s(r.object("physics"), "physics", errors);
@@ -99,7 +100,7 @@ nlohmann::json profileToJson(const Profile& p) {
               {"odometry_scale_sd", p.odometryScaleSd},
               {"accel_limit_in_s2", p.accelLimit},
               {"turn_accel_limit_deg_s2", p.turnAccelLimit}}},
-            {"link", {{"delay_s", p.delay}, {"jitter_s", p.delayJitter}}},
+            {"link", {{"delay_s", p.delay}, {"jitter_s", p.delayJitter}, {"loss", p.linkLoss}}},
             {"physics", {{"substep_s", p.substep}}}};
 }
 

@@ -37,7 +37,8 @@ struct Profile {
     double turnAccelLimit = 0.0;         ///< deg/s^2; 0 = unlimited
     double delay = 0.0;                  ///< sensing-to-action delay, s
     double delayJitter = 0.0;            ///< delay drawn uniformly in delay +- jitter
-    double substep = 0.25;               ///< physics sub-step, s
+    double linkLoss = 0.0;  ///< chance that a message on the robot link is lost (samuel-robotd)
+    double substep = 0.25;  ///< physics sub-step, s
 
     /// True when no knob adds randomness (the episode needs no noise stream).
     bool deterministic() const;

@@ -19,6 +19,15 @@ assert 0 <= d["successes"] <= 2 and 0 <= d["simulated_successes"] <= 2
 print("deploy: %d / 2 on the robot, %d / 2 simulated" % (d["successes"], d["simulated_successes"]))
 PY
 kill $pid; wait $pid 2>/dev/null || true
+# A robot that wants a secret: deploy with it works, without it is refused.
+"$robotd" --port "$port" --time-scale 20 --secret s3cret 2> /dev/null &
+pid=$!
+for _ in $(seq 50); do (exec 3<>/dev/tcp/127.0.0.1/$port) 2>/dev/null && break; sleep 0.1; done
+"$samuel" deploy --rules "$res/seeds/dodge-and-seek.rules" --url "ws://127.0.0.1:$port" --trials 1 --secret s3cret > /dev/null
+if "$samuel" deploy --rules "$res/seeds/dodge-and-seek.rules" --url "ws://127.0.0.1:$port" --trials 1 2> err.txt > /dev/null; then
+  echo "deploy without the secret should fail"; exit 1
+fi
+kill $pid; wait $pid 2>/dev/null || true
 # Nobody listening: a clear error, exit 1, no hang.
 if "$samuel" deploy --rules "$res/seeds/dodge-and-seek.rules" --url "ws://127.0.0.1:$port" --trials 1 2> err.txt; then
   echo "deploy without a robot should fail"; exit 1
