@@ -35,7 +35,8 @@ case "$what" in
     cmake --preset ci >/dev/null
     cmake --build --preset ci -j "$jobs"
     # The robot link's interop test uses the ecosystem's own client (npm roslib).
-    npm ci --prefix tests/robot --no-audit --no-fund --loglevel=error
+    npm ci --prefix tests/robot --no-audit --no-fund --loglevel=error ||
+      echo "dev.sh: npm could not install roslib; the interop test will be skipped" >&2
     QT_QPA_PLATFORM=offscreen ctest --preset ci -j "$jobs"
     # 3. The rule parser and the robot link's message decoder under libFuzzer, each for a
     #    bounded time.
