@@ -23,6 +23,7 @@
 #include <QTableView>
 #include <QToolBar>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -84,9 +85,27 @@ MainWindow::MainWindow(QWidget* parent)
 
 MainWindow::~MainWindow() = default;
 
+void MainWindow::addSeed(const QString& path) {
+    if (controller_->isActive()) {
+        statusBar()->showMessage("Seeds can change when no run is going", 5000);
+        return;
+    }
+    core::Experiment e = experiment_;
+    const std::string p = QFileInfo(path).absoluteFilePath().toStdString();
+    if (std::find(e.seedFiles.begin(), e.seedFiles.end(), p) == e.seedFiles.end())
+        e.seedFiles.push_back(p);
+    setExperiment(e, experimentPath_);
+    statusBar()->showMessage(QString("%1 is now seed %2 of the experiment (Save experiment as… "
+                                     "keeps the list)")
+                                 .arg(QFileInfo(path).fileName())
+                                 .arg(e.seedFiles.size()),
+                             8000);
+}
+
 RuleEditorWindow* MainWindow::openRuleEditor(const QString& path) {
     auto* w = new RuleEditorWindow(this);
     w->setAttribute(Qt::WA_DeleteOnClose);
+    connect(w, &RuleEditorWindow::useAsSeed, this, &MainWindow::addSeed);
     if (path.isEmpty()) {
         w->setUnsavedText(
             "ruleset \"new\"\n\n# IF <sensor> <comparison> <value> AND ... THEN "
@@ -104,6 +123,7 @@ RuleEditorWindow* MainWindow::openRuleEditor(const QString& path) {
 RuleEditorWindow* MainWindow::editRuleSet(const core::RuleSet& rs, const QString& name) {
     auto* w = new RuleEditorWindow(this);
     w->setAttribute(Qt::WA_DeleteOnClose);
+    connect(w, &RuleEditorWindow::useAsSeed, this, &MainWindow::addSeed);
     w->setUnsavedText(QString::fromStdString(core::printRuleSet(rs)), name);
     w->show();
     return w;

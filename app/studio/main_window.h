@@ -44,6 +44,8 @@ public:
 
     /// Opens a rule-set file in a new editor window (an empty path: a new rule set).
     RuleEditorWindow* openRuleEditor(const QString& path = {});
+    /// Adds a rule-set file to the current experiment's seeds (checked like every seed).
+    void addSeed(const QString& path);
     /// Opens a member's or the champion's rules in a new editor window, not yet saved.
     RuleEditorWindow* editRuleSet(const core::RuleSet& rs, const QString& name);
 

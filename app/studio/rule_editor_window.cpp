@@ -52,6 +52,16 @@ RuleEditorWindow::RuleEditorWindow(QWidget* parent) : QMainWindow(parent) {
     });
     file->addAction("&Revert to saved", this, &RuleEditorWindow::revert);
     file->addSeparator();
+    file->addAction("Add to the experiment's &seeds", this, [this] {
+        // A seed is a file: save first, and only a rule set without errors.
+        if (editor_->errorCount() > 0) {
+            statusBar()->showMessage("Fix the errors first: a seed must parse", 5000);
+            return;
+        }
+        if ((isWindowModified() || path_.isEmpty()) && !save()) return;
+        emit useAsSeed(path_);
+    });
+    file->addSeparator();
     file->addAction("&Close", QKeySequence::Close, this, &QWidget::close);
     QMenu* edit = menuBar()->addMenu("&Edit");
     QPlainTextEdit* text = editor_->textEdit();

@@ -36,6 +36,8 @@ public:
 signals:
     /// A file was saved (its path).
     void saved(const QString& path);
+    /// The user asked to add this (saved) rule set to the experiment's seeds.
+    void useAsSeed(const QString& path);
 
 protected:
     void closeEvent(QCloseEvent* event) override;

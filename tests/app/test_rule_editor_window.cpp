@@ -59,6 +59,19 @@ private slots:
         QCOMPARE(ed->editor()->ruleSet().rules.size(), rs.rules.size());
         QVERIFY(ed->windowTitle().contains("g3-7"));
         ed->close();
+        // A saved rule set becomes a seed of the experiment, checked like the others.
+        QTemporaryDir tmp;
+        const QString mine = tmp.filePath("mine.rules");
+        app::RuleEditorWindow* w2 = mw.editRuleSet(rs, "mine");
+        w2->setAskBeforeDiscarding(false);
+        QVERIFY(w2->saveTo(mine));
+        const std::size_t before = mw.experiment().seedFiles.size();
+        emit w2->useAsSeed(mine);
+        QCOMPARE(mw.experiment().seedFiles.size(), before + 1);
+        QVERIFY(mw.seedProblems().isEmpty());
+        emit w2->useAsSeed(mine);  // once only
+        QCOMPARE(mw.experiment().seedFiles.size(), before + 1);
+        w2->close();
     }
 };
 
