@@ -56,6 +56,9 @@ Action addDeploy(CLI::App& app) {
             // The same layouts as `samuel test --seed S` on trial t.
             const auto seeds = core::trialSeeds(o->seed, core::Stream::User, {done.size()});
             guard.start(int(o->timeout * 1000));
+            // A trial stopped by the time limit latched the e-stop: the series is a deliberate
+            // command, so each trial starts with it cleared.
+            client.clearEstop();
             client.runTrial(parsed.ruleSet, seeds.layout);
         };
         QObject::connect(&client, &RobotClient::connected, &qapp, next);

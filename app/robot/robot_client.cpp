@@ -82,9 +82,11 @@ void RobotClient::send(const json& frame) {
         socket_->sendTextMessage(QString::fromStdString(frame.dump()));
 }
 
-void RobotClient::call(const std::string& service, json args) {
+std::string RobotClient::call(const std::string& service, json args) {
     callClock_.restart();
-    send(core::robot::callServiceFrame(service, std::move(args), "c" + std::to_string(nextId_++)));
+    std::string id = "c" + std::to_string(nextId_++);
+    send(core::robot::callServiceFrame(service, std::move(args), id));
+    return id;
 }
 
 void RobotClient::publishCommand() {
@@ -155,13 +157,18 @@ void RobotClient::onText(const QString& text) {
             }
             started_ = true;
             repeat_.start();
-        } else if (f.value->service == "/samuel/trial_status" && running_ && v.is_object()) {
-            if (v.value("running", true)) return;
+        } else if (f.value->service == "/samuel/trial_status" && running_ && started_ &&
+                   f.value->id == statusId_ && v.is_object()) {
+            // Only the answer to this trial's last question counts; a malformed one is ignored.
+            if (!v.contains("running") || !v.at("running").is_boolean()) return;
+            if (v.at("running").get<bool>()) return;
             running_ = false;
             command_ = {};
             repeat_.stop();
             publishCommand();
-            trial_.outcome = v.value("outcome", "timeout");
+            trial_.outcome = v.contains("outcome") && v.at("outcome").is_string()
+                                 ? v.at("outcome").get<std::string>()
+                                 : "timeout";
             emit trialFinished(trial_);
         }
     }
@@ -172,7 +179,7 @@ void RobotClient::decide() {
     command_ = d.action;
     ++trial_.decisions;
     publishCommand();
-    call("/samuel/trial_status", json::object());
+    statusId_ = call("/samuel/trial_status", json::object());
 }
 
 }  // namespace samuel::app

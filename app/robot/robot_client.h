@@ -65,7 +65,7 @@ private:
     void onText(const QString& text);
     void decide();
     void send(const nlohmann::json& frame);
-    void call(const std::string& service, nlohmann::json args);
+    std::string call(const std::string& service, nlohmann::json args);  // returns the id
     void publishCommand();
 
     core::Task task_;
@@ -82,6 +82,7 @@ private:
     QElapsedTimer callClock_;
     double latencyMs_ = -1;
     int nextId_ = 1;
+    std::string statusId_;  // the trial_status call whose answer counts
     QString secret_;
 };
 

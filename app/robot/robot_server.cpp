@@ -3,8 +3,10 @@
 
 #include <QCryptographicHash>
 #include <QDateTime>
+#include <QPointer>
 #include <QWebSocket>
 #include <QWebSocketServer>
+#include <cstdlib>
 
 #include "sim/sensors.h"
 
@@ -12,7 +14,9 @@ namespace samuel::app {
 
 namespace {
 using nlohmann::json;
-constexpr int kTickMs = 20;  // real time between simulation steps
+constexpr int kTickMs = 20;               // real time between simulation steps
+constexpr qint64 kAuthSkewS = 60;         // how far a client's clock may be from ours
+constexpr qint64 kAuthLifeS = 24 * 3600;  // the longest validity an auth may claim
 const char* outcomeText(core::Outcome o) {
     return o == core::Outcome::Success     ? "success"
            : o == core::Outcome::Collision ? "collision"
@@ -34,7 +38,13 @@ RobotServer::RobotServer(const core::Task& task, const core::Profile& profile, d
 }
 
 RobotServer::~RobotServer() {
-    for (auto& [c, topics] : subscriptions_) c->abort();
+    // abort() emits disconnected at once, whose handler edits the map: walk a copy.
+    auto clients = std::move(subscriptions_);
+    subscriptions_.clear();
+    for (auto& [c, topics] : clients) {
+        c->disconnect(this);
+        c->abort();
+    }
 }
 
 bool RobotServer::listen(const QHostAddress& address, quint16 port, QString* error) {
@@ -53,6 +63,9 @@ quint16 RobotServer::port() const {
 void RobotServer::onConnection() {
     while (QWebSocket* c = server_->nextPendingConnection()) {
         c->setParent(this);
+        // Nothing larger than a frame may even be buffered, logged in or not.
+        c->setMaxAllowedIncomingMessageSize(core::robot::kMaxFrameBytes);
+        c->setMaxAllowedIncomingFrameSize(core::robot::kMaxFrameBytes);
         subscriptions_[c];
         emit logLine("client connected from " + c->peerAddress().toString());
         connect(c, &QWebSocket::textMessageReceived, this,
@@ -89,6 +102,9 @@ void RobotServer::onText(QWebSocket* client, const QString& text) {
     if (!decoded.ok()) {
         emit logLine("refused a frame: " + QString::fromStdString(decoded.error));
         send(client, {{"op", "status"}, {"level", "error"}, {"msg", decoded.error}});
+        // Before authentication, one bad frame is enough.
+        if (!secret_.isEmpty() && !authenticated_.contains(client))
+            client->close(QWebSocketProtocol::CloseCodePolicyViolated, "authentication required");
         return;
     }
     const core::robot::Frame& f = *decoded.value;
@@ -193,7 +209,12 @@ bool RobotServer::authenticate(const core::robot::Frame&, const nlohmann::json& 
     const QString want =
         QCryptographicHash::hash(text.toUtf8(), QCryptographicHash::Sha512).toHex();
     if (want != mac.toLower()) return false;
-    return *end >= QDateTime::currentSecsSinceEpoch();
+    // Fresh, bounded and used once: a recorded frame cannot be replayed.
+    const qint64 now = QDateTime::currentSecsSinceEpoch();
+    if (std::llabs(now - *t) > kAuthSkewS || *end < now || *end - *t > kAuthLifeS) return false;
+    if (usedRands_.contains(str("rand"))) return false;
+    usedRands_.insert(str("rand"));
+    return true;
 }
 
 void RobotServer::tick() {
@@ -227,10 +248,10 @@ void RobotServer::publishSensors() {
                 if (ms <= 0) {
                     send(client, frame);
                 } else {
-                    // A client that leaves meanwhile is gone from subscriptions_.
-                    QWebSocket* c = client;
+                    // Guarded: a client may leave meanwhile (and its address be reused).
+                    QPointer<QWebSocket> c = client;
                     QTimer::singleShot(ms, this, [this, c, frame] {
-                        if (subscriptions_.count(c)) send(c, frame);
+                        if (c && subscriptions_.count(c.data())) send(c.data(), frame);
                     });
                 }
             }

@@ -67,6 +67,7 @@ private:
     bool authenticate(const core::robot::Frame& f, const nlohmann::json& raw);
     std::map<QWebSocket*, QSet<QString>> subscriptions_;  // client → topics
     QSet<QWebSocket*> authenticated_;
+    QSet<QString> usedRands_;  // rosauth nonces already accepted
     QString secret_;
 };
 

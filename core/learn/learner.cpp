@@ -313,6 +313,10 @@ void Learner::injectRuleSet(std::size_t i, RuleSet rs) {
     rs.origin = "injected";
     population_[i].rules = std::move(rs);
     population_[i].log = EvaluationLog{};
+    population_[i].breeding = {};  // not its parent's child any more: nothing to screen or credit
+    population_[i].pastTrials = 0;
+    population_[i].pastPayoff = 0;
+    assignRuleIds();
 }
 
 // One field list serves both directions of the checkpoint's curve rows.

@@ -52,6 +52,7 @@ void Ledger::observe(int generation, const std::vector<Member>& population) {
     lastGeneration_ = generation;
     StrengthRow srow;
     srow.generation = generation;
+    int spreadMembers = 0;  // rule sets with three active rules (some have no correlation)
     for (const Member& m : population) {
         // Fates: every rule alive now; a rule active in this evaluation has fired.
         for (std::size_t r = 0; r < m.rules.rules.size(); ++r) {
@@ -112,16 +113,17 @@ void Ledger::observe(int generation, const std::vector<Member>& population) {
             const double c = correlation(strength, payoff);
             srow.strengthSpread += sd(strength);
             srow.payoffSpread += sd(payoff);
+            ++spreadMembers;
             if (!std::isnan(c)) {
                 srow.correlation += c;
                 ++srow.members;
             }
         }
     }
-    if (srow.members > 0) {
-        srow.correlation /= srow.members;
-        srow.strengthSpread /= srow.members;
-        srow.payoffSpread /= srow.members;
+    if (srow.members > 0) srow.correlation /= srow.members;
+    if (spreadMembers > 0) {
+        srow.strengthSpread /= spreadMembers;
+        srow.payoffSpread /= spreadMembers;
     }
     std::erase_if(strengths_, [&](const StrengthRow& s) { return s.generation == generation; });
     strengths_.push_back(srow);

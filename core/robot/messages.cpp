@@ -73,12 +73,12 @@ Decoded<Frame> decodeFrame(std::string_view text_, std::size_t maxBytes) {
     if (f.op == "publish") {
         if (!j.contains("msg") || !j.at("msg").is_object())
             return fail<Frame>("publish needs an object 'msg'");
-        f.msg = j.at("msg");
+        f.msg = std::move(j["msg"]);  // moved, not copied: a copy recurses on nesting
     }
     if (f.op == "call_service" || f.op == "service_response") {
         if (f.service.empty()) return fail<Frame>("op '" + f.op + "' needs a service");
-        if (j.contains("args")) f.args = j.at("args");
-        if (j.contains("values")) f.values = j.at("values");
+        if (j.contains("args")) f.args = std::move(j["args"]);
+        if (j.contains("values")) f.values = std::move(j["values"]);
         if (j.contains("result")) {
             if (!j.at("result").is_boolean()) return fail<Frame>("field 'result' is not a bool");
             f.result = j.at("result").get<bool>();
@@ -113,6 +113,7 @@ Decoded<std::array<double, kRangeSensors>> decodeRing(const json& msg, double mi
     if (msg.contains("range_max")) {
         const auto r = number(msg, "range_max", why);
         if (!r) return fail<Ring>(why);
+        if (*r <= 0) return fail<Ring>("range_max must be positive");
         maxM = std::min(maxM, *r);
     }
     Ring out{};

@@ -121,6 +121,14 @@ test('with a secret, an unauthenticated client reads nothing and moves nothing',
     assert.strictEqual(heard, 0, 'the stranger read nothing');
     assert.strictEqual(odom.pose.pose.position.x, x0, 'the stranger moved nothing');
     stranger.close();
+    // A recorded auth frame, replayed, is refused: its nonce was used.
+    const replayer = await connect();
+    replayer.authenticate(mac, 'owner', 'robot', 'r4nd', t, 'admin', end);
+    let replayed = 0;
+    new ROSLIB.Topic({ ros: replayer, name: '/odom', messageType: 'nav_msgs/Odometry' }).subscribe(() => { replayed++; });
+    await sleep(800);
+    assert.strictEqual(replayed, 0, 'a replayed auth reads nothing');
+    replayer.close();
     owner.close();
   } finally {
     guarded.kill('SIGTERM');
