@@ -27,6 +27,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "app/robot/robot_client.h"
 #include "app/studio/episode_player.h"
 #include "app/studio/instruments_panel.h"
 #include "app/studio/learning_curve_chart.h"
@@ -85,6 +86,15 @@ MainWindow::MainWindow(QWidget* parent)
 
 MainWindow::~MainWindow() = default;
 
+void MainWindow::deployFromEditor(const core::RuleSet& rs, const QString& name) {
+    robotDockAct_->setChecked(true);  // show the panel
+    if (!robot_->client()->isConnected()) {
+        statusBar()->showMessage("Connect to a robot first (View → Robot connection)", 6000);
+        return;
+    }
+    robot_->deployRuleSet(rs, name, 1);
+}
+
 void MainWindow::addSeed(const QString& path) {
     if (controller_->isActive()) {
         statusBar()->showMessage("Seeds can change when no run is going", 5000);
@@ -106,6 +116,7 @@ RuleEditorWindow* MainWindow::openRuleEditor(const QString& path) {
     auto* w = new RuleEditorWindow(this);
     w->setAttribute(Qt::WA_DeleteOnClose);
     connect(w, &RuleEditorWindow::useAsSeed, this, &MainWindow::addSeed);
+    connect(w, &RuleEditorWindow::deployRequested, this, &MainWindow::deployFromEditor);
     if (path.isEmpty()) {
         w->setUnsavedText(
             "ruleset \"new\"\n\n# IF <sensor> <comparison> <value> AND ... THEN "
@@ -124,6 +135,7 @@ RuleEditorWindow* MainWindow::editRuleSet(const core::RuleSet& rs, const QString
     auto* w = new RuleEditorWindow(this);
     w->setAttribute(Qt::WA_DeleteOnClose);
     connect(w, &RuleEditorWindow::useAsSeed, this, &MainWindow::addSeed);
+    connect(w, &RuleEditorWindow::deployRequested, this, &MainWindow::deployFromEditor);
     w->setUnsavedText(QString::fromStdString(core::printRuleSet(rs)), name);
     w->show();
     return w;
@@ -287,6 +299,15 @@ void MainWindow::buildLayout() {
                     QFileInfo(QString::fromStdString(experiment_.seedFiles.front())).fileName()};
         return {core::RuleSet{}, "an empty rule set"};
     });
+    connect(robot_, &RobotPanel::useLatency, this, [this](double s) {
+        core::Experiment e = experiment_;
+        e.trainingProfile.delay = std::min(s, 0.9);
+        setExperiment(e, experimentPath_);
+        statusBar()->showMessage(QString("The training profile now waits %1 s on the link (Save "
+                                         "experiment as… keeps it)")
+                                     .arg(e.trainingProfile.delay, 0, 'f', 3),
+                                 8000);
+    });
     auto* dock = new QDockWidget("Robot", this);
     dock->setObjectName("robotDock");
     dock->setWidget(robot_);
@@ -429,6 +450,10 @@ void MainWindow::onGeneration(const GenerationUpdate& u) {
     chart_->addRecord(u.record, u.generations);
     population_->setPopulation(u.population, u.record.generation);
     instruments_->setUpdate(u);
+    if (u.champion.generation >= 0 && u.champion.generation != lastDeployedChampion_) {
+        lastDeployedChampion_ = u.champion.generation;
+        robot_->championChanged(u.champion.rules, u.champion.generation);
+    }
     generationLabel_->setText(
         QString("Generation %1 / %2").arg(u.record.generation).arg(u.generations));
     progress_->setRange(0, u.generations + 1);

@@ -46,6 +46,8 @@ public:
     RuleEditorWindow* openRuleEditor(const QString& path = {});
     /// Adds a rule-set file to the current experiment's seeds (checked like every seed).
     void addSeed(const QString& path);
+    /// Runs a rule set from the editor for one trial on the connected robot.
+    void deployFromEditor(const core::RuleSet& rs, const QString& name);
     /// Opens a member's or the champion's rules in a new editor window, not yet saved.
     RuleEditorWindow* editRuleSet(const core::RuleSet& rs, const QString& name);
 
@@ -84,6 +86,7 @@ private:
     PopulationModel* population_;
     InstrumentsPanel* instruments_;
     RobotPanel* robot_ = nullptr;
+    int lastDeployedChampion_ = -1;  // generation of the champion last offered to the robot
     QAction* robotDockAct_ = nullptr;
     QMenu* viewMenu_ = nullptr;
     QStringList seedProblems_;  // errors in the experiment's seed files; Start is off while any

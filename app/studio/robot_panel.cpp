@@ -1,6 +1,7 @@
 // The connection panel: connect, watch the robot's sensors, deploy, tally, stop.
 #include "app/studio/robot_panel.h"
 
+#include <QCheckBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -43,6 +44,15 @@ RobotPanel::RobotPanel(const core::Task& task,
     stop_ = new QPushButton("STOP (Esc)");
     stop_->setStyleSheet("QPushButton { background: #c62828; color: white; font-weight: bold; }");
     log_ = new QListWidget;
+    eachChampion_ = new QCheckBox("Deploy each new champion");
+    eachChampion_->setToolTip(
+        "While learning goes on, run one trial with every new champion "
+        "when the robot is idle (the paper's Figure 1: the on-line system "
+        "uses the current best behaviour)");
+    latency_ = new QPushButton("Use measured latency");
+    latency_->setToolTip(
+        "Write half the measured round trip into the training profile's link "
+        "delay, so the next run learns with the delay the robot has");
     tally_ = new QLabel("No trials yet");
 
     auto* form = new QFormLayout;
@@ -60,6 +70,10 @@ RobotPanel::RobotPanel(const core::Task& task,
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(form);
     layout->addLayout(deployRow);
+    auto* extraRow = new QHBoxLayout;
+    extraRow->addWidget(eachChampion_, 1);
+    extraRow->addWidget(latency_);
+    layout->addLayout(extraRow);
     layout->addWidget(stop_);
     layout->addWidget(tally_);
     layout->addWidget(log_, 1);
@@ -75,6 +89,12 @@ RobotPanel::RobotPanel(const core::Task& task,
             connectToRobot();
     });
     connect(deploy_, &QPushButton::clicked, this, [this] { deploy(trials_->value()); });
+    connect(latency_, &QPushButton::clicked, this, [this] {
+        if (measuredDelay() < 0) return;
+        emit useLatency(measuredDelay());
+        log_->addItem(
+            QString("Training profile's link delay set to %1 s").arg(measuredDelay(), 0, 'f', 3));
+    });
     connect(client_, &RobotClient::connected, this, &RobotPanel::updateState);
     connect(client_, &RobotClient::disconnected, this, &RobotPanel::updateState);
     connect(client_, &RobotClient::problem, this, [this](const QString& m) {
@@ -115,8 +135,21 @@ void RobotPanel::connectToRobot() {
 }
 
 void RobotPanel::deploy(int trials) {
-    if (!client_->isConnected() || client_->trialRunning()) return;
     auto [rs, name] = source_();
+    deployRuleSet(rs, name, trials);
+}
+
+double RobotPanel::measuredDelay() const {
+    return client_->latencyMs() < 0 ? -1 : client_->latencyMs() / 2000.0;
+}
+
+void RobotPanel::championChanged(const core::RuleSet& rs, int generation) {
+    if (!eachChampion_->isChecked() || !client_->isConnected() || client_->trialRunning()) return;
+    deployRuleSet(rs, QString("the new champion of generation %1").arg(generation), 1);
+}
+
+void RobotPanel::deployRuleSet(const core::RuleSet& rs, const QString& name, int trials) {
+    if (!client_->isConnected() || client_->trialRunning()) return;
     deploying_ = rs;
     wanted_ = trials;
     done_ = successes_ = 0;
@@ -168,6 +201,7 @@ void RobotPanel::updateState() {
     url_->setEnabled(!on);
     secret_->setEnabled(!on);
     deploy_->setEnabled(on && !client_->trialRunning());
+    latency_->setEnabled(on && client_->latencyMs() >= 0);
     stop_->setEnabled(on);
     QString s = on ? "Connected" : "Not connected";
     if (on && client_->latencyMs() >= 0)

@@ -8,6 +8,7 @@
 #include "rules/rule_set.h"
 #include "sim/task.h"
 
+class QCheckBox;
 class QLabel;
 class QLineEdit;
 class QListWidget;
@@ -33,6 +34,12 @@ public:
     void connectToRobot();
     /// Runs the rule set on `trials` new layouts.
     void deploy(int trials);
+    /// Runs a given rule set (e.g. the one open in the editor) on `trials` new layouts.
+    void deployRuleSet(const core::RuleSet& rs, const QString& name, int trials);
+    /// A new champion exists: with "Deploy each new champion" on and the robot idle, one trial.
+    void championChanged(const core::RuleSet& rs, int generation);
+    /// One-way link delay in seconds from the measured round trip (-1 before a measurement).
+    double measuredDelay() const;
     /// Zero velocity and the e-stop, now.
     void stopRobot();
 
@@ -43,6 +50,8 @@ public:
 
 signals:
     void seriesFinished(int successes, int trials);
+    /// "Use measured latency": the one-way delay (s) for the training profile's lag model.
+    void useLatency(double seconds);
 
 private:
     void onTrial(const RobotTrial& t);
@@ -59,6 +68,8 @@ private:
     QPushButton* deploy_;
     QPushButton* stop_;
     QListWidget* log_;
+    QPushButton* latency_;
+    QCheckBox* eachChampion_;
     QLabel* tally_;
     core::RuleSet deploying_;
     int wanted_ = 0, done_ = 0, successes_ = 0;

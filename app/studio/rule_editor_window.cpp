@@ -61,6 +61,13 @@ RuleEditorWindow::RuleEditorWindow(QWidget* parent) : QMainWindow(parent) {
         if ((isWindowModified() || path_.isEmpty()) && !save()) return;
         emit useAsSeed(path_);
     });
+    file->addAction("&Deploy to the robot (one trial)", this, [this] {
+        if (editor_->errorCount() > 0) {
+            statusBar()->showMessage("Fix the errors first", 5000);
+            return;
+        }
+        emit deployRequested(editor_->ruleSet(), name_.isEmpty() ? "the edited rule set" : name_);
+    });
     file->addSeparator();
     file->addAction("&Close", QKeySequence::Close, this, &QWidget::close);
     QMenu* edit = menuBar()->addMenu("&Edit");

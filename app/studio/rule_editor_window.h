@@ -5,6 +5,8 @@
 
 #include <QMainWindow>
 
+#include "rules/rule_set.h"
+
 namespace samuel::editor {
 class RuleTextEditor;
 }
@@ -38,6 +40,8 @@ signals:
     void saved(const QString& path);
     /// The user asked to add this (saved) rule set to the experiment's seeds.
     void useAsSeed(const QString& path);
+    /// The user asked to run this rule set on the connected robot.
+    void deployRequested(const samuel::core::RuleSet& rs, const QString& name);
 
 protected:
     void closeEvent(QCloseEvent* event) override;

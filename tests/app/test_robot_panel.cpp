@@ -1,5 +1,7 @@
 // The connection panel against an in-process samuel-robotd server: connect, deploy three
 // trials with a tally, and Stop in the middle of a trial.
+#include <QCheckBox>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QtTest>
 
@@ -54,6 +56,22 @@ private slots:
                  QString("stopped"));
         QTRY_VERIFY_WITH_TIMEOUT(server.robot().estopped(), 3000);
         QCOMPARE(server.robot().applied().speed, 0.0);
+        // "Use measured latency" offers half the round trip to the training profile.
+        QVERIFY(panel.measuredDelay() >= 0);
+        QSignalSpy latency(&panel, &app::RobotPanel::useLatency);
+        for (QPushButton* b : panel.findChildren<QPushButton*>())
+            if (b->text() == "Use measured latency") b->click();
+        QCOMPARE(latency.count(), 1);
+        QCOMPARE(latency.first().at(0).toDouble(), panel.measuredDelay());
+        // "Deploy each new champion": off, a new champion waits; on, it runs one trial.
+        QCheckBox* each = panel.findChild<QCheckBox*>();
+        QVERIFY(each);
+        panel.championChanged(seed, 5);
+        QVERIFY(!panel.client()->trialRunning());
+        each->setChecked(true);
+        panel.championChanged(seed, 10);
+        QVERIFY(panel.client()->trialRunning());
+        panel.stopRobot();
     }
 };
 
