@@ -1,7 +1,8 @@
 // The host side of the robot link: topics in, a rule set's commands out.
 #include "app/robot/robot_client.h"
 
-#include <QCryptographicHash>
+#include "app/robot/rosauth.h"
+
 #include <QDateTime>
 #include <QRandomGenerator>
 #include <QWebSocket>
@@ -25,12 +26,7 @@ RobotClient::RobotClient(const core::Task& task, QObject* parent)
             const qint64 t = QDateTime::currentSecsSinceEpoch(), end = t + 24 * 3600;
             const QString rand = QString::number(QRandomGenerator::system()->generate64(), 16);
             const QString client = "samuel-studio", dest = "robot", level = "admin";
-            const QString mac =
-                QCryptographicHash::hash((secret_ + client + dest + rand + QString::number(t) +
-                                          level + QString::number(end))
-                                             .toUtf8(),
-                                         QCryptographicHash::Sha512)
-                    .toHex();
+            const QString mac = rosauthMac(secret_, client, dest, rand, t, level, end);
             send({{"op", "auth"},
                   {"mac", mac.toStdString()},
                   {"client", client.toStdString()},

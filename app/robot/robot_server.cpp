@@ -1,13 +1,13 @@
 // samuel-robotd's rosbridge v2 server over the robot stand-in.
 #include "app/robot/robot_server.h"
 
-#include <QCryptographicHash>
 #include <QDateTime>
 #include <QPointer>
 #include <QWebSocket>
 #include <QWebSocketServer>
 #include <cstdlib>
 
+#include "app/robot/rosauth.h"
 #include "sim/sensors.h"
 
 namespace samuel::app {
@@ -110,7 +110,7 @@ void RobotServer::onText(QWebSocket* client, const QString& text) {
     const core::robot::Frame& f = *decoded.value;
     if (!secret_.isEmpty() && !authenticated_.contains(client)) {
         // Nothing but `auth` until the client proves it knows the secret.
-        if (f.op == "auth" && authenticate(f, nlohmann::json::parse(bytes, nullptr, false))) {
+        if (f.op == "auth" && authenticate(f.args)) {
             authenticated_.insert(client);
             emit logLine("client authenticated");
             return;
@@ -188,9 +188,8 @@ void RobotServer::onText(QWebSocket* client, const QString& text) {
     }
 }
 
-bool RobotServer::authenticate(const core::robot::Frame&, const nlohmann::json& j) {
-    // rosauth: mac = sha512(secret + client + dest + rand + t + level + end), t and end in
-    // seconds; a MAC whose validity has ended is refused.
+bool RobotServer::authenticate(const nlohmann::json& j) {
+    // rosauth (rosauth.h); a MAC whose validity has ended is refused.
     if (!j.is_object()) return false;
     auto str = [&](const char* k) {
         return j.contains(k) && j.at(k).is_string()
@@ -204,10 +203,8 @@ bool RobotServer::authenticate(const core::robot::Frame&, const nlohmann::json& 
     const auto t = num("t"), end = num("end");
     const QString mac = str("mac");
     if (!t || !end || mac.isEmpty()) return false;
-    const QString text = secret_ + str("client") + str("dest") + str("rand") + QString::number(*t) +
-                         str("level") + QString::number(*end);
     const QString want =
-        QCryptographicHash::hash(text.toUtf8(), QCryptographicHash::Sha512).toHex();
+        rosauthMac(secret_, str("client"), str("dest"), str("rand"), *t, str("level"), *end);
     if (want != mac.toLower()) return false;
     // Fresh, bounded and used once: a recorded frame cannot be replayed.
     const qint64 now = QDateTime::currentSecsSinceEpoch();

@@ -64,7 +64,8 @@ private:
     double sinceSensors_ = 0;
     QWebSocketServer* server_;
     QTimer timer_;
-    bool authenticate(const core::robot::Frame& f, const nlohmann::json& raw);
+    // Checks an `auth` frame's fields (Frame::args) against the secret.
+    bool authenticate(const nlohmann::json& fields);
     std::map<QWebSocket*, QSet<QString>> subscriptions_;  // client → topics
     QSet<QWebSocket*> authenticated_;
     QSet<QString> usedRands_;  // rosauth nonces already accepted

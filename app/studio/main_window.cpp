@@ -112,17 +112,18 @@ void MainWindow::addSeed(const QString& path) {
                              8000);
 }
 
-RuleEditorWindow* MainWindow::openRuleEditor(const QString& path) {
+RuleEditorWindow* MainWindow::newEditor() {
     auto* w = new RuleEditorWindow(this);
     w->setAttribute(Qt::WA_DeleteOnClose);
     connect(w, &RuleEditorWindow::useAsSeed, this, &MainWindow::addSeed);
     connect(w, &RuleEditorWindow::deployRequested, this, &MainWindow::deployFromEditor);
+    return w;
+}
+
+RuleEditorWindow* MainWindow::openRuleEditor(const QString& path) {
+    RuleEditorWindow* w = newEditor();
     if (path.isEmpty()) {
-        w->setUnsavedText(
-            "ruleset \"new\"\n\n# IF <sensor> <comparison> <value> AND ... THEN "
-            "speed = <in/s> AND turn = <deg/s>\nIF forward_sonar >= 24 THEN speed = 5 "
-            "AND turn = 0\n",
-            "new");
+        w->setUnsavedText(RuleEditorWindow::newRuleSetText(), "new");
     } else if (!w->openFile(path)) {
         delete w;
         return nullptr;
@@ -132,10 +133,7 @@ RuleEditorWindow* MainWindow::openRuleEditor(const QString& path) {
 }
 
 RuleEditorWindow* MainWindow::editRuleSet(const core::RuleSet& rs, const QString& name) {
-    auto* w = new RuleEditorWindow(this);
-    w->setAttribute(Qt::WA_DeleteOnClose);
-    connect(w, &RuleEditorWindow::useAsSeed, this, &MainWindow::addSeed);
-    connect(w, &RuleEditorWindow::deployRequested, this, &MainWindow::deployFromEditor);
+    RuleEditorWindow* w = newEditor();
     w->setUnsavedText(QString::fromStdString(core::printRuleSet(rs)), name);
     w->show();
     return w;

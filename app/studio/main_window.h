@@ -85,6 +85,8 @@ private:
     LearningCurveChart* chart_;
     PopulationModel* population_;
     InstrumentsPanel* instruments_;
+    // An editor window wired to this window (seeds, deploy); it deletes itself on close.
+    RuleEditorWindow* newEditor();
     RobotPanel* robot_ = nullptr;
     int lastDeployedChampion_ = -1;  // generation of the champion last offered to the robot
     QAction* robotDockAct_ = nullptr;

@@ -155,7 +155,7 @@ void RobotPanel::deployRuleSet(const core::RuleSet& rs, const QString& name, int
     done_ = successes_ = 0;
     log_->addItem(QString("Deploying %1 for %2 trial(s)").arg(name).arg(trials));
     client_->clearEstop();
-    client_->runTrial(deploying_, core::trialSeeds(nextLayout_, core::Stream::User, {0}).layout);
+    client_->runTrial(deploying_, layoutOf(0));
     updateState();
 }
 
@@ -178,13 +178,15 @@ void RobotPanel::onTrial(const RobotTrial& t) {
     log_->scrollToBottom();
     tally_->setText(QString("<b>%1</b> reached the goal").arg(tally()));
     if (done_ < wanted_) {
-        client_->runTrial(
-            deploying_,
-            core::trialSeeds(nextLayout_, core::Stream::User, {std::uint64_t(done_)}).layout);
+        client_->runTrial(deploying_, layoutOf(done_));
     } else {
         emit seriesFinished(successes_, done_);
     }
     updateState();
+}
+
+std::uint64_t RobotPanel::layoutOf(int trial) {
+    return core::trialSeeds(1, core::Stream::User, {std::uint64_t(trial)}).layout;
 }
 
 QString RobotPanel::tally() const {

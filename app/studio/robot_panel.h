@@ -73,7 +73,8 @@ private:
     QLabel* tally_;
     core::RuleSet deploying_;
     int wanted_ = 0, done_ = 0, successes_ = 0;
-    std::uint64_t nextLayout_ = 1;
+    // Trial t of a series runs on the layout `samuel test --seed 1` gives trial t.
+    static std::uint64_t layoutOf(int trial);
 };
 
 }  // namespace samuel::app

@@ -33,8 +33,7 @@ RuleEditorWindow::RuleEditorWindow(QWidget* parent) : QMainWindow(parent) {
     file->addAction("&New rule set", QKeySequence::New, this, [this] {
         if (!maybeDiscard()) return;
         path_.clear();
-        setUnsavedText("ruleset \"new\"\n\nIF forward_sonar >= 24 THEN speed = 5 AND turn = 0\n",
-                       "new");
+        setUnsavedText(newRuleSetText(), "new");
     });
     file->addAction("&Open…", QKeySequence::Open, this, [this] {
         if (!maybeDiscard()) return;
@@ -81,6 +80,12 @@ RuleEditorWindow::RuleEditorWindow(QWidget* parent) : QMainWindow(parent) {
     edit->addAction("Select &all", QKeySequence::SelectAll, text, &QPlainTextEdit::selectAll);
     resize(900, 700);
     updateTitle();
+}
+
+QString RuleEditorWindow::newRuleSetText() {
+    return "ruleset \"new\"\n\n# IF <sensor> <comparison> <value> AND ... THEN "
+           "speed = <in/s> AND turn = <deg/s>\nIF forward_sonar >= 24 THEN speed = 5 AND turn = "
+           "0\n";
 }
 
 bool RuleEditorWindow::openFile(const QString& path, bool quiet) {

@@ -19,6 +19,8 @@ class RuleEditorWindow : public QMainWindow {
 public:
     explicit RuleEditorWindow(QWidget* parent = nullptr);
 
+    /// The text a new rule set starts from: a reminder of the syntax and one rule.
+    static QString newRuleSetText();
     /// Opens a file; false (with a message box unless quiet) when it cannot be read.
     bool openFile(const QString& path, bool quiet = false);
     /// Shows text that has no file yet (e.g. a member of the population), named `name`.

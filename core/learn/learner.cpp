@@ -34,6 +34,15 @@ void Learner::assignRuleIds() {
             if (r.id == 0) r.id = nextRuleId_++;
 }
 
+TrialSeeds Learner::trainingSeeds(std::uint64_t phase, int member, std::size_t trial) const {
+    // With common layouts every rule set of a generation meets the same rooms, so
+    // selection compares rule sets rather than luck of the draw.
+    return trialSeeds(
+        experiment_.masterSeed, Stream::TrainLayout,
+        {std::uint64_t(generation_), phase,
+         std::uint64_t(experiment_.ga.commonLayouts ? 0 : member), std::uint64_t(trial)});
+}
+
 bool Learner::evaluate(int phase, bool learn, bool record, const std::atomic<bool>* cancel) {
     const int n = static_cast<int>(population_.size());
     const int trials = experiment_.ga.trialsPerEvaluation;
@@ -49,17 +58,11 @@ bool Learner::evaluate(int phase, bool learn, bool record, const std::atomic<boo
             return;
         }
         const auto i = k / trials, t = k % trials;
-        // With common layouts every rule set of a generation meets the same rooms, so
-        // selection compares rule sets rather than luck of the draw.
-        const TrialSeeds seeds =
-            trialSeeds(experiment_.masterSeed, Stream::TrainLayout,
-                       {std::uint64_t(generation_), std::uint64_t(phase),
-                        std::uint64_t(experiment_.ga.commonLayouts ? 0 : i), std::uint64_t(t)});
+        const TrialSeeds seeds = trainingSeeds(std::uint64_t(phase), int(i), t);
         records[k] = runTrial(population_[i].rules, experiment_.task, experiment_.trainingProfile,
                               seeds, opts);
     });
     if (cancelled) return false;
-
     for (int i = 0; i < n; ++i) {
         Rng rng(
             deriveSeed(experiment_.masterSeed, Stream::Breeding,
@@ -95,10 +98,7 @@ bool Learner::screenChildren(const std::atomic<bool>* cancel) {
         const int i = members[k / (2 * trials)];
         const bool parent = (k / trials) % 2 == 1;
         const auto t = k % trials;
-        const TrialSeeds seeds =
-            trialSeeds(experiment_.masterSeed, Stream::TrainLayout,
-                       {std::uint64_t(generation_), kScreenPhase,
-                        std::uint64_t(experiment_.ga.commonLayouts ? 0 : i), std::uint64_t(t)});
+        const TrialSeeds seeds = trainingSeeds(kScreenPhase, i, t);
         const RuleSet& rs = parent ? population_[i].breeding.parentRules : population_[i].rules;
         payoff[k] = runTrial(rs, experiment_.task, experiment_.trainingProfile, seeds,
                              experiment_.ga.interpreter)
@@ -131,19 +131,16 @@ bool Learner::evaluateParents(int phase, const std::atomic<bool>* cancel) {
     const int trials = experiment_.ga.trialsPerEvaluation;
     const bool common = experiment_.ga.commonLayouts;
     // Which members need their own parent run: with common layouts one per distinct parent.
-    std::vector<int> runner(n, -1);
+    std::vector<int> job(n, -1);  // member i's parent run: an index into jobs
     std::vector<int> jobs;
     for (int i = 0; i < n; ++i) {
         const Breeding& b = population_[i].breeding;
         population_[i].paired = {};
         if (b.parent.empty() || b.parent == population_[i].rules.name) continue;
-        int same = -1;
-        for (int j : jobs)
-            if (common && population_[j].breeding.parent == b.parent) same = j;
-        if (same >= 0) {
-            runner[i] = same;
-        } else {
-            runner[i] = i;
+        for (std::size_t j = 0; j < jobs.size() && common; ++j)
+            if (population_[jobs[j]].breeding.parent == b.parent) job[i] = int(j);
+        if (job[i] < 0) {
+            job[i] = int(jobs.size());
             jobs.push_back(i);
         }
     }
@@ -156,23 +153,19 @@ bool Learner::evaluateParents(int phase, const std::atomic<bool>* cancel) {
         }
         const int i = jobs[k / trials];
         const auto t = k % trials;
-        const TrialSeeds seeds = trialSeeds(experiment_.masterSeed, Stream::TrainLayout,
-                                            {std::uint64_t(generation_), std::uint64_t(phase),
-                                             std::uint64_t(common ? 0 : i), std::uint64_t(t)});
+        const TrialSeeds seeds = trainingSeeds(std::uint64_t(phase), i, t);
         results[k] = runTrial(population_[i].breeding.parentRules, experiment_.task,
                               experiment_.trainingProfile, seeds, experiment_.ga.interpreter)
                          .result;
     });
     if (cancelled) return false;
     for (int i = 0; i < n; ++i) {
-        if (runner[i] < 0) continue;
-        const auto job =
-            static_cast<std::size_t>(std::find(jobs.begin(), jobs.end(), runner[i]) - jobs.begin());
+        if (job[i] < 0) continue;
         PairedScore& p = population_[i].paired;
         p.measured = true;
         double sum = 0;  // summed as absorbTrials sums, so an unchanged child gains exactly 0
         for (int t = 0; t < trials; ++t) {
-            const EpisodeResult& r = results[job * trials + t];
+            const EpisodeResult& r = results[std::size_t(job[i]) * trials + t];
             sum += r.payoff;
             p.successes += r.outcome == Outcome::Success;
         }

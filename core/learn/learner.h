@@ -107,6 +107,8 @@ public:
 private:
     Learner() = default;
     bool evaluate(int phaseSeed, bool learn, bool record, const std::atomic<bool>* cancel);
+    // The seeds of member i's trial t in a training phase (common layouts: one set for all).
+    TrialSeeds trainingSeeds(std::uint64_t phase, int member, std::size_t trial) const;
     // ga.screen_trials: a changed child worse than its parent on paired screening trials
     // becomes its parent again, before the fitness evaluation.
     bool screenChildren(const std::atomic<bool>* cancel);

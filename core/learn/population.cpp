@@ -12,6 +12,11 @@ namespace samuel::core {
 namespace {
 constexpr std::size_t kEvidencePerRule = 6;
 
+// Paired parent trials and screening replay a child's parent; nothing else needs its copy.
+bool needParentRules(const GaSettings& ga) {
+    return ga.pairedParents || ga.screenTrials > 0;
+}
+
 double median(std::vector<double> v) {
     if (v.empty()) return 0;
     std::sort(v.begin(), v.end());
@@ -351,7 +356,7 @@ std::vector<Member> breed(const std::vector<Member>& pop, const GaSettings& ga,
         m.rules.origin = "elite " + pop[order[e]].rules.name;
         m.breeding.parent = pop[order[e]].rules.name;
         m.breeding.ops = {"elite"};
-        m.breeding.parentRules = pop[order[e]].rules;
+        if (needParentRules(ga)) m.breeding.parentRules = pop[order[e]].rules;
         if (ga.eliteMemory) {
             const Member& src = pop[order[e]];
             m.pastTrials = src.pastTrials + src.trials;
@@ -369,7 +374,8 @@ std::vector<Member> breed(const std::vector<Member>& pop, const GaSettings& ga,
         const Member& a = pop[parents[k]];
         const Member& b = pop[parents[k + 1]];
         Member ca, cb;
-        if (rng.chance(ga.crossoverRate) && parents[k] != parents[k + 1]) {
+        const bool crossed = rng.chance(ga.crossoverRate) && parents[k] != parents[k + 1];
+        if (crossed) {
             crossover(a, b, ca.rules, cb.rules, rng, ga.crossoverPairHomologs,
                       ga.crossoverPairVariants);
             ca.rules.origin = cb.rules.origin = "cross " + a.rules.name + " x " + b.rules.name;
@@ -395,9 +401,9 @@ std::vector<Member> breed(const std::vector<Member>& pop, const GaSettings& ga,
                             c->log.rules[q] = p->log.rules[r];
             const Member& primary = c == &ca ? a : b;
             c->breeding.parent = primary.rules.name;
-            if (c->rules.origin.rfind("cross", 0) == 0)
-                c->breeding.mate = (c == &ca ? b : a).rules.name;
-            c->breeding.parentRules = primary.rules;
+            if (crossed) c->breeding.mate = (c == &ca ? b : a).rules.name;
+            // The parent's rules travel only to the options that run them again.
+            if (needParentRules(ga)) c->breeding.parentRules = primary.rules;
             // A shared value moved everywhere it appears (shift_chance).
             if (ga.shiftChance > 0 && rng.chance(ga.shiftChance) &&
                 shiftValue(c->rules, table, rng))

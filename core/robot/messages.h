@@ -42,7 +42,7 @@ struct Frame {
     std::string service;    ///< call_service, service_response
     std::string id;         ///< the frame's id, when given
     nlohmann::json msg;     ///< publish: the message
-    nlohmann::json args;    ///< call_service: the arguments
+    nlohmann::json args;    ///< call_service: the arguments; auth: the frame's fields
     nlohmann::json values;  ///< service_response: the values
     bool result = true;     ///< service_response: success
 };
