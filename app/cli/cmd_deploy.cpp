@@ -24,6 +24,7 @@ Action addDeploy(CLI::App& app) {
         std::uint64_t seed = 1;
         double timeout = 600;
         bool json = false;
+        std::vector<std::string> topics;
     };
     auto o = std::make_shared<Opts>();
     cmd->add_option("--rules", o->rules, "Rule file to deploy")->required();
@@ -34,8 +35,15 @@ Action addDeploy(CLI::App& app) {
     cmd->add_option("--seed", o->seed, "Master seed of the trial layouts (as samuel test)");
     cmd->add_option("--timeout", o->timeout, "Seconds of real time allowed per trial")
         ->check(CLI::Range(1.0, 1e6));
+    cmd->add_option("--topic", o->topics,
+                    "A topic under another name, KEY=NAME (cmd_vel, sonar, ir, bumper, odom, "
+                    "estop), e.g. cmd_vel=/robot1/cmd_vel; repeatable");
     cmd->add_flag("--json", o->json, "Print one JSON object");
     return [=]() {
+        core::robot::Topics topics;
+        for (const std::string& t : o->topics)
+            if (const std::string why = core::robot::setTopic(topics, t); !why.empty())
+                throw std::runtime_error("--topic " + t + ": " + why);
         const core::ParseResult parsed = core::parseRuleFile(o->rules);
         if (!parsed.ok()) throw std::runtime_error(parsed.diagnostics.front().format(o->rules));
         int argc = 1;
@@ -45,6 +53,7 @@ Action addDeploy(CLI::App& app) {
         const core::Task task;
         RobotClient client(task);
         client.setSecret(QString::fromStdString(o->secret));
+        client.topics = topics;
         std::vector<RobotTrial> done;
         std::string failure;
         QTimer guard;

@@ -128,7 +128,7 @@ void RobotServer::onText(QWebSocket* client, const QString& text) {
     } else if (f.op == "unsubscribe") {
         subscriptions_[client].remove(QString::fromStdString(f.topic));
     } else if (f.op == "advertise" || f.op == "unadvertise") {
-        // Nothing to set up: the topics are fixed.
+        // Nothing to set up: the topics are set when the server starts.
     } else if (f.op == "publish") {
         if (f.topic == topics_.cmdVel) {
             const auto a = core::robot::decodeTwist(f.msg, task_);

@@ -36,6 +36,8 @@ public:
     void setSecret(const QString& secret) { secret_ = secret; }
     core::robot::StandIn& robot() { return robot_; }
     const core::robot::Topics& topics() const { return topics_; }
+    /// The topic names it serves (`--topic`); set before clients connect.
+    void setTopics(const core::robot::Topics& topics) { topics_ = topics; }
 
 signals:
     /// A line for the log (stderr in samuel-robotd): connections, refusals, trials.

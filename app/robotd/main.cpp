@@ -1,5 +1,6 @@
 // samuel-robotd: the robot stand-in, a rosbridge v2 server over a simulated Nomad 200.
 //   samuel-robotd [--port P] [--secret S] [--time-scale K] [--profile NAME|FILE]
+//                 [--topic KEY=NAME]...
 #include <QCommandLineParser>
 #include <QCoreApplication>
 #include <csignal>
@@ -22,7 +23,11 @@ int main(int argc, char** argv) {
                                "reality");
     QCommandLineOption secret("secret",
                               "Require rosbridge auth (the rosauth MAC) with this secret.", "s");
-    cli.addOptions({port, scale, profile, secret});
+    QCommandLineOption topic("topic",
+                             "Serve a topic under another name, e.g. cmd_vel=/robot1/cmd_vel "
+                             "(keys: cmd_vel, sonar, ir, bumper, odom, estop); repeatable.",
+                             "key=name");
+    cli.addOptions({port, scale, profile, secret, topic});
     cli.process(app);
     bool okPort = false, okScale = false;
     const int p = cli.value(port).toInt(&okPort);
@@ -42,7 +47,15 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "samuel-robotd: --profile: %s\n", e.what());
         return 2;
     }
+    samuel::core::robot::Topics topics;
+    for (const QString& t : cli.values(topic))
+        if (const std::string why = samuel::core::robot::setTopic(topics, t.toStdString());
+            !why.empty()) {
+            std::fprintf(stderr, "samuel-robotd: --topic %s: %s\n", qPrintable(t), why.c_str());
+            return 2;
+        }
     samuel::app::RobotServer server(samuel::core::Task{}, prof, k);
+    server.setTopics(topics);
     QObject::connect(&server, &samuel::app::RobotServer::logLine, [](const QString& l) {
         std::fprintf(stderr, "samuel-robotd: %s\n", qPrintable(l));
     });

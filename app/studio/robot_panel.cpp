@@ -11,18 +11,26 @@
 #include <QSettings>
 #include <QShortcut>
 #include <QSpinBox>
+#include <QToolButton>
 #include <QUrl>
 #include <QVBoxLayout>
+#include <cmath>
 
 #include "app/robot/robot_client.h"
 #include "learn/trials.h"
+#include "robot/messages.h"
+#include "sim/layout.h"
+#include "simview/room_view.h"
 
 namespace samuel::app {
 
 RobotPanel::RobotPanel(const core::Task& task,
                        std::function<std::pair<core::RuleSet, QString>()> ruleSetToDeploy,
                        QWidget* parent)
-    : QWidget(parent), source_(std::move(ruleSetToDeploy)), client_(new RobotClient(task, this)) {
+    : QWidget(parent),
+      source_(std::move(ruleSetToDeploy)),
+      client_(new RobotClient(task, this)),
+      task_(task) {
     url_ = new QLineEdit(QSettings().value("robot/url", "ws://127.0.0.1:9090").toString());
     url_->setToolTip("The robot's rosbridge WebSocket (samuel-robotd, or rosbridge on a robot)");
     secret_ = new QLineEdit(QSettings().value("robot/secret").toString());
@@ -54,6 +62,38 @@ RobotPanel::RobotPanel(const core::Task& task,
         "Write half the measured round trip into the training profile's link "
         "delay, so the next run learns with the delay the robot has");
     tally_ = new QLabel("No trials yet");
+    room_ = new simview::RoomView;
+    room_->setMinimumSize(240, 190);
+    room_->setToolTip(
+        "The robot as it reports itself: odometry pose, sonar and IR, on the layout of the "
+        "current trial");
+    room_->setSnapshot(simview::snapshotOfLayout(task_, {}));
+
+    // Topic names, for a robot whose topics live under a namespace; remembered.
+    auto* topicsBox = new QWidget;
+    auto* topicsForm = new QFormLayout(topicsBox);
+    topicsForm->setContentsMargins(0, 0, 0, 0);
+    const core::robot::Topics defaults;
+    for (std::string_view key : core::robot::topicKeys()) {
+        const QString k = QString::fromUtf8(key.data(), qsizetype(key.size()));
+        const QString fallback = QString::fromStdString(*core::robot::topicOf(defaults, key));
+        auto* edit = new QLineEdit(QSettings().value("robot/topic/" + k, fallback).toString());
+        edit->setObjectName("topic_" + k);
+        edit->setPlaceholderText(fallback);
+        topicsForm->addRow(k, edit);
+        topicFields_.emplace_back(std::string(key), edit);
+    }
+    topicsBox->setVisible(false);
+    auto* topicsToggle = new QToolButton;
+    topicsToggle->setText("Topics");
+    topicsToggle->setCheckable(true);
+    topicsToggle->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    topicsToggle->setArrowType(Qt::RightArrow);
+    topicsToggle->setToolTip("The link's topic names (docs/robot-protocol.md)");
+    connect(topicsToggle, &QToolButton::toggled, this, [topicsBox, topicsToggle](bool on) {
+        topicsBox->setVisible(on);
+        topicsToggle->setArrowType(on ? Qt::DownArrow : Qt::RightArrow);
+    });
 
     auto* form = new QFormLayout;
     auto* urlRow = new QHBoxLayout;
@@ -61,6 +101,7 @@ RobotPanel::RobotPanel(const core::Task& task,
     urlRow->addWidget(connect_);
     form->addRow("Robot", urlRow);
     form->addRow("Secret", secret_);
+    form->addRow(topicsToggle, topicsBox);
     form->addRow("State", state_);
     form->addRow("Sensors", sensors_);
     auto* deployRow = new QHBoxLayout;
@@ -76,6 +117,7 @@ RobotPanel::RobotPanel(const core::Task& task,
     layout->addLayout(extraRow);
     layout->addWidget(stop_);
     layout->addWidget(tally_);
+    layout->addWidget(room_, 2);
     layout->addWidget(log_, 1);
 
     auto* esc = new QShortcut(QKeySequence(Qt::Key_Escape), this);
@@ -114,6 +156,7 @@ RobotPanel::RobotPanel(const core::Task& task,
                                    v(core::Attr::Bearing))
                               .arg(client_->state().odom.speed, 0, 'f', 1)
                               .arg(client_->state().estop ? " · <b>E-STOP</b>" : ""));
+        updateRoom();
         updateState();
     });
     connect(client_, &RobotClient::trialFinished, this, &RobotPanel::onTrial);
@@ -130,6 +173,7 @@ void RobotPanel::connectToRobot() {
     QSettings().setValue("robot/url", url_->text());
     QSettings().setValue("robot/secret", secret_->text());
     client_->setSecret(secret_->text());
+    if (!applyTopics()) return;
     state_->setText("Connecting…");
     client_->connectTo(QUrl(url_->text()));
 }
@@ -155,7 +199,7 @@ void RobotPanel::deployRuleSet(const core::RuleSet& rs, const QString& name, int
     done_ = successes_ = 0;
     log_->addItem(QString("Deploying %1 for %2 trial(s)").arg(name).arg(trials));
     client_->clearEstop();
-    client_->runTrial(deploying_, layoutOf(0));
+    startTrial(0);
     updateState();
 }
 
@@ -178,11 +222,59 @@ void RobotPanel::onTrial(const RobotTrial& t) {
     log_->scrollToBottom();
     tally_->setText(QString("<b>%1</b> reached the goal").arg(tally()));
     if (done_ < wanted_) {
-        client_->runTrial(deploying_, layoutOf(done_));
+        startTrial(done_);
     } else {
         emit seriesFinished(successes_, done_);
     }
     updateState();
+}
+
+void RobotPanel::startTrial(int index) {
+    const std::uint64_t seed = layoutOf(index);
+    boxes_ = core::generateLayout(task_, seed).boxes;
+    path_.clear();
+    client_->runTrial(deploying_, seed);
+    updateRoom();
+}
+
+void RobotPanel::updateRoom() {
+    const auto& st = client_->state();
+    simview::RoomSnapshot snap = simview::snapshotOfLayout(task_, {});
+    snap.boxes = boxes_;
+    snap.hasRobot = st.haveOdom;
+    if (st.haveOdom) {
+        snap.robot = st.odom.pose;
+        if (client_->trialRunning() &&
+            (path_.empty() || std::hypot(path_.back().x - st.odom.pose.x,
+                                         path_.back().y - st.odom.pose.y) > 0.5))
+            path_.push_back(st.odom.pose);
+    }
+    snap.path = path_;
+    snap.hasReadings = st.haveSonar && st.haveIr;
+    snap.sonar = st.raw.sonar;
+    snap.ir = st.raw.ir;
+    snap.tactile = st.raw.tactile;
+    room_->setSnapshot(snap);
+}
+
+bool RobotPanel::applyTopics() {
+    core::robot::Topics topics;
+    for (auto& [key, edit] : topicFields_) {
+        const QString name = edit->text().trimmed().isEmpty() ? edit->placeholderText()
+                                                               : edit->text().trimmed();
+        const std::string why =
+            core::robot::setTopic(topics, key + "=" + name.toStdString());
+        if (!why.empty()) {
+            log_->addItem("⚠ Topic " + QString::fromStdString(why));
+            log_->scrollToBottom();
+            state_->setText("Not connected · fix the topic names");
+            edit->setFocus();
+            return false;
+        }
+        QSettings().setValue("robot/topic/" + QString::fromStdString(key), name);
+    }
+    client_->topics = topics;
+    return true;
 }
 
 std::uint64_t RobotPanel::layoutOf(int trial) {
@@ -202,6 +294,7 @@ void RobotPanel::updateState() {
     connect_->setText(on ? "Disconnect" : "Connect");
     url_->setEnabled(!on);
     secret_->setEnabled(!on);
+    for (auto& [key, edit] : topicFields_) edit->setEnabled(!on);
     deploy_->setEnabled(on && !client_->trialRunning());
     latency_->setEnabled(on && client_->latencyMs() >= 0);
     stop_->setEnabled(on);

@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "rules/rule_set.h"
+#include "sim/episode.h"
 #include "sim/task.h"
 
 class QCheckBox;
@@ -14,6 +15,10 @@ class QLineEdit;
 class QListWidget;
 class QPushButton;
 class QSpinBox;
+
+namespace samuel::simview {
+class RoomView;
+}
 
 namespace samuel::app {
 
@@ -47,6 +52,8 @@ public:
     /// "successes / trials" of the current series.
     QString tally() const;
     QString stateText() const;
+    /// The room view of the robot's reported pose and sensors on the current trial's layout.
+    simview::RoomView* roomView() const { return room_; }
 
 signals:
     void seriesFinished(int successes, int trials);
@@ -56,6 +63,11 @@ signals:
 private:
     void onTrial(const RobotTrial& t);
     void updateState();
+    /// Starts trial `index` of the series on its layout, with a fresh path in the room view.
+    void startTrial(int index);
+    void updateRoom();
+    /// Reads the topic fields into the client's topics; false (and a log line) when refused.
+    bool applyTopics();
 
     std::function<std::pair<core::RuleSet, QString>()> source_;
     RobotClient* client_;
@@ -71,6 +83,11 @@ private:
     QPushButton* latency_;
     QCheckBox* eachChampion_;
     QLabel* tally_;
+    std::vector<std::pair<std::string, QLineEdit*>> topicFields_;
+    simview::RoomView* room_;
+    core::Task task_;
+    std::vector<core::Box> boxes_;  // the current trial's layout, as the robot was given it
+    std::vector<core::Pose> path_;
     core::RuleSet deploying_;
     int wanted_ = 0, done_ = 0, successes_ = 0;
     // Trial t of a series runs on the layout `samuel test --seed 1` gives trial t.

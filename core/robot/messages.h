@@ -31,6 +31,18 @@ struct Topics {
     std::string estop = "/estop";     ///< std_msgs/Bool
 };
 
+/// The keys of the link's topics, in the order panels and `--topic` list them:
+/// cmd_vel, sonar, ir, bumper, odom, estop.
+const std::array<std::string_view, 6>& topicKeys();
+/// The topic name a key stands for; nullptr for an unknown key.
+std::string* topicOf(Topics& topics, std::string_view key);
+const std::string* topicOf(const Topics& topics, std::string_view key);
+/// Empty when `name` is a valid absolute ROS graph name ("/robot1/cmd_vel"), else the reason.
+std::string checkTopicName(std::string_view name);
+/// Sets one topic from "KEY=NAME" (the `--topic` option); returns the reason when refused, and
+/// leaves the topics unchanged then. Two keys may not share one name.
+std::string setTopic(Topics& topics, std::string_view assignment);
+
 /// The largest frame accepted (bytes); a robot's frames are a few hundred.
 inline constexpr std::size_t kMaxFrameBytes = 64 * 1024;
 

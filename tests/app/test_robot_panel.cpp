@@ -1,6 +1,7 @@
 // The connection panel against an in-process samuel-robotd server: connect, deploy three
 // trials with a tally, and Stop in the middle of a trial.
 #include <QCheckBox>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QtTest>
@@ -10,7 +11,9 @@
 #include "app/studio/robot_panel.h"
 #include "resources.h"
 #include "rules/rule_text.h"
+#include "robot/messages.h"
 #include "sim/profile.h"
+#include "simview/room_view.h"
 
 using namespace samuel;
 
@@ -22,6 +25,11 @@ private slots:
     void connectDeployTallyStop() {
         const core::Task task;
         app::RobotServer server(task, core::loadProfile("paper"), 25.0);
+        // A robot whose topics live under a namespace: the panel's topic fields must match.
+        core::robot::Topics renamed;
+        QVERIFY(core::robot::setTopic(renamed, "cmd_vel=/r1/cmd_vel").empty());
+        QVERIFY(core::robot::setTopic(renamed, "odom=/r1/odom").empty());
+        server.setTopics(renamed);
         QString error;
         QVERIFY2(server.listen(QHostAddress::LocalHost, 0, &error), qPrintable(error));
         const core::RuleSet seed =
@@ -29,6 +37,16 @@ private slots:
         app::RobotPanel panel(task, [&] { return std::pair{seed, QString("the seed")}; });
         panel.setUrl(QString("ws://127.0.0.1:%1").arg(server.port()));
         QSignalSpy connected(panel.client(), &app::RobotClient::connected);
+        // A bad topic name is refused before connecting, and says why.
+        auto* odomField = panel.findChild<QLineEdit*>("topic_odom");
+        auto* cmdField = panel.findChild<QLineEdit*>("topic_cmd_vel");
+        QVERIFY(odomField && cmdField);
+        odomField->setText("r1/odom");
+        panel.connectToRobot();
+        QVERIFY(!panel.client()->isConnected());
+        QVERIFY(panel.stateText().contains("topic"));
+        odomField->setText("/r1/odom");
+        cmdField->setText("/r1/cmd_vel");
         panel.connectToRobot();
         QVERIFY(connected.wait(5000));
         QVERIFY(panel.stateText().startsWith("Connected"));
@@ -39,6 +57,14 @@ private slots:
         QCOMPARE(finished.first().at(1).toInt(), 3);
         const int successes = finished.first().at(0).toInt();
         QCOMPARE(panel.tally(), QString("%1 / 3").arg(successes));
+        // The room view followed the robot: its reported pose, a path, the trial's boxes.
+        const simview::RoomSnapshot& snap = panel.roomView()->snapshot();
+        QVERIFY(snap.hasRobot && snap.hasReadings);
+        QVERIFY(!snap.boxes.empty());
+        QVERIFY(snap.path.size() > 3);
+        QCOMPARE(snap.robot.x, panel.client()->state().odom.pose.x);
+        QVERIFY(std::hypot(snap.path.back().x - task.startX, snap.path.back().y - task.startY) >
+                12);
         // SAMUEL_SCREENSHOT=FILE keeps a picture of the panel after the series.
         if (const QByteArray shot = qgetenv("SAMUEL_SCREENSHOT"); !shot.isEmpty()) {
             panel.resize(420, 520);

@@ -28,6 +28,22 @@ if "$samuel" deploy --rules "$res/seeds/dodge-and-seek.rules" --url "ws://127.0.
   echo "deploy without the secret should fail"; exit 1
 fi
 kill $pid; wait $pid 2>/dev/null || true
+# Topics under other names, as on a robot with a namespace: both ends renamed, the trial runs.
+"$robotd" --port "$port" --time-scale 20 --topic cmd_vel=/r1/cmd_vel --topic sonar=/r1/sonar \
+  --topic odom=/r1/odom 2> /dev/null &
+pid=$!
+for _ in $(seq 50); do (exec 3<>/dev/tcp/127.0.0.1/$port) 2>/dev/null && break; sleep 0.1; done
+out="$("$samuel" deploy --rules "$res/seeds/dodge-and-seek.rules" --url "ws://127.0.0.1:$port" --trials 1 --json \
+  --topic cmd_vel=/r1/cmd_vel --topic sonar=/r1/sonar --topic odom=/r1/odom)"
+python3 -c 'import json,sys; d=json.loads(sys.argv[1]); assert d["per_trial"][0]["decisions"] > 0, d' "$out"
+kill $pid; wait $pid 2>/dev/null || true
+# A bad topic name is refused up front, with the reason.
+if "$robotd" --port "$port" --topic odom=odom 2> err.txt; then echo "robotd took a bad topic"; exit 1; fi
+grep -q "start with '/'" err.txt || { cat err.txt; exit 1; }
+if "$samuel" deploy --rules "$res/seeds/dodge-and-seek.rules" --topic lidar=/scan 2> err.txt; then
+  echo "deploy took an unknown topic key"; exit 1
+fi
+grep -q "unknown topic key 'lidar'" err.txt || { cat err.txt; exit 1; }
 # Nobody listening: a clear error, exit 1, no hang.
 if "$samuel" deploy --rules "$res/seeds/dodge-and-seek.rules" --url "ws://127.0.0.1:$port" --trials 1 2> err.txt; then
   echo "deploy without a robot should fail"; exit 1

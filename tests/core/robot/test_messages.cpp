@@ -160,6 +160,32 @@ private slots:
         QVERIFY(applyMessage(s, topics, "/estop", boolMessage(true)).empty());
         QVERIFY(s.estop);
     }
+
+    void topicsAreConfigurableAndChecked() {
+        Topics t;
+        QVERIFY(setTopic(t, "cmd_vel=/robot1/cmd_vel").empty());
+        QCOMPARE(t.cmdVel, std::string("/robot1/cmd_vel"));
+        QVERIFY(setTopic(t, "sonar=/robot1/sonar_ring").empty());
+        // Refusals say what is wrong and change nothing.
+        const Topics before = t;
+        QVERIFY(setTopic(t, "cmd_vel").find("KEY=NAME") != std::string::npos);
+        QVERIFY(setTopic(t, "laser=/scan").find("unknown topic key 'laser'") == 0);
+        QVERIFY(setTopic(t, "odom=odom").find("start with '/'") != std::string::npos);
+        QVERIFY(setTopic(t, "odom=/a//b").find("empty parts") != std::string::npos);
+        QVERIFY(setTopic(t, "odom=/a/").find("empty parts") != std::string::npos);
+        QVERIFY(setTopic(t, "odom=/a b").find("' ' is not allowed") != std::string::npos);
+        QVERIFY(setTopic(t, "odom=/1odom").find("start with a letter") != std::string::npos);
+        QVERIFY(setTopic(t, "ir=/robot1/sonar_ring").find("already the sonar topic") !=
+                std::string::npos);
+        for (auto k : topicKeys()) QCOMPARE(*topicOf(t, k), *topicOf(before, k));
+        // Messages follow the configured names.
+        RobotState s;
+        QVERIFY(applyMessage(s, t, "/robot1/sonar_ring", ringMessage(ring(30), kSonarMin,
+                                                                     kSonarMax, ""))
+                    .empty());
+        QVERIFY(s.haveSonar);
+        QVERIFY(applyMessage(s, t, "/sonar", json::object()).empty());  // no longer ours
+    }
 };
 
 QTEST_APPLESS_MAIN(TestMessages)
