@@ -3,11 +3,13 @@
 
 #include <QAbstractItemView>
 #include <QCompleter>
+#include <QContextMenuEvent>
 #include <QFontDatabase>
 #include <QHelpEvent>
 #include <QKeyEvent>
 #include <QLabel>
 #include <QListWidget>
+#include <QMenu>
 #include <QPlainTextEdit>
 #include <QScrollBar>
 #include <QSplitter>
@@ -15,9 +17,11 @@
 #include <QTextBlock>
 #include <QTimer>
 #include <QToolTip>
+#include <QUndoStack>
 #include <QVBoxLayout>
 
 #include "editor/rule_highlighter.h"
+#include "editor/rule_set_document.h"
 
 namespace samuel::editor {
 
@@ -42,8 +46,10 @@ QString describe(const core::Diagnostic& d) {
 
 }  // namespace
 
-RuleTextEditor::RuleTextEditor(QWidget* parent) : QWidget(parent) {
+RuleTextEditor::RuleTextEditor(RuleSetDocument* doc, QWidget* parent)
+    : QWidget(parent), doc_(doc ? doc : new RuleSetDocument(this)) {
     edit_ = new QPlainTextEdit;
+    edit_->setDocument(doc_->textDocument());
     edit_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
     edit_->setLineWrapMode(QPlainTextEdit::NoWrap);
     edit_->setTabChangesFocus(false);
@@ -74,9 +80,14 @@ RuleTextEditor::RuleTextEditor(QWidget* parent) : QWidget(parent) {
     pause_->setSingleShot(true);
     pause_->setInterval(250);
     connect(pause_, &QTimer::timeout, this, &RuleTextEditor::validateNow);
-    connect(edit_, &QPlainTextEdit::textChanged, this, [this] {
+    connect(doc_, &RuleSetDocument::reparsed, this, [this] {
         pause_->start();
         emit textChanged();
+    });
+    connect(doc_, &RuleSetDocument::cursorHint, this, [this](int pos) {
+        QTextCursor c(edit_->document());
+        c.setPosition(std::clamp(pos, 0, edit_->document()->characterCount() - 1));
+        edit_->setTextCursor(c);
     });
 
     auto* box = new QWidget;
@@ -95,28 +106,25 @@ RuleTextEditor::RuleTextEditor(QWidget* parent) : QWidget(parent) {
 }
 
 void RuleTextEditor::setText(const QString& text) {
-    edit_->setPlainText(text);
-    edit_->document()->clearUndoRedoStacks();
-    edit_->document()->setModified(false);
+    doc_->load(text);
     validateNow();
 }
 
 QString RuleTextEditor::text() const {
-    return edit_->toPlainText();
+    return doc_->text();
 }
 
 int RuleTextEditor::errorCount() const {
-    int n = 0;
-    for (const auto& d : diagnostics_) n += !d.warning;
-    return n;
+    return doc_->errorCount();
+}
+
+const core::RuleSet& RuleTextEditor::ruleSet() const {
+    return doc_->ruleSet();
 }
 
 void RuleTextEditor::validateNow() {
     pause_->stop();
-    const std::string text = edit_->toPlainText().toStdString();
-    core::ParseResult r = core::parseRuleSet(text);
-    diagnostics_ = r.diagnostics;
-    parsed_ = std::move(r.ruleSet);
+    diagnostics_ = doc_->parsed().diagnostics;
     highlighter_->setDiagnostics(diagnostics_);
     problems_->clear();
     int errors = 0, warnings = 0;
@@ -129,7 +137,7 @@ void RuleTextEditor::validateNow() {
         (d.warning ? warnings : errors) += 1;
     }
     summary_->setText(errors + warnings == 0
-                          ? QString("No problems — %1 rules").arg(parsed_.rules.size())
+                          ? QString("No problems — %1 rules").arg(doc_->ruleCount())
                           : QString("<b>%1 error(s), %2 warning(s)</b>").arg(errors).arg(warnings));
     emit validated(errors, warnings);
 }
@@ -160,7 +168,39 @@ QString RuleTextEditor::messageAt(int line, int column) const {
     return out.join("\n");
 }
 
+bool RuleTextEditor::routeUndo(QEvent* event) {
+    QUndoStack* stack = doc_->undoStack();
+    if (event->type() == QEvent::ShortcutOverride || event->type() == QEvent::KeyPress) {
+        auto* key = static_cast<QKeyEvent*>(event);
+        const bool undo = key->matches(QKeySequence::Undo);
+        const bool redo = key->matches(QKeySequence::Redo);
+        if (!undo && !redo) return false;
+        if (event->type() == QEvent::KeyPress) (undo ? stack->undo() : stack->redo());
+        event->accept();
+        return true;
+    }
+    if (event->type() == QEvent::ContextMenu) {
+        // The standard menu, with Undo and Redo of the shared stack.
+        auto* ev = static_cast<QContextMenuEvent*>(event);
+        QMenu* menu = edit_->createStandardContextMenu(ev->pos());
+        for (QAction* a : menu->actions()) {
+            if (a->objectName() == "edit-undo")
+                menu->insertAction(a, stack->createUndoAction(menu, tr("&Undo")));
+            else if (a->objectName() == "edit-redo")
+                menu->insertAction(a, stack->createRedoAction(menu, tr("&Redo")));
+            else
+                continue;
+            menu->removeAction(a);
+        }
+        menu->setAttribute(Qt::WA_DeleteOnClose);
+        menu->popup(ev->globalPos());
+        return true;
+    }
+    return false;
+}
+
 bool RuleTextEditor::eventFilter(QObject* watched, QEvent* event) {
+    if ((watched == edit_ || watched == edit_->viewport()) && routeUndo(event)) return true;
     if (watched == edit_->viewport() && event->type() == QEvent::ToolTip) {
         auto* help = static_cast<QHelpEvent*>(event);
         const QTextCursor c = edit_->cursorForPosition(help->pos());

@@ -17,20 +17,24 @@ class QLabel;
 namespace samuel::editor {
 
 class RuleHighlighter;
+class RuleSetDocument;
 
 /// A rule-set text editor with a problems list. GUI thread only.
 class RuleTextEditor : public QWidget {
     Q_OBJECT
 public:
-    explicit RuleTextEditor(QWidget* parent = nullptr);
+    /// Edits `doc` (shared with other views, e.g. the table), or a document of its own.
+    explicit RuleTextEditor(RuleSetDocument* doc = nullptr, QWidget* parent = nullptr);
 
+    RuleSetDocument* document() const { return doc_; }
     /// Replaces the text (and clears undo history) and validates it at once.
     void setText(const QString& text);
     QString text() const;
     /// The diagnostics of the last validation, in text order.
     const std::vector<core::Diagnostic>& diagnostics() const { return diagnostics_; }
-    /// The rule set of the last validation (complete only when it has no errors).
-    const core::RuleSet& ruleSet() const { return parsed_; }
+    /// The rule set of the current text (complete only when it has no errors).
+    const core::RuleSet& ruleSet() const;
+    /// Errors in the current text.
     int errorCount() const;
     /// Validates now instead of after the typing pause.
     void validateNow();
@@ -54,7 +58,10 @@ protected:
 private:
     void complete();
     void insertCompletion(const QString& word);
+    /// Ctrl+Z and friends go to the document's undo stack, not the text widget's own.
+    bool routeUndo(QEvent* event);
 
+    RuleSetDocument* doc_;
     QPlainTextEdit* edit_;
     QListWidget* problems_;
     QLabel* summary_;
@@ -62,7 +69,6 @@ private:
     QTimer* pause_;
     QCompleter* completer_;
     std::vector<core::Diagnostic> diagnostics_;
-    core::RuleSet parsed_;
 };
 
 }  // namespace samuel::editor

@@ -1,6 +1,6 @@
 // samuel-studio: the desktop application.
 //   samuel-studio [EXPERIMENT] [--run EXPERIMENT] [--out DIR] [--exit-when-done]
-//                 [--threads N] [--watch WHAT] [--tab population|instruments]
+//                 [--threads N] [--watch WHAT] [--tab population|instruments|text|table]
 //                 [--screenshot FILE [--screenshot-at GEN [--screenshot-delay MS]]]
 //                 [--edit FILE.rules | FILE.rules]
 #include <QApplication>
@@ -40,8 +40,10 @@ int main(int argc, char** argv) {
     QCommandLineOption watch(
         "watch", "What the room view shows: champion, best, baseline:gap or baseline:side-aware.",
         "what");
-    QCommandLineOption tab("tab", "The tab beside the chart: population or instruments.", "name",
-                           "population");
+    QCommandLineOption tab("tab",
+                           "The tab beside the chart: population or instruments; with --edit, "
+                           "the editor's view: text or table.",
+                           "name", "population");
     QCommandLineOption edit("edit",
                             "Open a rule-set file in the editor (with --screenshot: "
                             "save the editor's window and exit).",
@@ -65,6 +67,7 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "samuel-studio: cannot open %s\n", qPrintable(rulesFile));
             return 1;
         }
+        if (cli.value(tab).toLower() == "table") ed->showView(1);
         if (!cli.value(shot).isEmpty()) {
             // The editor's own screenshot, once it is drawn; then exit.
             const QString file = cli.value(shot);
@@ -78,8 +81,11 @@ int main(int argc, char** argv) {
     }
     if (auto* tabs = w.findChild<QTabWidget*>("populationTabs")) {
         const QString name = cli.value(tab).toLower();
-        if (name != "population" && name != "instruments") {
-            std::fprintf(stderr, "samuel-studio: --tab: expected population or instruments\n");
+        if (name != "population" && name != "instruments" &&
+            !(!rulesFile.isEmpty() && (name == "text" || name == "table"))) {
+            std::fprintf(stderr,
+                         "samuel-studio: --tab: expected population or instruments (text or "
+                         "table with --edit)\n");
             return 1;
         }
         tabs->setCurrentIndex(name == "instruments" ? 1 : 0);

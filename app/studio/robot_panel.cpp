@@ -245,8 +245,8 @@ void RobotPanel::updateRoom() {
     if (st.haveOdom) {
         snap.robot = st.odom.pose;
         if (client_->trialRunning() &&
-            (path_.empty() || std::hypot(path_.back().x - st.odom.pose.x,
-                                         path_.back().y - st.odom.pose.y) > 0.5))
+            (path_.empty() ||
+             std::hypot(path_.back().x - st.odom.pose.x, path_.back().y - st.odom.pose.y) > 0.5))
             path_.push_back(st.odom.pose);
     }
     snap.path = path_;
@@ -260,10 +260,9 @@ void RobotPanel::updateRoom() {
 bool RobotPanel::applyTopics() {
     core::robot::Topics topics;
     for (auto& [key, edit] : topicFields_) {
-        const QString name = edit->text().trimmed().isEmpty() ? edit->placeholderText()
-                                                               : edit->text().trimmed();
-        const std::string why =
-            core::robot::setTopic(topics, key + "=" + name.toStdString());
+        const QString name =
+            edit->text().trimmed().isEmpty() ? edit->placeholderText() : edit->text().trimmed();
+        const std::string why = core::robot::setTopic(topics, key + "=" + name.toStdString());
         if (!why.empty()) {
             log_->addItem("⚠ Topic " + QString::fromStdString(why));
             log_->scrollToBottom();

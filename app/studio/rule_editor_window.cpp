@@ -10,18 +10,29 @@
 #include <QPlainTextEdit>
 #include <QSaveFile>
 #include <QStatusBar>
+#include <QTabWidget>
 #include <QTextDocument>
+#include <QUndoStack>
 
+#include "editor/rule_set_document.h"
+#include "editor/rule_table_view.h"
 #include "editor/rule_text_editor.h"
 
 namespace samuel::app {
 
 RuleEditorWindow::RuleEditorWindow(QWidget* parent) : QMainWindow(parent) {
     setAttribute(Qt::WA_DeleteOnClose, false);
-    editor_ = new editor::RuleTextEditor;
-    setCentralWidget(editor_);
-    QTextDocument* doc = editor_->textEdit()->document();
-    connect(doc, &QTextDocument::modificationChanged, this, &QWidget::setWindowModified);
+    doc_ = new editor::RuleSetDocument(this);
+    editor_ = new editor::RuleTextEditor(doc_);
+    table_ = new editor::RuleTableView(doc_);
+    views_ = new QTabWidget;
+    views_->setDocumentMode(true);
+    views_->addTab(editor_, "&Text");
+    views_->addTab(table_, "Ta&ble");
+    views_->setTabToolTip(0, "The rule set as text: highlighting, completion, live validation");
+    views_->setTabToolTip(1, "One row per rule: intervals on the sensors' grids, the actions");
+    setCentralWidget(views_);
+    connect(doc_->undoStack(), &QUndoStack::cleanChanged, this, &RuleEditorWindow::updateModified);
     connect(editor_, &editor::RuleTextEditor::validated, this, [this](int errors, int warnings) {
         statusBar()->showMessage(
             errors + warnings == 0
@@ -71,13 +82,24 @@ RuleEditorWindow::RuleEditorWindow(QWidget* parent) : QMainWindow(parent) {
     file->addAction("&Close", QKeySequence::Close, this, &QWidget::close);
     QMenu* edit = menuBar()->addMenu("&Edit");
     QPlainTextEdit* text = editor_->textEdit();
-    edit->addAction("&Undo", QKeySequence::Undo, text, &QPlainTextEdit::undo);
-    edit->addAction("&Redo", QKeySequence::Redo, text, &QPlainTextEdit::redo);
+    // One history for both views: the document's undo stack.
+    QAction* undo = doc_->undoStack()->createUndoAction(this, "&Undo");
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = doc_->undoStack()->createRedoAction(this, "&Redo");
+    redo->setShortcut(QKeySequence::Redo);
+    edit->addAction(undo);
+    edit->addAction(redo);
     edit->addSeparator();
     edit->addAction("Cu&t", QKeySequence::Cut, text, &QPlainTextEdit::cut);
     edit->addAction("&Copy", QKeySequence::Copy, text, &QPlainTextEdit::copy);
     edit->addAction("&Paste", QKeySequence::Paste, text, &QPlainTextEdit::paste);
     edit->addAction("Select &all", QKeySequence::SelectAll, text, &QPlainTextEdit::selectAll);
+    QMenu* rules = menuBar()->addMenu("&Rules");
+    for (QAction* a : table_->rowActions()) rules->addAction(a);
+    connect(rules, &QMenu::aboutToShow, this, [this] { showView(1); });
+    QMenu* view = menuBar()->addMenu("&View");
+    view->addAction("&Text", QKeySequence(Qt::CTRL | Qt::Key_1), this, [this] { showView(0); });
+    view->addAction("Ta&ble", QKeySequence(Qt::CTRL | Qt::Key_2), this, [this] { showView(1); });
     resize(900, 700);
     updateTitle();
 }
@@ -99,6 +121,8 @@ bool RuleEditorWindow::openFile(const QString& path, bool quiet) {
     path_ = path;
     name_ = QFileInfo(path).fileName();
     editor_->setText(QString::fromUtf8(f.readAll()));
+    unsavedOrigin_ = false;
+    updateModified();
     updateTitle();
     return true;
 }
@@ -108,8 +132,17 @@ void RuleEditorWindow::setUnsavedText(const QString& text, const QString& name) 
     name_ = name;
     editor_->setText(text);
     // Text that exists in no file counts as unsaved.
-    editor_->textEdit()->document()->setModified(true);
+    unsavedOrigin_ = true;
+    updateModified();
     updateTitle();
+}
+
+void RuleEditorWindow::showView(int view) {
+    views_->setCurrentIndex(view);
+}
+
+void RuleEditorWindow::updateModified() {
+    setWindowModified(unsavedOrigin_ || !doc_->undoStack()->isClean());
 }
 
 bool RuleEditorWindow::save() {
@@ -134,7 +167,9 @@ bool RuleEditorWindow::saveTo(const QString& path) {
     }
     path_ = path;
     name_ = QFileInfo(path).fileName();
-    editor_->textEdit()->document()->setModified(false);
+    doc_->undoStack()->setClean();
+    unsavedOrigin_ = false;
+    updateModified();
     updateTitle();
     const int errors = editor_->errorCount();
     statusBar()->showMessage(

@@ -1,15 +1,19 @@
 #pragma once
-/// A window editing one rule-set file: the text editor with live validation, File actions
-/// (New, Open, Save, Save As, Revert), a modified marker and a prompt before unsaved edits
-/// are lost.
+/// A window editing one rule-set file: the text view with live validation and the table view
+/// of the same document (one undo stack for both), File actions (New, Open, Save, Save As,
+/// Revert), a modified marker and a prompt before unsaved edits are lost.
 
 #include <QMainWindow>
 
 #include "rules/rule_set.h"
 
+class QTabWidget;
+
 namespace samuel::editor {
+class RuleSetDocument;
+class RuleTableView;
 class RuleTextEditor;
-}
+}  // namespace samuel::editor
 
 namespace samuel::app {
 
@@ -34,6 +38,10 @@ public:
 
     QString filePath() const { return path_; }
     editor::RuleTextEditor* editor() const { return editor_; }
+    editor::RuleTableView* table() const { return table_; }
+    editor::RuleSetDocument* document() const { return doc_; }
+    /// Shows the text (0) or the table (1).
+    void showView(int view);
     /// When true, closing with unsaved edits asks first (off in tests).
     void setAskBeforeDiscarding(bool ask) { ask_ = ask; }
 
@@ -51,8 +59,13 @@ protected:
 private:
     bool maybeDiscard();
     void updateTitle();
+    void updateModified();
 
+    editor::RuleSetDocument* doc_;
     editor::RuleTextEditor* editor_;
+    editor::RuleTableView* table_;
+    QTabWidget* views_;
+    bool unsavedOrigin_ = false;  // text that came from no file counts as unsaved
     QString path_;
     QString name_;
     bool ask_ = true;

@@ -300,8 +300,7 @@ std::string setTopic(Topics& t, std::string_view assignment) {
         for (auto k : topicKeys()) keys += (keys.empty() ? "" : ", ") + std::string(k);
         return "unknown topic key '" + std::string(key) + "' (expected one of " + keys + ")";
     }
-    if (std::string why = checkTopicName(name); !why.empty())
-        return std::string(key) + ": " + why;
+    if (std::string why = checkTopicName(name); !why.empty()) return std::string(key) + ": " + why;
     for (auto k : topicKeys())
         if (k != key && *topicOf(t, k) == name)
             return std::string(key) + ": '" + std::string(name) + "' is already the " +

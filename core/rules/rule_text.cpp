@@ -44,6 +44,8 @@ struct Token {
     bool bad = false;  ///< a Number token that does not read as a finite number
     int line = 1;
     int column = 1;
+    std::size_t begin = 0;  ///< byte offsets of the token in the text, [begin, end)
+    std::size_t end = 0;
 };
 
 class Lexer {
@@ -56,6 +58,7 @@ public:
             skipSpace();
             Token t;
             t.line = line_, t.column = col_;
+            t.begin = t.end = pos_;
             if (pos_ >= s_.size()) {
                 out.push_back(t);
                 return out;
@@ -103,6 +106,7 @@ public:
                 advance();
                 continue;
             }
+            t.end = pos_;
             out.push_back(std::move(t));
         }
     }
@@ -166,8 +170,9 @@ struct ParseError {};
 
 class Parser {
 public:
-    Parser(std::vector<Token> toks, const AttributeTable& t, std::vector<Diagnostic>& d)
-        : toks_(std::move(toks)), table_(t), diags_(d) {}
+    Parser(std::vector<Token> toks, const AttributeTable& t, std::vector<Diagnostic>& d,
+           std::vector<RuleSpan>& spans)
+        : toks_(std::move(toks)), table_(t), diags_(d), spans_(spans) {}
 
     RuleSet run() {
         RuleSet rs;
@@ -180,7 +185,11 @@ public:
                     next();
                     rs.origin = expectString("an origin in quotes after 'origin'");
                 } else if (keyword(peek(), "if")) {
+                    const Token& first = peek();
+                    RuleSpan span{first.begin, first.end, first.line};
                     rs.rules.push_back(rule());
+                    span.end = toks_[pos_ - 1].end;
+                    spans_.push_back(span);
                 } else {
                     error(peek(), "expected 'IF' to start a rule, found " + describe(peek()));
                 }
@@ -429,6 +438,7 @@ private:
     std::size_t pos_ = 0;
     const AttributeTable& table_;
     std::vector<Diagnostic>& diags_;
+    std::vector<RuleSpan>& spans_;
 };
 
 std::string quote(const std::string& s) {
@@ -440,26 +450,12 @@ std::string quote(const std::string& s) {
     return out + "\"";
 }
 
-std::string printCondition(const Condition& c, const AttributeTable& table) {
-    const auto& info = table[c.attr];
-    std::string n(info.name);
-    const bool loEnd = c.lo <= info.min && !c.loOpen;
-    const bool hiEnd = c.hi >= info.max && !c.hiOpen;
-    if (c.lo <= c.hi) {
-        if (c.lo == c.hi && !c.loOpen && !c.hiOpen) return n + " = " + formatNumber(c.lo);
-        if (loEnd && !hiEnd) return n + (c.hiOpen ? " < " : " <= ") + formatNumber(c.hi);
-        if (hiEnd && !loEnd) return n + (c.loOpen ? " > " : " >= ") + formatNumber(c.lo);
-    }
-    return n + " in " + (c.loOpen ? "(" : "[") + formatNumber(c.lo) + ", " + formatNumber(c.hi) +
-           (c.hiOpen ? ")" : "]");
-}
-
 }  // namespace
 
 ParseResult parseRuleSet(std::string_view text, const AttributeTable& table) {
     ParseResult result;
     auto tokens = Lexer(text, result.diagnostics).run();
-    result.ruleSet = Parser(std::move(tokens), table, result.diagnostics).run();
+    result.ruleSet = Parser(std::move(tokens), table, result.diagnostics, result.spans).run();
     std::stable_sort(result.diagnostics.begin(), result.diagnostics.end(),
                      [](const Diagnostic& a, const Diagnostic& b) {
                          return a.line != b.line ? a.line < b.line : a.column < b.column;
@@ -488,6 +484,20 @@ RuleSet loadRuleSet(const std::string& path, const AttributeTable& table) {
         throw std::runtime_error(msg);
     }
     return std::move(r.ruleSet);
+}
+
+std::string printCondition(const Condition& c, const AttributeTable& table) {
+    const auto& info = table[c.attr];
+    std::string n(info.name);
+    const bool loEnd = c.lo <= info.min && !c.loOpen;
+    const bool hiEnd = c.hi >= info.max && !c.hiOpen;
+    if (c.lo <= c.hi) {
+        if (c.lo == c.hi && !c.loOpen && !c.hiOpen) return n + " = " + formatNumber(c.lo);
+        if (loEnd && !hiEnd) return n + (c.hiOpen ? " < " : " <= ") + formatNumber(c.hi);
+        if (hiEnd && !loEnd) return n + (c.loOpen ? " > " : " >= ") + formatNumber(c.lo);
+    }
+    return n + " in " + (c.loOpen ? "(" : "[") + formatNumber(c.lo) + ", " + formatNumber(c.hi) +
+           (c.hiOpen ? ")" : "]");
 }
 
 std::string printRule(const Rule& r, const AttributeTable& table, bool withStats) {

@@ -27,9 +27,19 @@ struct Diagnostic {
     std::string format(std::string_view file) const;
 };
 
+/// Where a parsed rule stands in its text: byte offsets [begin, end) from its IF to its last
+/// token (statistics included), and the 1-based line of its IF.
+struct RuleSpan {
+    std::size_t begin = 0;
+    std::size_t end = 0;
+    int line = 0;
+    bool operator==(const RuleSpan&) const = default;
+};
+
 /// A parsed rule set with everything the parser had to say about it.
 struct ParseResult {
     RuleSet ruleSet;
+    std::vector<RuleSpan> spans;          ///< one per rule of ruleSet, in order
     std::vector<Diagnostic> diagnostics;  ///< errors and warnings in text order
     /// True when no diagnostic is an error.
     bool ok() const;
@@ -53,6 +63,8 @@ std::string printRuleSet(const RuleSet& rs, const AttributeTable& table = defaul
 std::string printRule(const Rule& r, const AttributeTable& table = defaultAttributes(),
                       bool withStats = true);
 
+/// Prints one condition as the rules write it ("forward_sonar < 24", "bearing in [-10, 10]").
+std::string printCondition(const Condition& c, const AttributeTable& table = defaultAttributes());
 /// Shortest text that reads back as exactly v.
 std::string formatNumber(double v);
 

@@ -10,8 +10,8 @@
 #include "app/robot/robot_server.h"
 #include "app/studio/robot_panel.h"
 #include "resources.h"
-#include "rules/rule_text.h"
 #include "robot/messages.h"
+#include "rules/rule_text.h"
 #include "sim/profile.h"
 #include "simview/room_view.h"
 

@@ -1,11 +1,24 @@
 // The rule-set editor window: open, edit, save (atomically) and read back, revert, markers.
+#include <QAction>
+#include <QDoubleSpinBox>
 #include <QPlainTextEdit>
+#include <QSignalSpy>
+#include <QTableView>
 #include <QTemporaryDir>
+#include <QUndoStack>
 #include <QtTest>
+#include <nlohmann/json.hpp>
 
+#include "app/studio/learner_controller.h"
 #include "app/studio/main_window.h"
+#include "app/studio/population_model.h"
 #include "app/studio/rule_editor_window.h"
+#include "editor/interval_editor.h"
+#include "editor/rule_set_document.h"
+#include "editor/rule_table_model.h"
+#include "editor/rule_table_view.h"
 #include "editor/rule_text_editor.h"
+#include "learn/experiment.h"
 #include "resources.h"
 #include "rules/rule_text.h"
 
@@ -72,6 +85,95 @@ private slots:
         emit w2->useAsSeed(mine);  // once only
         QCOMPARE(mw.experiment().seedFiles.size(), before + 1);
         w2->close();
+    }
+
+    void authorInTheTableUseAsSeedRunGenerationZero() {
+        QTemporaryDir tmp;
+        app::MainWindow mw;
+        // A small experiment of its own, so generation 0 takes a moment.
+        core::Experiment e =
+            core::loadExperiment(core::resourcePath("experiments/paper.experiment.json"));
+        e.ga.populationSize = 8;
+        e.ga.trialsPerEvaluation = 3;
+        e.ga.generations = 0;
+        e.protocol.candidates = 2;
+        e.protocol.screenTrials = 4;
+        e.protocol.finalTrials = 6;
+        const QString expPath = tmp.filePath("small.experiment.json");
+        core::writeFileAtomic(expPath.toStdString(), core::experimentToJson(e).dump());
+        QVERIFY(mw.openExperiment(expPath, true));
+
+        app::RuleEditorWindow* w = mw.openRuleEditor();
+        QVERIFY(w);
+        w->setAskBeforeDiscarding(false);
+        w->showView(1);
+        editor::RuleTableView* view = w->table();
+        editor::RuleTableModel* model = view->model();
+        QTableView* table = view->tableView();
+        // From empty: the new rule set's example rule goes, then rules are made in the table.
+        view->selectRow(0);
+        auto action = [&](const QString& text) {
+            for (QAction* a : view->rowActions())
+                if (a->text() == text) return a;
+            return static_cast<QAction*>(nullptr);
+        };
+        action("Delete")->trigger();
+        QCOMPARE(model->rowCount(), 0);
+        action("Add rule")->trigger();
+        action("Add rule")->trigger();
+        QCOMPARE(model->rowCount(), 2);
+        // Rule 1 through the cell editor: forward_sonar in [0, 24) on the sonar's 6-inch grid.
+        const QModelIndex cell =
+            model->index(0, editor::RuleTableModel::kFirstAttr + int(core::Attr::ForwardSonar));
+        table->setCurrentIndex(cell);
+        table->edit(cell);
+        auto* iv = table->viewport()->findChild<editor::IntervalEditor*>();
+        QVERIFY(iv);
+        auto* hi = iv->findChild<QDoubleSpinBox*>("hi");
+        hi->setValue(23);  // snaps to 24
+        QVariantMap v = iv->value();
+        v["hiOpen"] = true;
+        iv->setValue(v);
+        table->itemDelegate()->setModelData(iv, model, cell);
+        table->closePersistentEditor(cell);
+        QCOMPARE(model->data(cell, Qt::DisplayRole).toString(), QString("< 24"));
+        const QModelIndex turn =
+            model->index(0, editor::RuleTableModel::kFirstAct + int(core::Act::Turn));
+        QVERIFY(model->setData(turn, -30.0, Qt::EditRole));
+        // Rule 2 stays as added: straight on at full speed where nothing else matches.
+        const QString text = w->editor()->text();
+        QVERIFY2(text.contains("IF forward_sonar < 24 THEN speed = 5 AND turn = -30"),
+                 qPrintable(text));
+        QCOMPARE(w->document()->errorCount(), 0);
+        QVERIFY(w->isWindowModified());
+        // Saved, it reads back as the table shows it; it joins the experiment's seeds.
+        const QString path = tmp.filePath("authored.rules");
+        QVERIFY(w->saveTo(path));
+        QVERIFY(!w->isWindowModified());
+        const core::ParseResult back = core::parseRuleFile(path.toStdString());
+        QVERIFY(back.ok());
+        QCOMPARE(back.ruleSet, w->document()->ruleSet());
+        emit w->useAsSeed(path);
+        QCOMPARE(QString::fromStdString(mw.experiment().seedFiles.back()), path);
+        QVERIFY(mw.seedProblems().isEmpty());
+        // Generation 0 with it: its copy is a member of the population.
+        QSignalSpy done(mw.controller(), &app::LearnerController::runFinished);
+        QVERIFY(mw.startRun(tmp.filePath("run")));
+        QVERIFY(done.wait(60000));
+        QTRY_COMPARE(mw.populationModel()->rowCount(), 8);
+        bool found = false;
+        for (int r = 0; r < 8; ++r) {
+            const core::MemberSummary* m = mw.populationModel()->member(r);
+            bool same = m->origin == "seed new" && m->ruleSet.rules.size() == 2;
+            for (std::size_t i = 0; same && i < 2; ++i)
+                same = m->ruleSet.rules[i].sameBehaviour(back.ruleSet.rules[i]);
+            found |= same;
+        }
+        QVERIFY(found);
+        // Undo in the table's window still works after all that: back to the two fresh rules.
+        w->document()->undoStack()->undo();
+        QVERIFY(!w->editor()->text().contains("turn = -30"));
+        w->close();
     }
 };
 

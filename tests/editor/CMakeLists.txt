@@ -1,1 +1,2 @@
 samuel_add_test(test_rule_text_editor test_rule_text_editor.cpp samuel_editor)
+samuel_add_test(test_rule_table test_rule_table.cpp samuel_editor)

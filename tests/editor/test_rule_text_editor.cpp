@@ -3,8 +3,10 @@
 #include <QPlainTextEdit>
 #include <QSignalSpy>
 #include <QTextBlock>
+#include <QUndoStack>
 #include <QtTest>
 
+#include "editor/rule_set_document.h"
 #include "editor/rule_text_editor.h"
 #include "rules/rule_text.h"
 
@@ -49,10 +51,11 @@ private slots:
         QVERIFY(spy.wait(2000));
         QCOMPARE(spy.last().at(0).toInt(), 0);  // no error left
         QCOMPARE(e.ruleSet().rules.size(), std::size_t(3));
-        // Undo brings the error back.
-        e.textEdit()->undo();
+        // Ctrl+Z in the text goes to the document's one undo stack and brings the error back.
+        QTest::keyClick(e.textEdit(), Qt::Key_Z, Qt::ControlModifier);
         e.validateNow();
         QCOMPARE(e.errorCount(), 1);
+        QVERIFY(e.document()->undoStack()->canRedo());
     }
 
     void clickingAProblemJumpsToIt() {
@@ -71,7 +74,7 @@ private slots:
         QCOMPARE(e.errorCount(), 0);
         QCOMPARE(e.problemsList()->count(), 0);
         QCOMPARE(e.ruleSet().rules.size(), std::size_t(1));
-        QVERIFY(!e.textEdit()->document()->isUndoAvailable());
+        QVERIFY(!e.document()->undoStack()->canUndo());
     }
 };
 

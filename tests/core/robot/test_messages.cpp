@@ -180,8 +180,8 @@ private slots:
         for (auto k : topicKeys()) QCOMPARE(*topicOf(t, k), *topicOf(before, k));
         // Messages follow the configured names.
         RobotState s;
-        QVERIFY(applyMessage(s, t, "/robot1/sonar_ring", ringMessage(ring(30), kSonarMin,
-                                                                     kSonarMax, ""))
+        QVERIFY(applyMessage(s, t, "/robot1/sonar_ring",
+                             ringMessage(ring(30), kSonarMin, kSonarMax, ""))
                     .empty());
         QVERIFY(s.haveSonar);
         QVERIFY(applyMessage(s, t, "/sonar", json::object()).empty());  // no longer ours
