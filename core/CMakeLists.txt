@@ -12,6 +12,7 @@ add_library(samuel_core STATIC
   learn/selection.cpp
   learn/population.cpp
   learn/learner.cpp
+  learn/intervention.cpp
   learn/ledger.cpp
   learn/run_directory.cpp
   rules/attributes.cpp

@@ -31,6 +31,7 @@ Action addLearn(CLI::App& app) {
         std::optional<int> generations;
         bool resume = false;
         bool quiet = false;
+        std::string interventions;
     };
     auto o = std::make_shared<Opts>();
     cmd->add_option("--experiment", o->experiment, "Experiment file (*.experiment.json)");
@@ -40,12 +41,18 @@ Action addLearn(CLI::App& app) {
     cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)");
     cmd->add_option("--generations", o->generations, "Generations (overrides the experiment's)");
     cmd->add_flag("--resume", o->resume, "Continue the run in --out from its checkpoint");
+    cmd->add_option("--interventions", o->interventions,
+                    "Replay the edited rule sets of a run (its interventions.json) at their "
+                    "generations");
     cmd->add_flag("-q,--quiet", o->quiet, "No progress lines");
     return [=]() {
         using namespace core;
         std::optional<Learner> learner;
         RunDirectory dir(o->out, o->resume);
         if (o->resume) {
+            if (!o->interventions.empty())
+                throw std::runtime_error(
+                    "--interventions replays into a new run; a resumed run keeps its own");
             learner.emplace(RunDirectory::resume(o->out, o->threads));
             dir.log("resumed at generation " + std::to_string(learner->generation()));
         } else {
@@ -56,6 +63,9 @@ Action addLearn(CLI::App& app) {
             if (o->generations) e.ga.generations = *o->generations;
             if (!o->seeds.empty()) e.seedFiles = o->seeds;
             learner.emplace(std::move(e), std::vector<RuleSet>{}, o->threads);
+            if (!o->interventions.empty())
+                for (Intervention& iv : loadInterventions(o->interventions))
+                    learner->planIntervention(std::move(iv));
             const auto baselines = dir.start(*learner);
             if (!o->quiet) {
                 std::string line = "baselines on the Figure-2 test trials:";

@@ -42,9 +42,9 @@ public:
         stepsLeft_ = 1;
         wake_.wakeAll();
     }
-    void inject(int index, const core::RuleSet& rs) {
+    void intervene(const QString& text, const QString& source, const QString& mode) {
         QMutexLocker lock(&mutex_);
-        injections_.emplace_back(index, rs);
+        requests_.push_back({text.toStdString(), source.toStdString(), mode.toStdString()});
     }
     void setThreads(int t) {
         QMutexLocker lock(&mutex_);
@@ -56,6 +56,7 @@ signals:
     void pausedChanged(bool paused);
     void failed(const QString& message);
     void completed(const QString& championLine);
+    void intervened(int generation, const QString& description);
 
 protected:
     void run() override {
@@ -71,8 +72,8 @@ protected:
                     while (paused_ && !stop_) wake_.wait(&mutex_);
                     pausedFor += std::chrono::steady_clock::now() - pauseStart;
                     if (stop_) return;
-                    for (auto& [i, rs] : injections_) learner_->injectRuleSet(std::size_t(i), rs);
-                    injections_.clear();
+                    for (const Request& r : requests_) plan(r);
+                    requests_.clear();
                     if (threads_) learner_->setThreads(*threads_), threads_.reset();
                 }
                 const auto rec = learner_->step(&cancel_);
@@ -111,7 +112,40 @@ private:
     bool paused_ = false;
     bool stop_ = false;
     int stepsLeft_ = -1;
-    std::vector<std::pair<int, core::RuleSet>> injections_;
+    struct Request {
+        std::string text, source, mode;
+    };
+    std::vector<Request> requests_;
+
+    // Between generations, on the worker: resolve the slot, record, then the step applies it.
+    void plan(const Request& r) {
+        core::Intervention iv;
+        iv.generation = learner_->generation();
+        iv.mode = r.mode;
+        iv.source = r.source;
+        iv.text = r.text;
+        const auto& pop = learner_->population();
+        if (iv.mode == "replace") {
+            iv.member = int(pop.size()) - 1;
+            for (std::size_t i = 0; i < pop.size(); ++i)
+                if (pop[i].breeding.parent == r.source) {
+                    iv.member = int(i);
+                    break;
+                }
+        }
+        learner_->planIntervention(iv);
+        dir_->writeInterventions(*learner_);
+        const QString what =
+            iv.mode == "add"
+                ? QString("%1 (edited) joins generation %2")
+                      .arg(QString::fromStdString(iv.source))
+                      .arg(iv.generation)
+                : QString("%1 (edited) replaces member %2 of generation %3")
+                      .arg(QString::fromStdString(iv.source))
+                      .arg(QString::fromStdString(pop[std::size_t(iv.member)].rules.name))
+                      .arg(iv.generation);
+        emit intervened(iv.generation, what);
+    }
     std::optional<int> threads_;
     // read by the learner between episodes
     std::atomic<bool> cancel_{false};
@@ -149,6 +183,7 @@ void LearnerController::launch(std::unique_ptr<LearnerWorker> worker) {
         setState(State::Finished);
         emit runFinished(line);
     });
+    connect(worker_.get(), &LearnerWorker::intervened, this, &LearnerController::intervened);
     if (threads_) worker_->setThreads(threads_);
     setState(State::Running);
     worker_->start();
@@ -214,8 +249,9 @@ void LearnerController::stop() {
     if (state_ != State::Finished) setState(State::Idle);
 }
 
-void LearnerController::inject(int index, const core::RuleSet& rs) {
-    if (worker_) worker_->inject(index, rs);
+void LearnerController::intervene(const QString& rulesText, const QString& source,
+                                  const QString& mode) {
+    if (worker_) worker_->intervene(rulesText, source, mode);
 }
 
 void LearnerController::setThreads(int threads) {

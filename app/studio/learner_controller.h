@@ -39,8 +39,11 @@ public:
     /// Ends the run between episodes; waits for the worker. The run directory keeps its
     /// last checkpoint, so the run can be resumed later.
     void stop();
-    /// Replaces population member `index` with rs before the next generation.
-    void inject(int index, const core::RuleSet& rs);
+    /// Puts an edited rule set into the run before the next generation is evaluated (an
+    /// intervention, recorded in the run directory). "replace": it takes the place of
+    /// `source`'s offspring in that generation (its elite copy or first child), or of the last
+    /// member when `source` left none; "add": it joins as one more member.
+    void intervene(const QString& rulesText, const QString& source, const QString& mode);
     /// Worker threads for evaluation (0 = all cores); applies between generations.
     void setThreads(int threads);
 
@@ -56,6 +59,8 @@ signals:
     void failed(const QString& message);
     /// The run ended; championLine says how the champion did on fresh trials.
     void runFinished(const QString& championLine);
+    /// An intervention was recorded; it applies when `generation` is evaluated.
+    void intervened(int generation, const QString& description);
 
 private:
     void launch(std::unique_ptr<LearnerWorker> worker);

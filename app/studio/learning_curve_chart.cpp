@@ -40,8 +40,15 @@ LearningCurveChart::LearningCurveChart(QWidget* parent) : QChartView(parent) {
     mean_ = line("Mean fitness", QColor(140, 140, 140), 1.4);
     paperStart_ = line("Paper 72.5 %", QColor(30, 90, 200, 110), 1.2, Qt::DashLine);
     paperBest_ = line("Paper 93.5 %", QColor(30, 150, 60, 140), 1.2, Qt::DashLine);
+    // Generations where a person put an edited rule set into the run: a mark on the top edge.
+    edits_ = new QScatterSeries;
+    edits_->setName("Edited by hand");
+    edits_->setMarkerShape(QScatterSeries::MarkerShapeRectangle);
+    edits_->setMarkerSize(9);
+    edits_->setColor(QColor(200, 40, 120));
+    edits_->setBorderColor(Qt::white);
     for (QAbstractSeries* s : std::initializer_list<QAbstractSeries*>{
-             fig2_, fig2Points_, best_, mean_, paperStart_, paperBest_})
+             fig2_, fig2Points_, best_, mean_, paperStart_, paperBest_, edits_})
         chart->addSeries(s);
     x_ = new QValueAxis;
     x_->setTitleText("Generation");
@@ -56,8 +63,8 @@ LearningCurveChart::LearningCurveChart(QWidget* parent) : QChartView(parent) {
     chart->addAxis(x_, Qt::AlignBottom);
     chart->addAxis(yPercent_, Qt::AlignLeft);
     chart->addAxis(yFitness_, Qt::AlignRight);
-    for (QAbstractSeries* s :
-         std::initializer_list<QAbstractSeries*>{fig2_, fig2Points_, paperStart_, paperBest_}) {
+    for (QAbstractSeries* s : std::initializer_list<QAbstractSeries*>{
+             fig2_, fig2Points_, paperStart_, paperBest_, edits_}) {
         s->attachAxis(x_);
         s->attachAxis(yPercent_);
     }
@@ -67,6 +74,7 @@ LearningCurveChart::LearningCurveChart(QWidget* parent) : QChartView(parent) {
     }
     // The scatter duplicates the line's legend entry.
     chart->legend()->markers(fig2Points_).first()->setVisible(false);
+    chart->legend()->markers(edits_).first()->setVisible(false);
     setChart(chart);
     setRenderHint(QPainter::Antialiasing);
     setMinimumSize(360, 260);
@@ -160,6 +168,16 @@ int LearningCurveChart::figurePointCount() const {
     return static_cast<int>(fig2Points_->count());
 }
 
+void LearningCurveChart::setInterventions(const std::vector<int>& generations) {
+    editGenerations_ = generations;
+    redraw();
+}
+
+void LearningCurveChart::markIntervention(int generation) {
+    editGenerations_.push_back(generation);
+    redraw();
+}
+
 void LearningCurveChart::redraw() {
     batch_.stop();
     QList<QPointF> fig, best, mean;
@@ -171,6 +189,10 @@ void LearningCurveChart::redraw() {
     // Whole-list replace: one repaint per batch, not one per point.
     fig2_->replace(fig);
     fig2Points_->replace(fig);
+    QList<QPointF> edits;
+    for (int g : editGenerations_) edits.append({double(g), 98.0});
+    edits_->replace(edits);
+    for (auto* m : chart()->legend()->markers(edits_)) m->setVisible(!edits.isEmpty());
     best_->replace(best);
     mean_->replace(mean);
     const double gx = std::max(generations_, 1);

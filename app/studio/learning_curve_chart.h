@@ -37,6 +37,10 @@ public:
     const std::vector<core::GenerationRecord>& curve() const { return curve_; }
     /// Number of Figure-2 points currently plotted.
     int figurePointCount() const;
+    /// Marks the generations where edited rule sets were put into the run.
+    void setInterventions(const std::vector<int>& generations);
+    void markIntervention(int generation);
+    const std::vector<int>& interventions() const { return editGenerations_; }
 
     /// Writes the chart as an image (PNG) or vector graphic (SVG); false on failure.
     bool exportImage(const QString& path);
@@ -54,6 +58,8 @@ private:
     QTimer batch_;
     QLineSeries* fig2_ = nullptr;
     QScatterSeries* fig2Points_ = nullptr;
+    QScatterSeries* edits_ = nullptr;
+    std::vector<int> editGenerations_;
     QLineSeries* best_ = nullptr;
     QLineSeries* mean_ = nullptr;
     QLineSeries* paperStart_ = nullptr;

@@ -71,6 +71,10 @@ MainWindow::MainWindow(QWidget* parent)
             "Run finished — " + line + " — results in " + controller_->runDirectory(), 0);
     });
     connect(player_, &EpisodePlayer::watchRequested, this, &MainWindow::watch);
+    connect(controller_, &LearnerController::intervened, this, [this](int g, const QString& what) {
+        chart_->markIntervention(g);
+        statusBar()->showMessage(what + " (recorded in interventions.json)", 8000);
+    });
 
     QSettings settings;
     restoreGeometry(settings.value("window/geometry").toByteArray());
@@ -117,6 +121,10 @@ RuleEditorWindow* MainWindow::newEditor() {
     w->setAttribute(Qt::WA_DeleteOnClose);
     connect(w, &RuleEditorWindow::useAsSeed, this, &MainWindow::addSeed);
     connect(w, &RuleEditorWindow::deployRequested, this, &MainWindow::deployFromEditor);
+    connect(w, &RuleEditorWindow::putIntoRun, controller_, &LearnerController::intervene);
+    w->setRunActive(controller_->isActive());
+    connect(controller_, &LearnerController::stateChanged, w,
+            [this, w] { w->setRunActive(controller_->isActive()); });
     return w;
 }
 
@@ -412,6 +420,7 @@ bool MainWindow::startRun(const QString& outDir) {
                             : outDir;
     QString error;
     chart_->setCurve({}, experiment_.ga.generations);
+    chart_->setInterventions({});
     if (!controller_->start(experiment_, dir, &error)) {
         QMessageBox::warning(this, "Cannot start the run", error);
         return false;
@@ -427,6 +436,9 @@ bool MainWindow::resumeRun(const QString& dir) {
         const core::Learner l = core::Learner::fromCheckpoint(cp);
         setExperiment(l.experiment(), {});
         chart_->setCurve(l.curve(), l.experiment().ga.generations);
+        std::vector<int> edits;
+        for (const auto& iv : l.interventions()) edits.push_back(iv.generation);
+        chart_->setInterventions(edits);
         // A finished (or half-done) run shows how far it got.
         progress_->setValue(l.generation());
         if (l.finished()) generationLabel_->setText("Finished");

@@ -97,6 +97,26 @@ RuleEditorWindow::RuleEditorWindow(QWidget* parent) : QMainWindow(parent) {
     QMenu* rules = menuBar()->addMenu("&Rules");
     for (QAction* a : table_->rowActions()) rules->addAction(a);
     connect(rules, &QMenu::aboutToShow, this, [this] { showView(1); });
+    QMenu* runMenu = menuBar()->addMenu("R&un");
+    auto putInto = [this](const QString& mode) {
+        if (editor_->errorCount() > 0) {
+            statusBar()->showMessage("Fix the errors first: only a valid rule set can join the run",
+                                     5000);
+            return;
+        }
+        emit putIntoRun(editor_->text(), name_, mode);
+        statusBar()->showMessage(
+            "Put into the run: it applies when the next generation is evaluated", 5000);
+    };
+    replaceInRun_ = runMenu->addAction("&Replace the member in the run", this,
+                                       [putInto] { putInto("replace"); });
+    replaceInRun_->setToolTip(
+        "The edited rule set takes the place of this member's offspring in the next "
+        "generation (pause the run first to edit at leisure)");
+    addToRun_ =
+        runMenu->addAction("&Add to the run as a new member", this, [putInto] { putInto("add"); });
+    addToRun_->setToolTip("The edited rule set joins the next generation as one more member");
+    setRunActive(false);
     QMenu* view = menuBar()->addMenu("&View");
     view->addAction("&Text", QKeySequence(Qt::CTRL | Qt::Key_1), this, [this] { showView(0); });
     view->addAction("Ta&ble", QKeySequence(Qt::CTRL | Qt::Key_2), this, [this] { showView(1); });
@@ -135,6 +155,11 @@ void RuleEditorWindow::setUnsavedText(const QString& text, const QString& name) 
     unsavedOrigin_ = true;
     updateModified();
     updateTitle();
+}
+
+void RuleEditorWindow::setRunActive(bool active) {
+    replaceInRun_->setEnabled(active);
+    addToRun_->setEnabled(active);
 }
 
 void RuleEditorWindow::showView(int view) {

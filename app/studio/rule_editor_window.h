@@ -42,6 +42,10 @@ public:
     editor::RuleSetDocument* document() const { return doc_; }
     /// Shows the text (0) or the table (1).
     void showView(int view);
+    /// Whether a run is going on that an edited rule set can be put into (Run menu).
+    void setRunActive(bool active);
+    /// The name the rule set was opened under (a member's, a file's).
+    QString sourceName() const { return name_; }
     /// When true, closing with unsaved edits asks first (off in tests).
     void setAskBeforeDiscarding(bool ask) { ask_ = ask; }
 
@@ -52,6 +56,9 @@ signals:
     void useAsSeed(const QString& path);
     /// The user asked to run this rule set on the connected robot.
     void deployRequested(const samuel::core::RuleSet& rs, const QString& name);
+    /// The user asked to put this rule set into the running evolution ("replace": in place of
+    /// `source`'s offspring; "add": as one more member).
+    void putIntoRun(const QString& rulesText, const QString& source, const QString& mode);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -66,6 +73,8 @@ private:
     editor::RuleTableView* table_;
     QTabWidget* views_;
     bool unsavedOrigin_ = false;  // text that came from no file counts as unsaved
+    QAction* replaceInRun_ = nullptr;
+    QAction* addToRun_ = nullptr;
     QString path_;
     QString name_;
     bool ask_ = true;

@@ -207,8 +207,28 @@ TrialSummary Learner::test(const RuleSet& rs, Stream stream, int n,
     });
 }
 
+void Learner::planIntervention(Intervention iv) {
+    if (iv.generation < generation_ ||
+        (iv.generation == generation_ && intervenedFor_ == generation_))
+        throw std::invalid_argument("generation " + std::to_string(iv.generation) +
+                                    " has begun; an intervention applies to a later one");
+    // Stable by generation: interventions of one generation apply in the order made.
+    auto at =
+        std::upper_bound(interventions_.begin(), interventions_.end(), iv.generation,
+                         [](int g, const Intervention& other) { return g < other.generation; });
+    interventions_.insert(at, std::move(iv));
+}
+
 std::optional<GenerationRecord> Learner::step(const std::atomic<bool>* cancel) {
     if (finished()) return std::nullopt;
+    if (intervenedFor_ != generation_) {
+        // Before anything of this generation runs, so a replay applies them at the same point.
+        bool applied = false;
+        for (const Intervention& iv : interventions_)
+            if (iv.generation == generation_) applyIntervention(population_, iv), applied = true;
+        intervenedFor_ = generation_;
+        if (applied) assignRuleIds();
+    }
     const std::vector<Member> before = population_;
     std::optional<Ledger> ledgerSaved;
     int idSaved = nextRuleId_;
@@ -351,6 +371,7 @@ nlohmann::json Learner::checkpointJson() const {
             {"baseline", baseline_},
             {"next_rule_id", nextRuleId_},
             {"ledger", ledger_.toJson()},
+            {"interventions", interventionsToJson(interventions_)},
             {"population", pop},
             {"curve", curve},
             {"champion",
@@ -372,6 +393,8 @@ Learner Learner::fromCheckpoint(const nlohmann::json& j, int threads) {
         l.baseline_ = j.at("baseline");
         l.nextRuleId_ = j.value("next_rule_id", 1);
         if (j.contains("ledger")) l.ledger_ = Ledger::fromJson(j.at("ledger"));
+        if (j.contains("interventions"))
+            l.interventions_ = interventionsFromJson(j.at("interventions"), "checkpoint");
         for (const auto& m : j.at("population")) {
             Member mem;
             mem.born = m.at("born");

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "learn/experiment.h"
+#include "learn/intervention.h"
 #include "learn/ledger.h"
 #include "learn/population.h"
 
@@ -94,6 +95,11 @@ public:
     const Ledger& ledger() const { return ledger_; }
     /// Replaces member i's rule set between generations (e.g. an edited one from the GUI).
     void injectRuleSet(std::size_t i, RuleSet rs);
+    /// Plans an intervention (intervention.h); it is applied when the step of its generation
+    /// begins. One for a generation already evaluated throws std::invalid_argument.
+    void planIntervention(Intervention iv);
+    /// Every intervention of the run, applied and planned, in the order they apply.
+    const std::vector<Intervention>& interventions() const { return interventions_; }
     void setThreads(int threads) { threads_ = threads; }
     int threads() const { return threads_; }
 
@@ -127,6 +133,8 @@ private:
     std::vector<MemberSummary> summaries_;
     Ledger ledger_;
     int nextRuleId_ = 1;
+    std::vector<Intervention> interventions_;
+    int intervenedFor_ = -1;  // the generation whose interventions are in population_
 };
 
 }  // namespace samuel::core

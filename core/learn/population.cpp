@@ -334,7 +334,9 @@ int deleteRules(RuleSet& rs, const GaSettings& ga, const AttributeTable& table, 
 std::vector<Member> breed(const std::vector<Member>& pop, const GaSettings& ga,
                           const AttributeTable& table, int nextGeneration, double& baseline,
                           Rng& rng) {
-    const int n = static_cast<int>(pop.size());
+    // The next generation has the configured size, also after one that had an added member.
+    const int n = ga.populationSize;
+    const int have = static_cast<int>(pop.size());
     std::vector<double> fitness;
     for (const Member& m : pop) fitness.push_back(m.fitness);
     const MeanSd ms = meanSd(fitness);
@@ -345,11 +347,11 @@ std::vector<Member> breed(const std::vector<Member>& pop, const GaSettings& ga,
     std::vector<Member> next;
     next.reserve(n);
     // Elitism (off by default): the best rule sets pass unchanged.
-    std::vector<int> order(n);
+    std::vector<int> order(have);
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(),
                      [&](int a, int b) { return fitness[a] > fitness[b]; });
-    for (int e = 0; e < ga.elitism && e < n; ++e) {
+    for (int e = 0; e < ga.elitism && e < have && e < n; ++e) {
         Member m;
         m.rules = pop[order[e]].rules;
         m.born = pop[order[e]].born;

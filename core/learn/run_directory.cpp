@@ -1,5 +1,7 @@
 #include "learn/run_directory.h"
 
+#include <algorithm>
+
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -81,6 +83,7 @@ void RunDirectory::record(const Learner& learner, const GenerationRecord& rec, d
     writeFileAtomic(dir_ / "checkpoint.json", learner.checkpointJson().dump() + "\n");
     writeFileAtomic(dir_ / "curve.csv", curveCsv(learner.curve()));
     writeInstruments(learner);
+    writeInterventions(learner);
     const Champion& c = learner.champion();
     if (c.generation >= 0) {
         RuleSet rs = c.rules;
@@ -140,8 +143,24 @@ std::string RunDirectory::championLine(const Learner& learner, const TrialSummar
            percent(fresh.successRate()) + " on " + std::to_string(fresh.trials) + " fresh trials";
 }
 
+void RunDirectory::writeInterventions(const Learner& learner) {
+    if (learner.interventions().empty() && !std::filesystem::exists(dir_ / "interventions.json"))
+        return;
+    writeFileAtomic(dir_ / "interventions.json",
+                    interventionsToJson(learner.interventions()).dump(1) + "\n");
+}
+
 Learner RunDirectory::resume(const std::filesystem::path& dir, int threads) {
-    return Learner::fromCheckpoint(readJsonFile(dir / "checkpoint.json"), threads);
+    Learner l = Learner::fromCheckpoint(readJsonFile(dir / "checkpoint.json"), threads);
+    // An intervention made after the last checkpoint is in interventions.json only.
+    if (std::filesystem::exists(dir / "interventions.json")) {
+        const auto known = l.interventions();
+        for (Intervention& iv : loadInterventions(dir / "interventions.json"))
+            if (iv.generation >= l.generation() &&
+                std::find(known.begin(), known.end(), iv) == known.end())
+                l.planIntervention(std::move(iv));
+    }
+    return l;
 }
 
 }  // namespace samuel::core

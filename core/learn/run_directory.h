@@ -4,7 +4,8 @@
 /// (hand-coded reference behaviours on the same test trials), summary.json (the champion
 /// re-tested on fresh trials, at the end), run.log, and the instruments (docs/instruments.md):
 /// operators.csv (the operator ledger), lineage.csv (the champion's ancestry) and
-/// strengths.csv (do strengths sort rules by the payoffs they see?).
+/// strengths.csv (do strengths sort rules by the payoffs they see?), and interventions.json
+/// when a person put edited rule sets into the run.
 
 #include <filesystem>
 #include <string>
@@ -35,6 +36,9 @@ public:
     static std::string championLine(const Learner& learner, const TrialSummary& fresh);
     /// Rewrites operators.csv, strengths.csv and lineage.csv from the learner's ledger.
     void writeInstruments(const Learner& learner);
+    /// Rewrites interventions.json (once the run has any): every edited rule set put into the
+    /// run, with its generation, so a replay or a resume applies it again.
+    void writeInterventions(const Learner& learner);
     /// Appends a line to run.log.
     void log(const std::string& line);
 

@@ -10,6 +10,7 @@
 #include "app/studio/population_model.h"
 #include "learn/run_directory.h"
 #include "resources.h"
+#include "rules/rule_text.h"
 #include "sim/baselines.h"
 
 using namespace samuel;
@@ -96,6 +97,54 @@ private slots:
             QString::fromStdString(core::resourcePath("experiments/paper.experiment.json")), true));
         QVERIFY(w.seedProblems().isEmpty());
         QVERIFY(start->isEnabled());
+    }
+
+    void editedRuleSetsInAPausedRunReplayFromTheRunDirectory() {
+        QTemporaryDir tmp;
+        const core::Experiment e = small(4);
+        app::LearnerController c;
+        QSignalSpy records(&c, &app::LearnerController::generationFinished);
+        QSignalSpy done(&c, &app::LearnerController::runFinished);
+        QSignalSpy edited(&c, &app::LearnerController::intervened);
+        QString err;
+        QVERIFY2(c.start(e, tmp.filePath("live"), &err), qPrintable(err));
+        QVERIFY(records.wait(30000));  // generation 0 done
+        c.pause();
+        QTRY_COMPARE_WITH_TIMEOUT(c.state(), app::LearnerController::State::Paused, 30000);
+        const int next = records.count();  // the generation evaluated after the resume
+        // The best member of the last generation, edited; and a rule set of one's own, added.
+        const auto u = records.last().at(0).value<app::GenerationUpdate>();
+        const core::MemberSummary& best = u.population.front();
+        const QString text = QString::fromStdString(core::printRuleSet(best.ruleSet)) +
+                             "IF rear_ir < 5 THEN speed = 5\n";
+        c.intervene(text, QString::fromStdString(best.name), "replace");
+        c.intervene("IF true THEN speed = 5 AND turn = 0\n", "by hand", "add");
+        c.resume();
+        QVERIFY(done.wait(60000));
+        QCOMPARE(edited.count(), 2);
+        QCOMPARE(edited.first().at(0).toInt(), next);
+        const auto record =
+            core::loadInterventions(tmp.filePath("live/interventions.json").toStdString());
+        QCOMPARE(int(record.size()), 2);
+        QCOMPARE(record[0].generation, next);
+        QCOMPARE(QString::fromStdString(record[0].text), text);
+        // Replayed from the run directory's record: the same curve.csv, byte for byte.
+        auto replay = [&](const QString& out, bool withEdits) {
+            core::Learner l(e, {}, 1);
+            if (withEdits)
+                for (const auto& iv : record) l.planIntervention(iv);
+            core::RunDirectory dir(out.toStdString(), false);
+            dir.start(l);
+            while (!l.finished()) dir.record(l, *l.step(), 0);
+            QFile f(out + "/curve.csv");
+            f.open(QIODevice::ReadOnly);
+            return f.readAll();
+        };
+        QFile live(tmp.filePath("live/curve.csv"));
+        QVERIFY(live.open(QIODevice::ReadOnly));
+        const QByteArray liveCsv = live.readAll();
+        QCOMPARE(replay(tmp.filePath("replay"), true), liveCsv);
+        QVERIFY(replay(tmp.filePath("plain"), false) != liveCsv);  // the edits mattered
     }
 
     void smallRunEmitsRecordsAndTheChartGainsPoints() {
