@@ -22,6 +22,7 @@ if(SAMUEL_WITH_QT)
     studio/instruments_panel.cpp
     studio/rule_editor_window.cpp
     studio/robot_panel.cpp
+    studio/test_drive_panel.cpp
     studio/episode_player.cpp
     studio/main_window.cpp
   )

@@ -153,6 +153,32 @@ void RuleTextEditor::jumpTo(int line, int column) {
     edit_->setFocus();
 }
 
+void RuleTextEditor::highlightRange(int begin, int end) {
+    highlightBegin_ = begin;
+    QList<QTextEdit::ExtraSelection> marks;
+    if (begin >= 0 && end > begin) {
+        QTextEdit::ExtraSelection mark;
+        mark.cursor = QTextCursor(edit_->document());
+        mark.cursor.setPosition(begin);
+        mark.cursor.setPosition(std::min(end, edit_->document()->characterCount() - 1),
+                                QTextCursor::KeepAnchor);
+        mark.format.setBackground(QColor(0xcf, 0xe2, 0xff));
+        marks << mark;
+        // Show it without moving the user's cursor.
+        QTextCursor show(edit_->document());
+        show.setPosition(begin);
+        const QRect r = edit_->cursorRect(show);
+        if (!edit_->viewport()->rect().contains(r)) {
+            // A plain-text edit scrolls by lines: put the rule in the middle.
+            const int line = edit_->document()->findBlock(begin).blockNumber();
+            const int visible =
+                edit_->viewport()->height() / std::max(1, edit_->fontMetrics().height());
+            edit_->verticalScrollBar()->setValue(std::max(0, line - visible / 2));
+        }
+    }
+    edit_->setExtraSelections(marks);
+}
+
 QString RuleTextEditor::messageAt(int line, int column) const {
     QStringList out;
     const QTextBlock block = edit_->document()->findBlockByNumber(line - 1);

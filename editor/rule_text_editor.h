@@ -40,6 +40,11 @@ public:
     void validateNow();
     /// Puts the cursor at a 1-based line and column.
     void jumpTo(int line, int column);
+    /// Marks the text in [begin, end) (QString positions) as the rule firing now, and shows
+    /// it; begin < 0 clears the mark.
+    void highlightRange(int begin, int end);
+    /// The marked range's start, or -1.
+    int highlightedAt() const { return highlightBegin_; }
     /// The message at a 1-based line and column, or an empty string.
     QString messageAt(int line, int column) const;
 
@@ -69,6 +74,7 @@ private:
     QTimer* pause_;
     QCompleter* completer_;
     std::vector<core::Diagnostic> diagnostics_;
+    int highlightBegin_ = -1;
 };
 
 }  // namespace samuel::editor

@@ -2,7 +2,7 @@
 //   samuel-studio [EXPERIMENT] [--run EXPERIMENT] [--out DIR] [--exit-when-done]
 //                 [--threads N] [--watch WHAT] [--tab population|instruments|text|table]
 //                 [--screenshot FILE [--screenshot-at GEN [--screenshot-delay MS]]]
-//                 [--edit FILE.rules | FILE.rules]
+//                 [--edit FILE.rules [--drive N] | FILE.rules]
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QScreen>
@@ -13,6 +13,7 @@
 #include "app/studio/learning_curve_chart.h"
 #include "app/studio/main_window.h"
 #include "app/studio/rule_editor_window.h"
+#include "app/studio/test_drive_panel.h"
 
 int main(int argc, char** argv) {
     QApplication app(argc, argv);
@@ -48,7 +49,12 @@ int main(int argc, char** argv) {
                             "Open a rule-set file in the editor (with --screenshot: "
                             "save the editor's window and exit).",
                             "rules");
-    cli.addOptions({run, out, exitWhenDone, threads, watch, shot, shotAt, shotDelay, tab, edit});
+    QCommandLineOption drive("drive",
+                             "With --edit: test-drive the rule set on N test trials (with "
+                             "--screenshot: once done, watching its first failure).",
+                             "n");
+    cli.addOptions(
+        {run, out, exitWhenDone, threads, watch, shot, shotAt, shotDelay, tab, edit, drive});
     cli.process(app);
 
     samuel::app::MainWindow w;
@@ -68,14 +74,41 @@ int main(int argc, char** argv) {
             return 1;
         }
         if (cli.value(tab).toLower() == "table") ed->showView(1);
-        if (!cli.value(shot).isEmpty()) {
+        const QString file = cli.value(shot);
+        auto grab = [ed, file] {
+            ed->grab().save(file);
+            std::fprintf(stderr, "screenshot saved to %s\n", qPrintable(file));
+            QApplication::exit(0);
+        };
+        if (cli.isSet(drive)) {
+            bool ok = false;
+            const int n = cli.value(drive).toInt(&ok);
+            if (!ok || n < 1) {
+                std::fprintf(stderr, "samuel-studio: --drive: expected a number of trials >= 1\n");
+                return 1;
+            }
+            if (!ed->testDrive(n)) {
+                std::fprintf(stderr, "samuel-studio: %s has errors; not driven\n",
+                             qPrintable(rulesFile));
+                return 1;
+            }
+            if (!file.isEmpty()) {
+                samuel::app::TestDrivePanel* d = ed->testDrivePanel();
+                QObject::connect(d, &samuel::app::TestDrivePanel::finished, ed, [ed, d, grab] {
+                    int t = 0;
+                    while (t < int(d->results().size()) &&
+                           d->results()[std::size_t(t)].outcome == samuel::core::Outcome::Success)
+                        ++t;
+                    d->watchTrial(t < int(d->results().size()) ? t : 0);
+                    d->showStep(int(d->trace().steps.size()) * 2 / 3);
+                    QTimer::singleShot(500, ed, grab);
+                });
+                return app.exec();
+            }
+        }
+        if (!file.isEmpty()) {
             // The editor's own screenshot, once it is drawn; then exit.
-            const QString file = cli.value(shot);
-            QTimer::singleShot(cli.value(shotDelay).toInt() + 500, ed, [ed, file] {
-                ed->grab().save(file);
-                std::fprintf(stderr, "screenshot saved to %s\n", qPrintable(file));
-                QApplication::exit(0);
-            });
+            QTimer::singleShot(cli.value(shotDelay).toInt() + 500, ed, grab);
             return app.exec();
         }
     }

@@ -123,6 +123,7 @@ RuleEditorWindow* MainWindow::newEditor() {
     connect(w, &RuleEditorWindow::deployRequested, this, &MainWindow::deployFromEditor);
     connect(w, &RuleEditorWindow::putIntoRun, controller_, &LearnerController::intervene);
     w->setRunActive(controller_->isActive());
+    w->setExperimentSource([this] { return experiment_; });
     connect(controller_, &LearnerController::stateChanged, w,
             [this, w] { w->setRunActive(controller_->isActive()); });
     return w;

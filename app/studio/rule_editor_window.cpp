@@ -2,6 +2,7 @@
 #include "app/studio/rule_editor_window.h"
 
 #include <QCloseEvent>
+#include <QDockWidget>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -14,9 +15,11 @@
 #include <QTextDocument>
 #include <QUndoStack>
 
+#include "app/studio/test_drive_panel.h"
 #include "editor/rule_set_document.h"
 #include "editor/rule_table_view.h"
 #include "editor/rule_text_editor.h"
+#include "resources.h"
 
 namespace samuel::app {
 
@@ -117,6 +120,25 @@ RuleEditorWindow::RuleEditorWindow(QWidget* parent) : QMainWindow(parent) {
         runMenu->addAction("&Add to the run as a new member", this, [putInto] { putInto("add"); });
     addToRun_->setToolTip("The edited rule set joins the next generation as one more member");
     setRunActive(false);
+    runMenu->addSeparator();
+    drive_ = new TestDrivePanel([this] {
+        return experiment_
+                   ? experiment_()
+                   : core::loadExperiment(core::resourcePath("experiments/paper.experiment.json"));
+    });
+    auto* dock = new QDockWidget("Test drive", this);
+    dock->setObjectName("testDriveDock");
+    dock->setWidget(drive_);
+    addDockWidget(Qt::BottomDockWidgetArea, dock);
+    dock->hide();
+    connect(drive_, &TestDrivePanel::runRequested, this,
+            [this] { testDrive(drive_->trialsWanted()); });
+    connect(drive_, &TestDrivePanel::ruleFired, this, &RuleEditorWindow::highlightRule);
+    runMenu
+        ->addAction("&Test drive", QKeySequence(Qt::Key_F5), this,
+                    [this] { testDrive(drive_->trialsWanted()); })
+        ->setToolTip("Run the rule set on test trials of the current experiment in the background");
+    runMenu->addAction(dock->toggleViewAction());
     QMenu* view = menuBar()->addMenu("&View");
     view->addAction("&Text", QKeySequence(Qt::CTRL | Qt::Key_1), this, [this] { showView(0); });
     view->addAction("Ta&ble", QKeySequence(Qt::CTRL | Qt::Key_2), this, [this] { showView(1); });
@@ -155,6 +177,31 @@ void RuleEditorWindow::setUnsavedText(const QString& text, const QString& name) 
     unsavedOrigin_ = true;
     updateModified();
     updateTitle();
+}
+
+void RuleEditorWindow::setExperimentSource(std::function<core::Experiment()> source) {
+    experiment_ = std::move(source);
+}
+
+bool RuleEditorWindow::testDrive(int trials) {
+    if (doc_->errorCount() > 0) {
+        statusBar()->showMessage("Fix the errors first: only a valid rule set can be driven", 5000);
+        return false;
+    }
+    auto* dock = findChild<QDockWidget*>("testDriveDock");
+    if (!dock->isVisible()) {
+        dock->show();
+        // Room for the text above: the pane takes a little under half the height.
+        resizeDocks({dock}, {height() * 9 / 20}, Qt::Vertical);
+    }
+    drive_->start(doc_->ruleSet(), trials);
+    return true;
+}
+
+void RuleEditorWindow::highlightRule(int row) {
+    editor_->highlightRange(row < 0 || row >= doc_->ruleCount() ? -1 : doc_->rangeOf(row).begin,
+                            row < 0 || row >= doc_->ruleCount() ? -1 : doc_->rangeOf(row).end);
+    if (row >= 0) table_->selectRow(row);
 }
 
 void RuleEditorWindow::setRunActive(bool active) {

@@ -4,7 +4,9 @@
 /// Revert), a modified marker and a prompt before unsaved edits are lost.
 
 #include <QMainWindow>
+#include <functional>
 
+#include "learn/experiment.h"
 #include "rules/rule_set.h"
 
 class QTabWidget;
@@ -16,6 +18,8 @@ class RuleTextEditor;
 }  // namespace samuel::editor
 
 namespace samuel::app {
+
+class TestDrivePanel;
 
 /// One rule set in its own window. GUI thread only.
 class RuleEditorWindow : public QMainWindow {
@@ -46,6 +50,14 @@ public:
     void setRunActive(bool active);
     /// The name the rule set was opened under (a member's, a file's).
     QString sourceName() const { return name_; }
+    /// Where test drives take their task, profile and trials (the main window's experiment;
+    /// without one, the paper's).
+    void setExperimentSource(std::function<core::Experiment()> source);
+    /// Test-drives the rule set on `trials` test trials (the pane opens); false with errors.
+    bool testDrive(int trials);
+    TestDrivePanel* testDrivePanel() const { return drive_; }
+    /// Highlights rule `row` in the text and the table (-1: none).
+    void highlightRule(int row);
     /// When true, closing with unsaved edits asks first (off in tests).
     void setAskBeforeDiscarding(bool ask) { ask_ = ask; }
 
@@ -74,6 +86,8 @@ private:
     QTabWidget* views_;
     bool unsavedOrigin_ = false;  // text that came from no file counts as unsaved
     QAction* replaceInRun_ = nullptr;
+    TestDrivePanel* drive_ = nullptr;
+    std::function<core::Experiment()> experiment_;
     QAction* addToRun_ = nullptr;
     QString path_;
     QString name_;

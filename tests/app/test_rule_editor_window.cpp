@@ -13,12 +13,14 @@
 #include "app/studio/main_window.h"
 #include "app/studio/population_model.h"
 #include "app/studio/rule_editor_window.h"
+#include "app/studio/test_drive_panel.h"
 #include "editor/interval_editor.h"
 #include "editor/rule_set_document.h"
 #include "editor/rule_table_model.h"
 #include "editor/rule_table_view.h"
 #include "editor/rule_text_editor.h"
 #include "learn/experiment.h"
+#include "learn/learner.h"
 #include "resources.h"
 #include "rules/rule_text.h"
 
@@ -85,6 +87,49 @@ private slots:
         emit w2->useAsSeed(mine);  // once only
         QCOMPARE(mw.experiment().seedFiles.size(), before + 1);
         w2->close();
+    }
+
+    void testDriveRunsInTheBackgroundAndReplaysWithTheFiringRule() {
+        app::RuleEditorWindow w;
+        w.setAskBeforeDiscarding(false);
+        QVERIFY(w.openFile(QString::fromStdString(core::resourcePath("seeds/dodge-and-seek.rules")),
+                           true));
+        app::TestDrivePanel* drive = w.testDrivePanel();
+        QSignalSpy finished(drive, &app::TestDrivePanel::finished);
+        QVERIFY(w.testDrive(30));
+        QVERIFY(drive->running());  // returned at once: the trials run on their own thread
+        QVERIFY(finished.wait(30000));
+        QCOMPARE(int(drive->results().size()), 30);
+        // The same tally the protocol measures on the experiment's test trials.
+        const core::Experiment e =
+            core::loadExperiment(core::resourcePath("experiments/paper.experiment.json"));
+        const core::Learner l(e, {w.document()->ruleSet()}, 1);
+        const core::TrialSummary ref =
+            l.test(w.document()->ruleSet(), core::Stream::TestLayout200, 30);
+        QVERIFY2(drive->summary().contains(QString("%1 successes").arg(ref.successes)),
+                 qPrintable(drive->summary()));
+        // Watching a trial: the room view replays it and the editor marks the firing rule.
+        QSignalSpy fired(drive, &app::TestDrivePanel::ruleFired);
+        drive->watchTrial(4);
+        QVERIFY(!drive->trace().steps.empty());
+        QCOMPARE(drive->trace().result, drive->results()[4]);
+        drive->showStep(3);
+        const int rule = fired.last().at(0).toInt();
+        QVERIFY(rule >= 0);
+        QCOMPARE(w.editor()->highlightedAt(), w.document()->rangeOf(rule).begin);
+        QCOMPARE(w.table()->currentRow(), rule);
+        // Cancelling a long drive stops it; what ran stays.
+        QVERIFY(w.testDrive(5000));
+        QTest::qWait(50);
+        drive->cancel();
+        QVERIFY(!drive->running());
+        const std::size_t kept = drive->results().size();
+        QVERIFY(kept < 5000);
+        QTest::qWait(100);
+        QCOMPARE(drive->results().size(), kept);  // no late results of the cancelled drive
+        // A rule set with errors is not driven.
+        w.editor()->textEdit()->appendPlainText("IF nonsense");
+        QVERIFY(!w.testDrive(10));
     }
 
     void authorInTheTableUseAsSeedRunGenerationZero() {

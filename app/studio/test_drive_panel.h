@@ -1,0 +1,92 @@
+#pragma once
+/// Test-drive from the editor: runs the rule set being edited on N test trials of the current
+/// experiment in the background (progress, cancel; the GUI never waits), shows successes,
+/// collisions, timeouts and payoff, and replays any trial in a room view of its own while the
+/// editor highlights the rule that fires at each step.
+
+#include <QWidget>
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <thread>
+#include <vector>
+
+#include "learn/experiment.h"
+#include "rules/rule_set.h"
+#include "sim/episode.h"
+
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QSlider;
+class QSpinBox;
+class QTableWidget;
+class QTimer;
+
+namespace samuel::simview {
+class RoomView;
+}
+
+namespace samuel::app {
+
+/// A test-drive pane. GUI thread only; the trials run on a thread of its own.
+class TestDrivePanel : public QWidget {
+    Q_OBJECT
+public:
+    /// `experiment` gives the task, profile and test trials when a drive starts.
+    explicit TestDrivePanel(std::function<core::Experiment()> experiment,
+                            QWidget* parent = nullptr);
+    ~TestDrivePanel() override;
+
+    /// Starts a drive of `rs` on `trials` test trials (stops one under way first).
+    void start(const core::RuleSet& rs, int trials);
+    /// Stops the drive under way; the trials done so far stay listed.
+    void cancel();
+    bool running() const { return running_; }
+    /// Results so far, trial by trial.
+    const std::vector<core::EpisodeResult>& results() const { return results_; }
+    /// Replays trial `t` (its row) in the room view, from step 0.
+    void watchTrial(int t);
+    /// Shows step k of the trial being watched.
+    void showStep(int k);
+    const core::Trace& trace() const { return trace_; }
+    QString summary() const;
+    int trialsWanted() const;
+
+signals:
+    /// The rule that fired at the step shown (speed's, else turn's), -1 for none.
+    void ruleFired(int rule);
+    void finished();
+    /// The Test drive button: the owner starts a drive of its current rule set.
+    void runRequested();
+
+private:
+    void onResult(int generation, int t, const core::EpisodeResult& r);
+    void updateSummary();
+    void stopWorker();
+
+    std::function<core::Experiment()> experimentOf_;
+    core::Experiment experiment_;
+    core::RuleSet rules_;
+    std::vector<core::EpisodeResult> results_;
+    core::Trace trace_;
+    int wanted_ = 0;
+    int drive_ = 0;  // numbers drives, so a late result of a cancelled one is dropped
+    bool running_ = false;
+    std::unique_ptr<std::thread> worker_;
+    std::shared_ptr<std::atomic<bool>> cancel_;
+
+    QSpinBox* trials_;
+    QPushButton* run_;
+    QPushButton* stop_;
+    QProgressBar* progress_;
+    QLabel* summary_;
+    QTableWidget* table_;
+    simview::RoomView* room_;
+    QSlider* slider_;
+    QPushButton* play_;
+    QTimer* timer_;
+    QLabel* stepLabel_;
+};
+
+}  // namespace samuel::app
