@@ -23,6 +23,7 @@ if(SAMUEL_WITH_QT)
     studio/rule_editor_window.cpp
     studio/robot_panel.cpp
     studio/test_drive_panel.cpp
+    studio/seed_composer.cpp
     studio/episode_player.cpp
     studio/main_window.cpp
   )

@@ -129,6 +129,22 @@ void ConfigReader::strings(const char* key, std::vector<std::string>& value) {
     value = std::move(out);
 }
 
+void ConfigReader::numbers(const char* key, std::vector<double>& value, double lo, double hi) {
+    const auto* j = find(key);
+    if (!j) return;
+    if (!j->is_array()) return fail(key, "expected an array of numbers, got " + j->dump());
+    std::vector<double> out;
+    for (const auto& e : *j) {
+        if (!e.is_number()) return fail(key, "expected an array of numbers, got " + e.dump());
+        const double v = e.get<double>();
+        if (!(v >= lo && v <= hi))
+            return fail(key, "each value must be in [" + nlohmann::json(lo).dump() + ", " +
+                                 nlohmann::json(hi).dump() + "], got " + e.dump());
+        out.push_back(v);
+    }
+    value = std::move(out);
+}
+
 const nlohmann::json& ConfigReader::object(const char* key) {
     const auto* j = find(key);
     if (!j) return emptyObject();

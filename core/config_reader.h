@@ -38,6 +38,8 @@ public:
     void string(const char* key, std::string& value);
     /// Reads an array of strings.
     void strings(const char* key, std::vector<std::string>& value);
+    /// Reads an array of numbers, each in [lo, hi].
+    void numbers(const char* key, std::vector<double>& value, double lo, double hi);
     /// True when key is present (and marks it as known).
     bool has(const char* key);
     /// The nested object at key (an empty object when absent); a non-object is an error.

@@ -61,7 +61,7 @@ Action addLearn(CLI::App& app) {
             Experiment e = loadExperiment(o->experiment);
             if (o->seed) e.masterSeed = *o->seed;
             if (o->generations) e.ga.generations = *o->generations;
-            if (!o->seeds.empty()) e.seedFiles = o->seeds;
+            if (!o->seeds.empty()) e.seedFiles = o->seeds, e.seedWeights.clear();
             learner.emplace(std::move(e), std::vector<RuleSet>{}, o->threads);
             if (!o->interventions.empty())
                 for (Intervention& iv : loadInterventions(o->interventions))

@@ -1,6 +1,6 @@
 // samuel-studio: the desktop application.
 //   samuel-studio [EXPERIMENT] [--run EXPERIMENT] [--out DIR] [--exit-when-done]
-//                 [--threads N] [--watch WHAT] [--tab population|instruments|text|table]
+//                 [--threads N] [--watch WHAT] [--tab population|instruments|seeds|text|table]
 //                 [--screenshot FILE [--screenshot-at GEN [--screenshot-delay MS]]]
 //                 [--edit FILE.rules [--drive N] | FILE.rules]
 #include <QApplication>
@@ -41,10 +41,11 @@ int main(int argc, char** argv) {
     QCommandLineOption watch(
         "watch", "What the room view shows: champion, best, baseline:gap or baseline:side-aware.",
         "what");
-    QCommandLineOption tab("tab",
-                           "The tab beside the chart: population or instruments; with --edit, "
-                           "the editor's view: text or table.",
-                           "name", "population");
+    QCommandLineOption tab(
+        "tab",
+        "The tab beside the chart: population, instruments or seeds; with --edit, "
+        "the editor's view: text or table.",
+        "name", "population");
     QCommandLineOption edit("edit",
                             "Open a rule-set file in the editor (with --screenshot: "
                             "save the editor's window and exit).",
@@ -114,14 +115,15 @@ int main(int argc, char** argv) {
     }
     if (auto* tabs = w.findChild<QTabWidget*>("populationTabs")) {
         const QString name = cli.value(tab).toLower();
-        if (name != "population" && name != "instruments" &&
+        const QStringList names{"population", "instruments", "seeds"};
+        if (!names.contains(name) &&
             !(!rulesFile.isEmpty() && (name == "text" || name == "table"))) {
             std::fprintf(stderr,
-                         "samuel-studio: --tab: expected population or instruments (text or "
-                         "table with --edit)\n");
+                         "samuel-studio: --tab: expected population, instruments or seeds (text "
+                         "or table with --edit)\n");
             return 1;
         }
-        tabs->setCurrentIndex(name == "instruments" ? 1 : 0);
+        tabs->setCurrentIndex(std::max(0, int(names.indexOf(name))));
     }
     if (cli.isSet(watch) && !w.watch(cli.value(watch))) {
         std::fprintf(stderr, "samuel-studio: --watch: unknown '%s'\n",
@@ -156,6 +158,10 @@ int main(int argc, char** argv) {
                      });
     if (cli.isSet(run) && !w.startRun(cli.value(out))) return 1;
     if (!cli.isSet(run) && !shotFile.isEmpty() && shotGen < 0)
-        QTimer::singleShot(800, &w, takeShot);
+        // Nothing to wait for but drawing (and the seeds' measurements): shoot, then exit.
+        QTimer::singleShot(800 + shotWait, &w, [&] {
+            takeShot();
+            QApplication::quit();
+        });
     return app.exec();
 }

@@ -34,6 +34,7 @@
 #include "app/studio/population_model.h"
 #include "app/studio/robot_panel.h"
 #include "app/studio/rule_editor_window.h"
+#include "app/studio/seed_composer.h"
 #include "resources.h"
 #include "rules/rule_text.h"
 #include "simview/room_view.h"
@@ -62,6 +63,7 @@ MainWindow::MainWindow(QWidget* parent)
     connect(controller_, &LearnerController::generationFinished, this, &MainWindow::onGeneration);
     connect(controller_, &LearnerController::stateChanged, this, [this] {
         updateActions();
+        composer_->setEditable(!controller_->isActive());
         player_->setAutoPlay(controller_->isActive());
     });
     connect(controller_, &LearnerController::failed, this,
@@ -104,16 +106,21 @@ void MainWindow::addSeed(const QString& path) {
         statusBar()->showMessage("Seeds can change when no run is going", 5000);
         return;
     }
-    core::Experiment e = experiment_;
-    const std::string p = QFileInfo(path).absoluteFilePath().toStdString();
-    if (std::find(e.seedFiles.begin(), e.seedFiles.end(), p) == e.seedFiles.end())
-        e.seedFiles.push_back(p);
-    setExperiment(e, experimentPath_);
+    composer_->addFiles({path});
     statusBar()->showMessage(QString("%1 is now seed %2 of the experiment (Save experiment as… "
                                      "keeps the list)")
                                  .arg(QFileInfo(path).fileName())
-                                 .arg(e.seedFiles.size()),
+                                 .arg(experiment_.seedFiles.size()),
                              8000);
+}
+
+void MainWindow::setSeeds(const QStringList& files, const std::vector<double>& weights) {
+    if (controller_->isActive()) return;
+    core::Experiment e = experiment_;
+    e.seedFiles.clear();
+    for (const QString& f : files) e.seedFiles.push_back(f.toStdString());
+    e.seedWeights = weights;
+    setExperiment(e, experimentPath_);
 }
 
 RuleEditorWindow* MainWindow::newEditor() {
@@ -180,7 +187,7 @@ void MainWindow::buildActions() {
         editRuleSet(last_.champion.rules, QString("champion-g%1").arg(last_.champion.generation));
     });
     file->addSeparator();
-    seedsAct_ = file->addAction("Choose &seed rule sets…", this, &MainWindow::chooseSeeds);
+    seedsAct_ = file->addAction("Add &seed rule sets…", this, &MainWindow::chooseSeeds);
     resumeDirAct_ = file->addAction("Resume a run &directory…", this, [this] {
         const QString d = QFileDialog::getExistingDirectory(this, "Resume run", defaultRunDir());
         if (!d.isEmpty()) resumeRun(d);
@@ -278,10 +285,17 @@ void MainWindow::buildLayout() {
 
     // The instruments sit beside the population: what the operators did to it.
     instruments_ = new InstrumentsPanel;
+    // The seeds the experiment starts from, beside what became of them.
+    composer_ = new SeedComposer;
+    connect(composer_, &SeedComposer::seedsEdited, this, &MainWindow::setSeeds);
+    connect(composer_, &SeedComposer::openInEditor, this,
+            [this](const QString& p) { openRuleEditor(p); });
+    connect(composer_, &SeedComposer::newSeedRequested, this, [this] { openRuleEditor(); });
     auto* tabs = new QTabWidget;
     tabs->setObjectName("populationTabs");
     tabs->addTab(popBox, "Population");
     tabs->addTab(instruments_, "Instruments");
+    tabs->addTab(composer_, "Seeds");
     auto* bottom = new QSplitter(Qt::Horizontal);
     bottom->addWidget(chart_);
     bottom->addWidget(tabs);
@@ -386,6 +400,7 @@ void MainWindow::setExperiment(const core::Experiment& e, const QString& path) {
     // Qt appends the application's display name ("… — Samuel Studio") itself.
     setWindowTitle(QString::fromStdString(e.name));
     chart_->setCurve({}, e.ga.generations);
+    composer_->setExperiment(e);
     // Cheap (two controllers on the final test trials) and the same for every run of e.
     chart_->setBaselines(core::measureBaselines(e));
     population_->setPopulation({}, 0);
@@ -582,25 +597,11 @@ void MainWindow::saveExperimentAs() {
 }
 
 void MainWindow::chooseSeeds() {
+    if (auto* tabs = findChild<QTabWidget*>("populationTabs")) tabs->setCurrentWidget(composer_);
     const QStringList files = QFileDialog::getOpenFileNames(
-        this, "Seed rule sets", QString::fromStdString(core::resourcePath("seeds").string()),
+        this, "Add seed rule sets", QString::fromStdString(core::resourcePath("seeds").string()),
         "Rule sets (*.rules)");
-    if (files.isEmpty()) return;
-    QStringList problems;
-    std::vector<std::string> seeds;
-    for (const QString& f : files) {
-        const core::ParseResult r = core::parseRuleFile(f.toStdString());
-        for (const auto& d : r.diagnostics)
-            if (!d.warning) problems << QString::fromStdString(d.format(f.toStdString()));
-        seeds.push_back(f.toStdString());
-    }
-    if (!problems.isEmpty()) {
-        QMessageBox::warning(this, "Seed rule sets have errors", problems.join("\n"));
-        return;
-    }
-    core::Experiment e = experiment_;
-    e.seedFiles = seeds;
-    setExperiment(e, experimentPath_);
+    if (!files.isEmpty()) composer_->addFiles(files);
 }
 
 void MainWindow::exportChart() {

@@ -21,6 +21,7 @@ class LearningCurveChart;
 class PopulationModel;
 class InstrumentsPanel;
 class RobotPanel;
+class SeedComposer;
 class RuleEditorWindow;
 
 /// The application window. GUI thread only.
@@ -46,6 +47,9 @@ public:
     RuleEditorWindow* openRuleEditor(const QString& path = {});
     /// Adds a rule-set file to the current experiment's seeds (checked like every seed).
     void addSeed(const QString& path);
+    /// Replaces the experiment's seeds and their weights (the seed composer's edits).
+    void setSeeds(const QStringList& files, const std::vector<double>& weights);
+    SeedComposer* seedComposer() const { return composer_; }
     /// Runs a rule set from the editor for one trial on the connected robot.
     void deployFromEditor(const core::RuleSet& rs, const QString& name);
     /// Opens a member's or the champion's rules in a new editor window, not yet saved.
@@ -85,6 +89,7 @@ private:
     LearningCurveChart* chart_;
     PopulationModel* population_;
     InstrumentsPanel* instruments_;
+    SeedComposer* composer_ = nullptr;
     // An editor window wired to this window (seeds, deploy); it deletes itself on close.
     RuleEditorWindow* newEditor();
     RobotPanel* robot_ = nullptr;

@@ -164,6 +164,17 @@ Experiment experimentFromJson(const nlohmann::json& j, const std::filesystem::pa
             errors.messages.push_back("key 'seeds': rule file '" + s + "' not found");
         e.seedFiles.push_back(p.lexically_normal().string());
     }
+    r.numbers("seed_weights", e.seedWeights, 0, 1e6);
+    if (!e.seedWeights.empty()) {
+        double sum = 0;
+        for (double w : e.seedWeights) sum += w;
+        if (e.seedWeights.size() != e.seedFiles.size())
+            errors.messages.push_back(
+                "key 'seed_weights': " + std::to_string(e.seedWeights.size()) + " weights for " +
+                std::to_string(e.seedFiles.size()) + " seeds; give one per seed");
+        else if (!(sum > 0))
+            errors.messages.push_back("key 'seed_weights': at least one weight must be above 0");
+    }
     r.finish();
     return e;
 }
@@ -250,6 +261,7 @@ nlohmann::json experimentToJson(const Experiment& e) {
                      {"screen_trials", e.protocol.screenTrials},
                      {"final_trials", e.protocol.finalTrials}};
     j["seeds"] = e.seedFiles;
+    if (!e.seedWeights.empty()) j["seed_weights"] = e.seedWeights;
     return j;
 }
 

@@ -80,6 +80,9 @@ struct Experiment {
     GaSettings ga;
     ProtocolSettings protocol;
     std::vector<std::string> seedFiles;  ///< resolved paths of the seed rule sets
+    /// How many of generation 0's automatically made variants each seed contributes, as
+    /// shares (`seed_weights`, one per seed); empty: equal shares, in seed order.
+    std::vector<double> seedWeights;
 };
 
 /// Reads an experiment from JSON; relative seed paths resolve against baseDir, then the

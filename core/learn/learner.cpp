@@ -24,7 +24,8 @@ Learner::Learner(Experiment experiment, std::vector<RuleSet> seeds, int threads)
     for (auto& s : seeds)
         if (s.name.empty()) s.name = "seed";
     Rng rng(deriveSeed(experiment_.masterSeed, Stream::Initial));
-    population_ = initialPopulation(seeds, experiment_.ga, defaultAttributes(), rng);
+    population_ =
+        initialPopulation(seeds, experiment_.ga, defaultAttributes(), rng, experiment_.seedWeights);
     assignRuleIds();
 }
 
@@ -200,11 +201,15 @@ std::vector<BaselineScore> measureBaselines(const Experiment& e, int threads) {
     return out;
 }
 
+TrialSummary testOnTrials(const Experiment& e, const RuleSet& rs, Stream stream, int n, int threads,
+                          const std::atomic<bool>* cancel) {
+    return testTrials(e, stream, n, threads, cancel,
+                      [&] { return std::make_unique<Interpreter>(rs, e.ga.interpreter); });
+}
+
 TrialSummary Learner::test(const RuleSet& rs, Stream stream, int n,
                            const std::atomic<bool>* cancel) const {
-    return testTrials(experiment_, stream, n, threads_, cancel, [&] {
-        return std::make_unique<Interpreter>(rs, experiment_.ga.interpreter);
-    });
+    return testOnTrials(experiment_, rs, stream, n, threads_, cancel);
 }
 
 void Learner::planIntervention(Intervention iv) {

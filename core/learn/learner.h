@@ -68,6 +68,11 @@ struct BaselineScore {
 /// set stands against known reactive behaviour. Deterministic for any thread count.
 std::vector<BaselineScore> measureBaselines(const Experiment& e, int threads = 0);
 
+/// Rule set rs on the first n trials of a test stream of experiment e (its test profile,
+/// strengths frozen): what the Figure-2 protocol measures. Deterministic for any thread count.
+TrialSummary testOnTrials(const Experiment& e, const RuleSet& rs, Stream stream, int n,
+                          int threads = 1, const std::atomic<bool>* cancel = nullptr);
+
 /// Runs an experiment generation by generation.
 class Learner {
 public:

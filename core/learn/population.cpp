@@ -423,8 +423,34 @@ std::vector<Member> breed(const std::vector<Member>& pop, const GaSettings& ga,
     return next;
 }
 
+std::vector<int> variantsPerSeed(std::size_t seeds, int populationSize,
+                                 const std::vector<double>& weights) {
+    std::vector<int> out(seeds, 0);
+    const int variants = populationSize - static_cast<int>(seeds);
+    if (seeds == 0 || variants <= 0) return out;
+    std::vector<double> w = weights;
+    double sum = 0;
+    for (double x : w) sum += x;
+    if (w.size() != seeds || !(sum > 0)) w.assign(seeds, 1.0), sum = double(seeds);
+    std::vector<double> rest(seeds);
+    int given = 0;
+    for (std::size_t i = 0; i < seeds; ++i) {
+        const double share = variants * w[i] / sum;
+        out[i] = static_cast<int>(std::floor(share));
+        rest[i] = share - out[i];
+        given += out[i];
+    }
+    std::vector<std::size_t> order(seeds);
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return rest[a] > rest[b]; });
+    for (std::size_t k = 0; given < variants; ++k, ++given) ++out[order[k % seeds]];
+    return out;
+}
+
 std::vector<Member> initialPopulation(const std::vector<RuleSet>& seeds, const GaSettings& ga,
-                                      const AttributeTable& table, Rng& rng) {
+                                      const AttributeTable& table, Rng& rng,
+                                      const std::vector<double>& weights) {
     std::vector<Member> pop;
     for (std::size_t i = 0; i < seeds.size() && static_cast<int>(pop.size()) < ga.populationSize;
          ++i) {
@@ -434,8 +460,13 @@ std::vector<Member> initialPopulation(const std::vector<RuleSet>& seeds, const G
         m.rules.name = "g0-" + std::to_string(pop.size());
         pop.push_back(std::move(m));
     }
+    // In rounds over the seeds, each while it has variants left: with equal shares this is
+    // plain round-robin.
+    std::vector<int> left = variantsPerSeed(seeds.size(), ga.populationSize, weights);
     for (std::size_t k = 0; static_cast<int>(pop.size()) < ga.populationSize && !seeds.empty();
          ++k) {
+        if (left[k % seeds.size()] == 0) continue;
+        --left[k % seeds.size()];
         const RuleSet& seed = seeds[k % seeds.size()];
         Member m;
         m.rules = seed;

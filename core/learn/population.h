@@ -82,8 +82,15 @@ int deleteRules(RuleSet& rs, const GaSettings& ga, const AttributeTable& table, 
 void crossover(const Member& a, const Member& b, RuleSet& childA, RuleSet& childB, Rng& rng,
                bool pairHomologs = true, bool pairVariants = false);
 
-/// The heterogeneous initial population: each seed once, then variants of the seeds.
+/// How many variants each seed contributes to a generation 0 of `populationSize`: the seeds
+/// take one place each, the rest is shared by weight (largest remainder, ties to the earlier
+/// seed); no weights (or a wrong number of them): equal shares.
+std::vector<int> variantsPerSeed(std::size_t seeds, int populationSize,
+                                 const std::vector<double>& weights = {});
+/// The heterogeneous initial population: each seed once, then variants of the seeds, made in
+/// rounds over the seeds until each has its share (variantsPerSeed).
 std::vector<Member> initialPopulation(const std::vector<RuleSet>& seeds, const GaSettings& ga,
-                                      const AttributeTable& table, Rng& rng);
+                                      const AttributeTable& table, Rng& rng,
+                                      const std::vector<double>& weights = {});
 
 }  // namespace samuel::core

@@ -1,5 +1,8 @@
 // The main window: opens on the paper's experiment; a small run emits its generation
 // records and the chart gains points; pause, resume and stop; stop leaves no thread.
+#include <QAbstractItemModelTester>
+#include <QListWidget>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -8,6 +11,7 @@
 #include "app/studio/learning_curve_chart.h"
 #include "app/studio/main_window.h"
 #include "app/studio/population_model.h"
+#include "app/studio/seed_composer.h"
 #include "learn/run_directory.h"
 #include "resources.h"
 #include "rules/rule_text.h"
@@ -97,6 +101,56 @@ private slots:
             QString::fromStdString(core::resourcePath("experiments/paper.experiment.json")), true));
         QVERIFY(w.seedProblems().isEmpty());
         QVERIFY(start->isEnabled());
+    }
+
+    void seedComposerListsMeasuresWeighsAndReorders() {
+        app::MainWindow w;
+        app::SeedComposer* c = w.seedComposer();
+        QAbstractItemModelTester tester(c->table()->model(),
+                                        QAbstractItemModelTester::FailureReportingMode::QtTest);
+        QSignalSpy measured(c, &app::SeedComposer::measured);
+        QTemporaryDir tmp;
+        const QString path = tmp.filePath("small.experiment.json");
+        core::writeFileAtomic(path.toStdString(), core::experimentToJson(small(2)).dump());
+        QVERIFY(w.openExperiment(path, true));
+        const int seeds = int(w.experiment().seedFiles.size());
+        QCOMPARE(c->table()->rowCount(), seeds);
+        // Each seed's success on the experiment's test trials, measured off the GUI thread.
+        QVERIFY(measured.wait(30000));
+        const core::RuleSet best = core::loadRuleSet(w.experiment().seedFiles.front());
+        const double ref = core::testOnTrials(w.experiment(), best, core::Stream::TestLayout200,
+                                              w.experiment().protocol.finalTrials)
+                               .successRate();
+        QCOMPARE(c->successOf(0), ref);
+        // Generation 0 previewed: every member, seeds first.
+        QCOMPARE(c->preview()->count(), 10);
+        QVERIFY(c->preview()->item(0)->text().contains("seed dodge-and-seek"));
+        // A weight gives the best seed most of the variants; the experiment keeps the weights.
+        c->setWeight(0, 4);
+        QCOMPARE(w.experiment().seedWeights.size(), std::size_t(seeds));
+        const auto variants =
+            core::variantsPerSeed(std::size_t(seeds), 10, w.experiment().seedWeights);
+        QCOMPARE(c->table()->item(0, app::SeedComposer::Variants)->text().toInt(), variants[0]);
+        int ofBest = 0;
+        for (int i = 0; i < c->preview()->count(); ++i)
+            ofBest += c->preview()->item(i)->text().contains("variant of dodge-and-seek");
+        QCOMPARE(ofBest, variants[0]);
+        QVERIFY(core::experimentToJson(w.experiment()).contains("seed_weights"));
+        // Reorder: the list and the weights move together.
+        const std::string first = w.experiment().seedFiles[0];
+        c->moveRow(0, 2);
+        QCOMPARE(w.experiment().seedFiles[2], first);
+        QCOMPARE(w.experiment().seedWeights[2], 4.0);
+        // A seed with an error: listed with its problem, and Start is off until it goes.
+        const QString bad = tmp.filePath("bad.rules");
+        core::writeFileAtomic(bad.toStdString(), "IF forward_sonr < 3 THEN turn = 5\n");
+        c->addFiles({bad});
+        QCOMPARE(c->table()->rowCount(), seeds + 1);
+        QVERIFY(c->table()->item(seeds, app::SeedComposer::Problems)->text().contains("1:4"));
+        QVERIFY(!w.seedProblems().isEmpty());
+        c->removeRow(seeds);
+        QVERIFY(w.seedProblems().isEmpty());
+        QCOMPARE(int(w.experiment().seedFiles.size()), seeds);
     }
 
     void editedRuleSetsInAPausedRunReplayFromTheRunDirectory() {

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "learn/experiment.h"
+#include "learn/population.h"
 #include "resources.h"
 
 using namespace samuel::core;
@@ -45,6 +46,31 @@ private slots:
         const Experiment back = experimentFromJson(experimentToJson(e), ".", errors);
         QVERIFY(errors.empty());
         QCOMPARE(experimentToJson(back), experimentToJson(e));
+    }
+
+    void seedWeightsShareTheVariants() {
+        // Equal shares are the round-robin of before: 45 variants over 5 seeds, 9 each.
+        QCOMPARE(variantsPerSeed(5, 50), (std::vector<int>{9, 9, 9, 9, 9}));
+        QCOMPARE(variantsPerSeed(3, 10), (std::vector<int>{3, 2, 2}));
+        QCOMPARE(variantsPerSeed(5, 50, {3, 1, 1, 0, 0}), (std::vector<int>{27, 9, 9, 0, 0}));
+        QCOMPARE(variantsPerSeed(2, 2, {1, 1}), (std::vector<int>{0, 0}));
+        QCOMPARE(variantsPerSeed(2, 10, {1}), (std::vector<int>{4, 4}));  // wrong count: equal
+        Experiment e;
+        QVERIFY(parse(R"({"seeds": ["../seeds/dodge-and-seek.rules", "../seeds/wanderer.rules"],
+                          "seed_weights": [4, 1]})",
+                      &e)
+                    .empty());
+        QCOMPARE(e.seedWeights, (std::vector<double>{4, 1}));
+        QCOMPARE(experimentToJson(e)["seed_weights"].size(), std::size_t(2));
+        const std::string wrong =
+            parse(R"({"seeds": ["../seeds/wanderer.rules"], "seed_weights": [1, 2]})").join("x");
+        QVERIFY2(wrong.find("2 weights for 1 seeds") != std::string::npos, wrong.c_str());
+        QVERIFY(parse(R"({"seeds": ["../seeds/wanderer.rules"], "seed_weights": [0]})")
+                    .join("x")
+                    .find("at least one weight") != std::string::npos);
+        QVERIFY(parse(R"({"seed_weights": [-1]})").join("x").find("each value must be in") !=
+                std::string::npos);
+        QVERIFY(!experimentToJson(Experiment{}).contains("seed_weights"));
     }
 
     void unknownKeysAreNamed() {
