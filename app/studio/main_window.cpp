@@ -12,6 +12,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QMenuBar>
+#include <QMenu>
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QScreen>
@@ -123,6 +124,27 @@ void MainWindow::setSeeds(const QStringList& files, const std::vector<double>& w
     setExperiment(e, experimentPath_);
 }
 
+bool MainWindow::saveRuleSetAs(const core::RuleSet& rs, const QString& name,
+                               const QString& path) {
+    QString p = path;
+    if (p.isEmpty())
+        p = QFileDialog::getSaveFileName(this, "Save rule set", name + ".rules",
+                                         "Rule sets (*.rules)");
+    if (p.isEmpty()) return false;
+    if (!p.endsWith(".rules")) p += ".rules";
+    try {
+        // Statistics included: the file reads back as this very rule set.
+        core::writeFileAtomic(p.toStdString(),
+                              "# " + name.toStdString() + " of experiment '" + experiment_.name +
+                                  "'\n" + core::printRuleSet(rs));
+    } catch (const std::exception& e) {
+        QMessageBox::warning(this, "Save rule set", QString::fromUtf8(e.what()));
+        return false;
+    }
+    statusBar()->showMessage("Saved " + p, 5000);
+    return true;
+}
+
 RuleEditorWindow* MainWindow::newEditor() {
     auto* w = new RuleEditorWindow(this);
     w->setAttribute(Qt::WA_DeleteOnClose);
@@ -185,6 +207,13 @@ void MainWindow::buildActions() {
             return;
         }
         editRuleSet(last_.champion.rules, QString("champion-g%1").arg(last_.champion.generation));
+    });
+    file->addAction("Save the c&hampion as…", this, [this] {
+        if (!haveUpdate_ || last_.champion.generation < 0) {
+            statusBar()->showMessage("No champion yet: run at least one checkpoint", 4000);
+            return;
+        }
+        saveRuleSetAs(last_.champion.rules, QString("champion-g%1").arg(last_.champion.generation));
     });
     file->addSeparator();
     seedsAct_ = file->addAction("Add &seed rule sets…", this, &MainWindow::chooseSeeds);
@@ -273,7 +302,20 @@ void MainWindow::buildLayout() {
         if (const core::MemberSummary* m = population_->member(i.row()))
             editRuleSet(m->ruleSet, QString::fromStdString(m->name));
     });
-    populationView_->setToolTip("Choose a row to watch it; double-click to open it in the editor");
+    populationView_->setToolTip(
+        "Choose a row to watch it; double-click to open it in the editor; right-click for more");
+    populationView_->setContextMenuPolicy(Qt::CustomContextMenu);
+    connect(populationView_, &QWidget::customContextMenuRequested, this, [this](const QPoint& at) {
+        const core::MemberSummary* m = population_->member(populationView_->indexAt(at).row());
+        if (!m) return;
+        const core::RuleSet rs = m->ruleSet;
+        const QString name = QString::fromStdString(m->name);
+        QMenu menu;
+        menu.addAction("Watch " + name, this, [this] { watch("selected"); });
+        menu.addAction("Open in the editor", this, [this, rs, name] { editRuleSet(rs, name); });
+        menu.addAction("Save as…", this, [this, rs, name] { saveRuleSetAs(rs, name); });
+        menu.exec(populationView_->viewport()->mapToGlobal(at));
+    });
 
     auto* popBox = new QWidget;
     auto* popLayout = new QVBoxLayout(popBox);

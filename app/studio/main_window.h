@@ -52,6 +52,9 @@ public:
     SeedComposer* seedComposer() const { return composer_; }
     /// Runs a rule set from the editor for one trial on the connected robot.
     void deployFromEditor(const core::RuleSet& rs, const QString& name);
+    /// Saves a member's or the champion's rules (statistics included) as a .rules file; asks
+    /// for the file when `path` is empty. False when not saved.
+    bool saveRuleSetAs(const core::RuleSet& rs, const QString& name, const QString& path = {});
     /// Opens a member's or the champion's rules in a new editor window, not yet saved.
     RuleEditorWindow* editRuleSet(const core::RuleSet& rs, const QString& name);
 

@@ -283,6 +283,15 @@ private slots:
         QVERIFY(done.wait(60000));
         QTRY_COMPARE(w.populationModel()->rowCount(), 10);
         QTRY_COMPARE(w.chart()->figurePointCount(), 2);
+        QAbstractItemModelTester tester(w.populationModel(),
+                                        QAbstractItemModelTester::FailureReportingMode::QtTest);
+        // Any member saves as a rule file that reads back as that very rule set.
+        const core::MemberSummary* m = w.populationModel()->member(3);
+        const QString saved = tmp.filePath("member.rules");
+        QVERIFY(w.saveRuleSetAs(m->ruleSet, QString::fromStdString(m->name), saved));
+        const core::ParseResult back = core::parseRuleFile(saved.toStdString());
+        QVERIFY(back.ok());
+        QCOMPARE(back.ruleSet, m->ruleSet);
         QVERIFY(!w.player()->trace().steps.empty());
         w.close();
     }
