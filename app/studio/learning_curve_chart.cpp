@@ -32,14 +32,19 @@ LearningCurveChart::LearningCurveChart(QWidget* parent) : QChartView(parent) {
     chart->legend()->setAlignment(Qt::AlignBottom);
     // Short legend names: the chart shares the window's width with the population table.
     fig2_ = line("Figure 2: success (%)", QColor(30, 90, 200), 2.6);
+    fig2_->setProperty("shortName", "Fig. 2 %");
     fig2Points_ = new QScatterSeries;
     fig2Points_->setMarkerSize(8);
     fig2Points_->setColor(QColor(30, 90, 200));
     fig2Points_->setBorderColor(Qt::white);
     best_ = line("Best fitness", QColor(220, 120, 30), 1.6);
+    best_->setProperty("shortName", "Best");
     mean_ = line("Mean fitness", QColor(140, 140, 140), 1.4);
+    mean_->setProperty("shortName", "Mean");
     paperStart_ = line("Paper 72.5 %", QColor(30, 90, 200, 110), 1.2, Qt::DashLine);
+    paperStart_->setProperty("shortName", "72.5");
     paperBest_ = line("Paper 93.5 %", QColor(30, 150, 60, 140), 1.2, Qt::DashLine);
+    paperBest_->setProperty("shortName", "93.5");
     // Generations where a person put an edited rule set into the run: a mark on the top edge.
     edits_ = new QScatterSeries;
     edits_->setName("Edited by hand");
@@ -133,6 +138,9 @@ void LearningCurveChart::setBaselines(const std::vector<core::BaselineScore>& ba
                                              : "reads the virtual sensors, like rules";
         auto* s = line(QString("%1 %2 %").arg(name).arg(rate, 0, 'f', 1), colours[i % 2], 1.4,
                        Qt::DotLine);
+        s->setProperty(
+            "shortName",
+            QString("%1 %2").arg(name.section(' ', 0, 0).section('-', 0, 0)).arg(rate, 0, 'f', 0));
         const int trials = b.summary.trials;
         const QString id = QString::fromStdString(b.name);
         connect(s, &QLineSeries::hovered, this, [=](const QPointF&, bool state) {
@@ -150,6 +158,7 @@ void LearningCurveChart::setBaselines(const std::vector<core::BaselineScore>& ba
         s->attachAxis(x_);
         s->attachAxis(yPercent_);
         baselineLines_.push_back(s);
+        updateLegendNames();
     }
     redraw();
 }
@@ -166,6 +175,21 @@ void LearningCurveChart::setPaperOverlay(bool on) {
 
 int LearningCurveChart::figurePointCount() const {
     return static_cast<int>(fig2Points_->count());
+}
+
+void LearningCurveChart::resizeEvent(QResizeEvent* e) {
+    QChartView::resizeEvent(e);
+    updateLegendNames();
+}
+
+void LearningCurveChart::updateLegendNames() {
+    // A narrow chart cannot fit the long names in one legend row: short ones, full on hover.
+    const bool narrow = width() < 760;
+    for (QAbstractSeries* s : chart()->series()) {
+        if (!s->property("shortName").isValid()) continue;
+        if (!s->property("fullName").isValid()) s->setProperty("fullName", s->name());
+        s->setName(s->property(narrow ? "shortName" : "fullName").toString());
+    }
 }
 
 void LearningCurveChart::setInterventions(const std::vector<int>& generations) {

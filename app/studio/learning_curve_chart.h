@@ -47,8 +47,12 @@ public:
     /// Writes the data as CSV (the run directory's curve.csv format).
     bool exportCsv(const QString& path) const;
 
+protected:
+    void resizeEvent(QResizeEvent* e) override;
+
 private:
     void redraw();
+    void updateLegendNames();
 
     std::vector<core::GenerationRecord> curve_;
     int generations_ = 50;

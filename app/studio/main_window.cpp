@@ -11,8 +11,8 @@
 #include <QGuiApplication>
 #include <QHeaderView>
 #include <QLabel>
-#include <QMenuBar>
 #include <QMenu>
+#include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QScreen>
@@ -124,8 +124,7 @@ void MainWindow::setSeeds(const QStringList& files, const std::vector<double>& w
     setExperiment(e, experimentPath_);
 }
 
-bool MainWindow::saveRuleSetAs(const core::RuleSet& rs, const QString& name,
-                               const QString& path) {
+bool MainWindow::saveRuleSetAs(const core::RuleSet& rs, const QString& name, const QString& path) {
     QString p = path;
     if (p.isEmpty())
         p = QFileDialog::getSaveFileName(this, "Save rule set", name + ".rules",
@@ -134,9 +133,9 @@ bool MainWindow::saveRuleSetAs(const core::RuleSet& rs, const QString& name,
     if (!p.endsWith(".rules")) p += ".rules";
     try {
         // Statistics included: the file reads back as this very rule set.
-        core::writeFileAtomic(p.toStdString(),
-                              "# " + name.toStdString() + " of experiment '" + experiment_.name +
-                                  "'\n" + core::printRuleSet(rs));
+        core::writeFileAtomic(p.toStdString(), "# " + name.toStdString() + " of experiment '" +
+                                                   experiment_.name + "'\n" +
+                                                   core::printRuleSet(rs));
     } catch (const std::exception& e) {
         QMessageBox::warning(this, "Save rule set", QString::fromUtf8(e.what()));
         return false;
