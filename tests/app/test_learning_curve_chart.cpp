@@ -47,12 +47,17 @@ private slots:
         QVERIFY(!chart.paperOverlay());
     }
 
+    static QString full(QAbstractSeries* s) {
+        const QVariant f = s->property("fullName");
+        return f.isValid() ? f.toString() : s->name();
+    }
+
     void baselinesAreLabelledLinesThatToggle() {
         app::LearningCurveChart chart;
         auto baselineSeries = [&] {
             QList<QLineSeries*> out;
             for (QAbstractSeries* s : chart.chart()->series())
-                if (s->name().startsWith("Gap seeker") || s->name().startsWith("Side-aware"))
+                if (full(s).startsWith("Gap seeker") || full(s).startsWith("Side-aware"))
                     out.append(static_cast<QLineSeries*>(s));
             return out;
         };
@@ -63,8 +68,11 @@ private slots:
         chart.setBaselines({gap, side});
         auto lines = baselineSeries();
         QCOMPARE(lines.size(), 2);
-        QCOMPARE(lines[0]->name(), QString("Gap seeker 88.5 %"));
-        QCOMPARE(lines[1]->name(), QString("Side-aware 80.0 %"));
+        QCOMPARE(full(lines[0]), QString("Gap seeker 88.5 %"));
+        QCOMPARE(full(lines[1]), QString("Side-aware 80.0 %"));
+        // A narrow chart (this one is not shown: default size) uses the short legend names.
+        QCOMPARE(lines[0]->name(), QString("Gap 89"));
+        QCOMPARE(lines[1]->name(), QString("Side 80"));
         QCOMPARE(lines[1]->count(), 2);
         QCOMPARE(lines[1]->at(0).y(), 80.0);
         // Setting them again replaces rather than adds.

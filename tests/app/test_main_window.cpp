@@ -160,6 +160,12 @@ private slots:
         QSignalSpy records(&c, &app::LearnerController::generationFinished);
         QSignalSpy done(&c, &app::LearnerController::runFinished);
         QSignalSpy edited(&c, &app::LearnerController::intervened);
+        // The chart as the main window wires it: records, and a mark per intervention.
+        app::LearningCurveChart chart;
+        connect(&c, &app::LearnerController::generationFinished, &chart,
+                [&](const app::GenerationUpdate& u) { chart.addRecord(u.record, u.generations); });
+        connect(&c, &app::LearnerController::intervened, &chart,
+                [&](int g, const QString&) { chart.markIntervention(g); });
         QString err;
         QVERIFY2(c.start(e, tmp.filePath("live"), &err), qPrintable(err));
         QVERIFY(records.wait(30000));  // generation 0 done
@@ -177,6 +183,13 @@ private slots:
         QVERIFY(done.wait(60000));
         QCOMPARE(edited.count(), 2);
         QCOMPARE(edited.first().at(0).toInt(), next);
+        QCOMPARE(chart.interventions(), (std::vector<int>{next, next}));
+        if (const QByteArray shot = qgetenv("SAMUEL_SCREENSHOT"); !shot.isEmpty()) {
+            chart.resize(900, 420);
+            chart.show();
+            QTest::qWait(300);
+            chart.grab().save(QString::fromLocal8Bit(shot));
+        }
         const auto record =
             core::loadInterventions(tmp.filePath("live/interventions.json").toStdString());
         QCOMPARE(int(record.size()), 2);
