@@ -5,6 +5,8 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QMenu>
+#include <QShortcut>
 #include <QSlider>
 #include <QSpinBox>
 #include <QSplitter>
@@ -38,6 +40,7 @@ EpisodePlayer::EpisodePlayer(QWidget* parent) : QWidget(parent) {
     room_ = new simview::RoomView;
     ruleModel_ = new editor::RuleSetModel(this);
     ruleTable_ = new QTableView;
+    ruleTable_->setObjectName("watchedRules");
     ruleTable_->setModel(ruleModel_);
     ruleTable_->verticalHeader()->hide();
     ruleTable_->setSelectionMode(QAbstractItemView::NoSelection);
@@ -52,6 +55,30 @@ EpisodePlayer::EpisodePlayer(QWidget* parent) : QWidget(parent) {
     ruleTable_->horizontalHeader()->setSectionResizeMode(editor::RuleSetModel::Fires,
                                                          QHeaderView::ResizeToContents);
     ruleTable_->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    // A rule of the watched set opens it in the editor, at that rule.
+    ruleTable_->setToolTip("Double-click (or F2, or right-click) a rule to edit the rule set");
+    auto edit = [this](int row) {
+        if (row >= 0 && row < int(rules_.rules.size()))
+            emit editRequested(rules_, title_->text(), row);
+    };
+    connect(ruleTable_, &QAbstractItemView::doubleClicked, this,
+            [edit](const QModelIndex& i) { edit(i.row()); });
+    connect(ruleTable_, &QAbstractItemView::activated, this,
+            [edit](const QModelIndex& i) { edit(i.row()); });
+    auto* f2 = new QShortcut(QKeySequence(Qt::Key_F2), ruleTable_);
+    f2->setContext(Qt::WidgetShortcut);
+    connect(f2, &QShortcut::activated, this, [this, edit] {
+        edit(ruleTable_->currentIndex().isValid() ? ruleTable_->currentIndex().row() : 0);
+    });
+    ruleTable_->setContextMenuPolicy(Qt::CustomContextMenu);
+    connect(ruleTable_, &QWidget::customContextMenuRequested, this, [this, edit](const QPoint& at) {
+        const int row = ruleTable_->indexAt(at).row();
+        if (row < 0) return;
+        QMenu menu;
+        menu.addAction(QString("Open in the editor at rule %1").arg(row + 1), this,
+                       [edit, row] { edit(row); });
+        menu.exec(ruleTable_->viewport()->mapToGlobal(at));
+    });
 
     sensors_ = new QTableWidget(int(core::kAttrCount) + 2, 2);
     sensors_->setHorizontalHeaderLabels({"Virtual sensor", "Value"});

@@ -74,6 +74,12 @@ MainWindow::MainWindow(QWidget* parent)
             "Run finished — " + line + " — results in " + controller_->runDirectory(), 0);
     });
     connect(player_, &EpisodePlayer::watchRequested, this, &MainWindow::watch);
+    connect(player_, &EpisodePlayer::editRequested, this,
+            [this](const core::RuleSet& rs, const QString& who, int rule) {
+                RuleEditorWindow* w = editRuleSet(rs, who);
+                w->showView(1);
+                w->highlightRule(rule);
+            });
     connect(controller_, &LearnerController::intervened, this, [this](int g, const QString& what) {
         chart_->markIntervention(g);
         statusBar()->showMessage(what + " (recorded in interventions.json)", 8000);

@@ -2,6 +2,7 @@
 // records and the chart gains points; pause, resume and stop; stop leaves no thread.
 #include <QAbstractItemModelTester>
 #include <QListWidget>
+#include <QTableView>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -11,7 +12,10 @@
 #include "app/studio/learning_curve_chart.h"
 #include "app/studio/main_window.h"
 #include "app/studio/population_model.h"
+#include "app/studio/rule_editor_window.h"
 #include "app/studio/seed_composer.h"
+#include "editor/rule_set_document.h"
+#include "editor/rule_table_view.h"
 #include "learn/run_directory.h"
 #include "resources.h"
 #include "rules/rule_text.h"
@@ -101,6 +105,24 @@ private slots:
             QString::fromStdString(core::resourcePath("experiments/paper.experiment.json")), true));
         QVERIFY(w.seedProblems().isEmpty());
         QVERIFY(start->isEnabled());
+    }
+
+    void aRuleOfTheWatchedSetOpensTheEditorThere() {
+        app::MainWindow w;
+        auto* rules = w.player()->findChild<QTableView*>("watchedRules");
+        QVERIFY(rules && rules->model()->rowCount() >= 3);
+        QSignalSpy asked(w.player(), &app::EpisodePlayer::editRequested);
+        emit rules->doubleClicked(rules->model()->index(2, 1));
+        QCOMPARE(asked.count(), 1);
+        QCOMPARE(asked.first().at(2).toInt(), 2);
+        app::RuleEditorWindow* ed = nullptr;
+        for (QWidget* top : QApplication::topLevelWidgets())
+            if (auto* e = qobject_cast<app::RuleEditorWindow*>(top)) ed = e;
+        QVERIFY(ed);
+        ed->setAskBeforeDiscarding(false);
+        QCOMPARE(ed->table()->currentRow(), 2);
+        QCOMPARE(ed->document()->ruleCount(), rules->model()->rowCount());
+        ed->close();
     }
 
     void seedComposerListsMeasuresWeighsAndReorders() {
