@@ -10,6 +10,15 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SAMUEL_WITH_QT "Build the Qt parts (GUI, Qt tests); OFF builds and tests the core alone" ON)
 option(SAMUEL_WERROR "Treat compiler warnings as errors" OFF)
 option(SAMUEL_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+set(SAMUEL_SANITIZE "" CACHE STRING
+    "Build everything with these sanitizers, e.g. address,undefined or thread (presets asan, tsan)")
+
+if(SAMUEL_SANITIZE)
+  # Whole program, so every library the tests reach is instrumented; fail on the first report.
+  add_compile_options(-fsanitize=${SAMUEL_SANITIZE} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${SAMUEL_SANITIZE})
+endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
