@@ -14,8 +14,8 @@ namespace samuel::editor {
 /// first redo does nothing; table edits are applied by their first redo.
 class TextStep : public QUndoCommand {
 public:
-    TextStep(RuleSetDocument* doc, int pos, QString removed, QString added, bool applied, bool typing,
-             const QString& label)
+    TextStep(RuleSetDocument* doc, int pos, QString removed, QString added, bool applied,
+             bool typing, const QString& label)
         : QUndoCommand(label),
           d_(doc),
           pos_(pos),
@@ -74,7 +74,11 @@ RuleSetDocument::RuleSetDocument(QObject* parent)
     reparse();
 }
 
-RuleSetDocument::~RuleSetDocument() = default;
+RuleSetDocument::~RuleSetDocument() {
+    // The children die after this object's members: nothing they emit may reach us then.
+    disconnect(doc_, nullptr, this, nullptr);
+    disconnect(stack_, nullptr, nullptr, nullptr);
+}
 
 void RuleSetDocument::load(const QString& text) {
     applying_ = true;

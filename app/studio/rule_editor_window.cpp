@@ -146,6 +146,12 @@ RuleEditorWindow::RuleEditorWindow(QWidget* parent) : QMainWindow(parent) {
     updateTitle();
 }
 
+RuleEditorWindow::~RuleEditorWindow() {
+    // The document outlives this object's own part of the destruction: cut its signals first.
+    disconnect(doc_, nullptr, this, nullptr);
+    disconnect(doc_->undoStack(), nullptr, this, nullptr);
+}
+
 QString RuleEditorWindow::newRuleSetText() {
     return "ruleset \"new\"\n\n# IF <sensor> <comparison> <value> AND ... THEN "
            "speed = <in/s> AND turn = <deg/s>\nIF forward_sonar >= 24 THEN speed = 5 AND turn = "

@@ -26,6 +26,7 @@ class RuleEditorWindow : public QMainWindow {
     Q_OBJECT
 public:
     explicit RuleEditorWindow(QWidget* parent = nullptr);
+    ~RuleEditorWindow() override;
 
     /// The text a new rule set starts from: a reminder of the syntax and one rule.
     static QString newRuleSetText();

@@ -20,21 +20,13 @@
 #include "resources.h"
 #include "rules/rule_text.h"
 #include "sim/baselines.h"
+#include "small_experiment.h"
 
 using namespace samuel;
 
 namespace {
 core::Experiment small(int generations) {
-    core::Experiment e =
-        core::loadExperiment(core::resourcePath("experiments/paper.experiment.json"));
-    e.ga.populationSize = 10;
-    e.ga.trialsPerEvaluation = 4;
-    e.ga.generations = generations;
-    e.protocol.every = 2;
-    e.protocol.candidates = 2;
-    e.protocol.screenTrials = 6;
-    e.protocol.finalTrials = 10;
-    return e;
+    return test::smallExperiment(10, 4, generations);
 }
 }  // namespace
 

@@ -23,6 +23,7 @@
 #include "learn/learner.h"
 #include "resources.h"
 #include "rules/rule_text.h"
+#include "small_experiment.h"
 
 using namespace samuel;
 
@@ -136,14 +137,7 @@ private slots:
         QTemporaryDir tmp;
         app::MainWindow mw;
         // A small experiment of its own, so generation 0 takes a moment.
-        core::Experiment e =
-            core::loadExperiment(core::resourcePath("experiments/paper.experiment.json"));
-        e.ga.populationSize = 8;
-        e.ga.trialsPerEvaluation = 3;
-        e.ga.generations = 0;
-        e.protocol.candidates = 2;
-        e.protocol.screenTrials = 4;
-        e.protocol.finalTrials = 6;
+        const core::Experiment e = test::smallExperiment(8, 3, 0, 5, 2, 4, 6);
         const QString expPath = tmp.filePath("small.experiment.json");
         core::writeFileAtomic(expPath.toStdString(), core::experimentToJson(e).dump());
         QVERIFY(mw.openExperiment(expPath, true));

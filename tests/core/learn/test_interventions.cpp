@@ -9,20 +9,13 @@
 #include "learn/learner.h"
 #include "resources.h"
 #include "rules/rule_text.h"
+#include "small_experiment.h"
 
 using namespace samuel::core;
 
 namespace {
 Experiment small() {
-    Experiment e = loadExperiment(resourcePath("experiments/paper.experiment.json"));
-    e.ga.populationSize = 10;
-    e.ga.trialsPerEvaluation = 5;
-    e.ga.generations = 5;
-    e.protocol.every = 2;
-    e.protocol.candidates = 2;
-    e.protocol.screenTrials = 6;
-    e.protocol.finalTrials = 12;
-    return e;
+    return samuel::test::smallExperiment(10, 5, 5, 2, 2, 6, 12);
 }
 
 std::vector<Intervention> edits() {

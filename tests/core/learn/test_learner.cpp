@@ -7,20 +7,13 @@
 #include "learn/run_directory.h"
 #include "resources.h"
 #include "rules/rule_text.h"
+#include "small_experiment.h"
 
 using namespace samuel::core;
 
 namespace {
 Experiment small() {
-    Experiment e = loadExperiment(resourcePath("experiments/paper.experiment.json"));
-    e.ga.populationSize = 12;
-    e.ga.trialsPerEvaluation = 6;
-    e.ga.generations = 6;
-    e.protocol.every = 3;
-    e.protocol.candidates = 3;
-    e.protocol.screenTrials = 10;
-    e.protocol.finalTrials = 20;
-    return e;
+    return samuel::test::smallExperiment(12, 6, 6, 3, 3, 10, 20);
 }
 std::vector<GenerationRecord> runAll(Learner& l) {
     while (!l.finished()) l.step();

@@ -6,6 +6,7 @@
 #include "learn/learner.h"
 #include "learn/ledger.h"
 #include "resources.h"
+#include "small_experiment.h"
 
 using namespace samuel::core;
 
@@ -39,15 +40,8 @@ const LedgerRow* find(const std::vector<LedgerRow>& rows, int g, const std::stri
 }
 
 Experiment small() {
-    Experiment e = loadExperiment(resourcePath("experiments/paper.experiment.json"));
-    e.ga.populationSize = 10;
-    e.ga.trialsPerEvaluation = 5;
-    e.ga.generations = 4;
+    Experiment e = samuel::test::smallExperiment(10, 5, 4, 2, 2, 5, 10);
     e.ga.pairedParents = true;
-    e.protocol.every = 2;
-    e.protocol.candidates = 2;
-    e.protocol.screenTrials = 5;
-    e.protocol.finalTrials = 10;
     return e;
 }
 
