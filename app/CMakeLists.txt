@@ -24,6 +24,7 @@ if(SAMUEL_WITH_QT)
     studio/robot_panel.cpp
     studio/test_drive_panel.cpp
     studio/seed_composer.cpp
+    studio/rule_reference_dialog.cpp
     studio/episode_player.cpp
     studio/main_window.cpp
   )

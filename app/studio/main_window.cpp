@@ -35,6 +35,7 @@
 #include "app/studio/population_model.h"
 #include "app/studio/robot_panel.h"
 #include "app/studio/rule_editor_window.h"
+#include "app/studio/rule_reference_dialog.h"
 #include "app/studio/seed_composer.h"
 #include "resources.h"
 #include "rules/rule_text.h"
@@ -265,6 +266,11 @@ void MainWindow::buildActions() {
             [this](bool on) { player_->roomView()->setShowRegions(on); });
 
     QMenu* help = menuBar()->addMenu("&Help");
+    help->addAction("&Rule language", QKeySequence::HelpContents, this, [this] {
+        auto* d = new RuleReferenceDialog(this);
+        d->setAttribute(Qt::WA_DeleteOnClose);
+        d->show();
+    });
     help->addAction("&About Samuel Studio", this, [this] {
         QMessageBox::about(
             this, "About Samuel Studio",

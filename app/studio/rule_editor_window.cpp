@@ -15,6 +15,7 @@
 #include <QTextDocument>
 #include <QUndoStack>
 
+#include "app/studio/rule_reference_dialog.h"
 #include "app/studio/test_drive_panel.h"
 #include "editor/rule_set_document.h"
 #include "editor/rule_table_view.h"
@@ -140,6 +141,12 @@ RuleEditorWindow::RuleEditorWindow(QWidget* parent) : QMainWindow(parent) {
         ->setToolTip("Run the rule set on test trials of the current experiment in the background");
     runMenu->addAction(dock->toggleViewAction());
     QMenu* view = menuBar()->addMenu("&View");
+    QMenu* help = menuBar()->addMenu("&Help");
+    help->addAction("&Rule language", QKeySequence::HelpContents, this, [this] {
+        auto* d = new RuleReferenceDialog(this);
+        d->setAttribute(Qt::WA_DeleteOnClose);
+        d->show();
+    });
     view->addAction("&Text", QKeySequence(Qt::CTRL | Qt::Key_1), this, [this] { showView(0); });
     view->addAction("Ta&ble", QKeySequence(Qt::CTRL | Qt::Key_2), this, [this] { showView(1); });
     resize(900, 700);

@@ -13,6 +13,7 @@
 #include "app/studio/main_window.h"
 #include "app/studio/population_model.h"
 #include "app/studio/rule_editor_window.h"
+#include "app/studio/rule_reference_dialog.h"
 #include "app/studio/test_drive_panel.h"
 #include "editor/interval_editor.h"
 #include "editor/rule_set_document.h"
@@ -88,6 +89,35 @@ private slots:
         emit w2->useAsSeed(mine);  // once only
         QCOMPARE(mw.experiment().seedFiles.size(), before + 1);
         w2->close();
+    }
+
+    void ruleReferenceComesFromTheAttributeTable() {
+        const QString html = app::RuleReferenceDialog::html();
+        for (const auto& a : core::defaultAttributes().attrs) {
+            const QString row = QString(
+                                    "<td><code>%1</code></td><td>%2</td><td align=right>%3</td>"
+                                    "<td align=right>%4</td><td align=right>%5</td>")
+                                    .arg(QString::fromUtf8(a.name.data(), qsizetype(a.name.size())),
+                                         QString::fromUtf8(a.unit.data(), qsizetype(a.unit.size())))
+                                    .arg(a.min)
+                                    .arg(a.max)
+                                    .arg(a.step);
+            QVERIFY2(html.contains(row), qPrintable(row));
+        }
+        // Its example is a valid rule set.
+        const int at = html.indexOf("ruleset \"careful\"");
+        QVERIFY(at > 0);
+        QString example = html.mid(at, html.indexOf("</pre>", at) - at);
+        example.replace("&lt;", "<").replace("&gt;", ">");
+        const core::ParseResult r = core::parseRuleSet(example.toStdString());
+        QVERIFY(r.ok());
+        QCOMPARE(r.ruleSet.rules.size(), std::size_t(4));
+        if (const QByteArray shot = qgetenv("SAMUEL_SCREENSHOT"); !shot.isEmpty()) {
+            app::RuleReferenceDialog d;
+            d.show();
+            QTest::qWait(200);
+            d.grab().save(QString::fromLocal8Bit(shot));
+        }
     }
 
     void testDriveRunsInTheBackgroundAndReplaysWithTheFiringRule() {
