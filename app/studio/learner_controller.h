@@ -1,8 +1,8 @@
 #pragma once
 /// Owns the worker thread that runs the learner. The worker emits values only; requests made
-/// during a run (pause, step, stop, inject a rule set) are queued and applied between
-/// generations. Stopping or destroying the controller mid-run ends cleanly and keeps the run
-/// directory with its last checkpoint.
+/// during a run (pause, step, stop, put an edited rule set into the run) are queued and applied
+/// between generations. Stopping or destroying the controller mid-run ends cleanly and keeps the
+/// run directory with its last checkpoint.
 
 #include <QObject>
 #include <QString>

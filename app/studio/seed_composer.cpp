@@ -89,33 +89,24 @@ SeedComposer::SeedComposer(QWidget* parent) : QWidget(parent) {
     });
 }
 
-SeedComposer::~SeedComposer() {
-    stopWorker();
-}
-
-void SeedComposer::stopWorker() {
-    if (cancel_) cancel_->store(true);
-    if (worker_ && worker_->joinable()) worker_->join();
-    worker_.reset();
-}
+SeedComposer::~SeedComposer() = default;
 
 void SeedComposer::setExperiment(const core::Experiment& e) {
-    stopWorker();
+    worker_.stop();
     experiment_ = e;
     success_.assign(e.seedFiles.size(), -1);
     rebuild();
     // Each seed on the test trials, one after another, off the GUI thread.
     const int token = ++measuring_;
-    cancel_ = std::make_shared<std::atomic<bool>>(false);
-    worker_ = std::make_unique<std::thread>([self = this, token, e, cancel = cancel_] {
-        for (std::size_t i = 0; i < e.seedFiles.size() && !cancel->load(); ++i) {
+    worker_.start([self = this, token, e](const std::atomic<bool>& cancel) {
+        for (std::size_t i = 0; i < e.seedFiles.size() && !cancel; ++i) {
             const core::ParseResult p = core::parseRuleFile(e.seedFiles[i]);
             const double rate = p.ok()
                                     ? core::testOnTrials(e, p.ruleSet, core::Stream::TestLayout200,
-                                                         e.protocol.finalTrials, 1, cancel.get())
+                                                         e.protocol.finalTrials, 1, &cancel)
                                           .successRate()
                                     : -2;  // not measurable
-            if (cancel->load()) return;
+            if (cancel) return;
             QMetaObject::invokeMethod(
                 self, [self, token, i, rate] { self->onMeasured(token, int(i), rate); },
                 Qt::QueuedConnection);

@@ -6,11 +6,9 @@
 
 #include <QStringList>
 #include <QWidget>
-#include <atomic>
-#include <memory>
-#include <thread>
 #include <vector>
 
+#include "app/studio/background_thread.h"
 #include "learn/experiment.h"
 
 class QLabel;
@@ -58,7 +56,6 @@ private:
     void rebuild();
     void updateButtons();
     void emitEdited(QStringList files, std::vector<double> weights);
-    void stopWorker();
     void onMeasured(int generation, int row, double rate);
 
     core::Experiment experiment_;
@@ -66,8 +63,7 @@ private:
     bool editable_ = true;
     bool filling_ = false;  // rebuild() in progress: cell changes are not edits
     int measuring_ = 0;     // numbers measurements, so stale results are dropped
-    std::unique_ptr<std::thread> worker_;
-    std::shared_ptr<std::atomic<bool>> cancel_;
+    BackgroundThread worker_;
 
     QTableWidget* table_;
     QListWidget* preview_;

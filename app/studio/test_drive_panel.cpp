@@ -113,22 +113,14 @@ TestDrivePanel::TestDrivePanel(std::function<core::Experiment()> experiment, QWi
     play_->setEnabled(false);
 }
 
-TestDrivePanel::~TestDrivePanel() {
-    stopWorker();
-}
+TestDrivePanel::~TestDrivePanel() = default;
 
 int TestDrivePanel::trialsWanted() const {
     return trials_->value();
 }
 
-void TestDrivePanel::stopWorker() {
-    if (cancel_) cancel_->store(true);
-    if (worker_ && worker_->joinable()) worker_->join();
-    worker_.reset();
-}
-
 void TestDrivePanel::start(const core::RuleSet& rs, int trials) {
-    stopWorker();
+    worker_.stop();
     rules_ = rs;
     experiment_ = experimentOf_();
     trials_->setValue(trials);
@@ -141,12 +133,11 @@ void TestDrivePanel::start(const core::RuleSet& rs, int trials) {
     run_->setEnabled(false);
     stop_->setEnabled(true);
     const int drive = ++drive_;
-    cancel_ = std::make_shared<std::atomic<bool>>(false);
-    // The worker owns copies and reports through queued calls; the destructor joins it first,
-    // and a deleted panel's queued calls are dropped with it.
-    worker_ = std::make_unique<std::thread>([self = this, drive, rs, e = experiment_, trials,
-                                             cancel = cancel_] {
-        for (int t = 0; t < trials && !cancel->load(); ++t) {
+    // The job owns copies and reports through queued calls; the panel's destructor joins it
+    // first, and a deleted panel's queued calls are dropped with it.
+    worker_.start([self = this, drive, rs, e = experiment_,
+                   trials](const std::atomic<bool>& cancel) {
+        for (int t = 0; t < trials && !cancel; ++t) {
             core::Interpreter controller(rs, e.ga.interpreter);
             const core::EpisodeResult r =
                 core::runTrial(controller, e.task, e.testProfile, driveSeeds(e, t));
@@ -159,7 +150,7 @@ void TestDrivePanel::start(const core::RuleSet& rs, int trials) {
 
 void TestDrivePanel::cancel() {
     if (!running_) return;
-    stopWorker();
+    worker_.stop();
     running_ = false;
     run_->setEnabled(true);
     stop_->setEnabled(false);
@@ -186,8 +177,7 @@ void TestDrivePanel::onResult(int drive, int t, const core::EpisodeResult& r) {
     progress_->setValue(int(results_.size()));
     if (int(results_.size()) == wanted_) {
         running_ = false;
-        if (worker_ && worker_->joinable()) worker_->join();
-        worker_.reset();
+        worker_.stop();  // its loop has ended: this only joins
         run_->setEnabled(true);
         stop_->setEnabled(false);
         emit finished();

@@ -5,12 +5,10 @@
 /// editor highlights the rule that fires at each step.
 
 #include <QWidget>
-#include <atomic>
 #include <functional>
-#include <memory>
-#include <thread>
 #include <vector>
 
+#include "app/studio/background_thread.h"
 #include "learn/experiment.h"
 #include "rules/rule_set.h"
 #include "sim/episode.h"
@@ -63,7 +61,6 @@ signals:
 private:
     void onResult(int generation, int t, const core::EpisodeResult& r);
     void updateSummary();
-    void stopWorker();
 
     std::function<core::Experiment()> experimentOf_;
     core::Experiment experiment_;
@@ -73,8 +70,7 @@ private:
     int wanted_ = 0;
     int drive_ = 0;  // numbers drives, so a late result of a cancelled one is dropped
     bool running_ = false;
-    std::unique_ptr<std::thread> worker_;
-    std::shared_ptr<std::atomic<bool>> cancel_;
+    BackgroundThread worker_;
 
     QSpinBox* trials_;
     QPushButton* run_;

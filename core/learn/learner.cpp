@@ -326,17 +326,6 @@ std::optional<GenerationRecord> Learner::step(const std::atomic<bool>* cancel) {
     return rec;
 }
 
-void Learner::injectRuleSet(std::size_t i, RuleSet rs) {
-    if (i >= population_.size()) throw std::out_of_range("no such member");
-    rs.origin = "injected";
-    population_[i].rules = std::move(rs);
-    population_[i].log = EvaluationLog{};
-    population_[i].breeding = {};  // not its parent's child any more: nothing to screen or credit
-    population_[i].pastTrials = 0;
-    population_[i].pastPayoff = 0;
-    assignRuleIds();
-}
-
 // One field list serves both directions of the checkpoint's curve rows.
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenerationRecord, generation, bestFitness, meanFitness,
                                    worstFitness, meanRules, minRules, maxRules, baseline,

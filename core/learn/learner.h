@@ -98,8 +98,6 @@ public:
     const std::vector<MemberSummary>& lastSummaries() const { return summaries_; }
     /// The instruments: operator ledger, lineages, strengths (ledger.h).
     const Ledger& ledger() const { return ledger_; }
-    /// Replaces member i's rule set between generations (e.g. an edited one from the GUI).
-    void injectRuleSet(std::size_t i, RuleSet rs);
     /// Plans an intervention (intervention.h); it is applied when the step of its generation
     /// begins. One for a generation already evaluated throws std::invalid_argument.
     void planIntervention(Intervention iv);
