@@ -18,6 +18,8 @@ if(SAMUEL_WITH_QT)
   add_library(samuel_app STATIC
     studio/learner_controller.cpp
     studio/learning_curve_chart.cpp
+    studio/chart_export.cpp
+    studio/compare_learners_window.cpp
     studio/population_model.cpp
     studio/instruments_panel.cpp
     studio/rule_editor_window.cpp

@@ -24,9 +24,12 @@ add_library(samuel_core STATIC
   sim/baselines.cpp
   robot/messages.cpp
   robot/stand_in.cpp
+  reference/mlp_policy.cpp
+  reference/reference_learner.cpp
+  reference/reference_run.cpp
 )
 target_include_directories(samuel_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(samuel_core PRIVATE SAMUEL_SOURCE_RESOURCES="${SAMUEL_RESOURCE_DIR}")
 target_link_libraries(samuel_core
   PUBLIC nlohmann_json::nlohmann_json
-  PRIVATE box2d::box2d Eigen3::Eigen TBB::tbb samuel_warnings)
+  PRIVATE box2d::box2d Eigen3::Eigen TBB::tbb Pagmo::pagmo samuel_warnings)

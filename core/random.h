@@ -30,6 +30,7 @@ enum class Stream : std::uint64_t {
     Initial = 8,
     User = 9,
     FreshTest = 10,  ///< the champion's re-test at the end of a run, unseen by any checkpoint
+    ReferenceTrain = 11,  ///< the reference learner's training layouts and its CMA-ES seed
 };
 
 /// Seed derived from a master seed and a path of counters; order matters.

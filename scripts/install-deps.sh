@@ -5,7 +5,7 @@ set -euo pipefail
 
 core_pkgs=(
   build-essential cmake ninja-build ccache pkg-config git
-  libbox2d-dev libeigen3-dev nlohmann-json3-dev libcli11-dev libtbb-dev
+  libbox2d-dev libeigen3-dev nlohmann-json3-dev libcli11-dev libtbb-dev libpagmo-dev
   clang clang-format clang-tidy libclang-rt-14-dev
 )
 gui_pkgs=(

@@ -4,6 +4,7 @@
 
 #include "cli/commands.h"
 #include "learn/run_directory.h"
+#include "reference/reference_run.h"
 #include "rules/rule_text.h"
 
 namespace samuel::app::cli {
@@ -18,21 +19,67 @@ std::string clock(double s) {
         std::snprintf(buf, sizeof buf, "%d:%02d", t / 60, t % 60);
     return buf;
 }
+struct Opts {
+    std::string experiment;
+    std::string out;
+    std::vector<std::string> seeds;
+    std::optional<std::uint64_t> seed;
+    int threads = 0;
+    std::optional<int> generations;
+    bool resume = false;
+    bool quiet = false;
+    std::string interventions;
+};
+
+// The generation loop both learners share: start (or log the resume), step, record, finish.
+template <class L, class Start, class Record, class Finish>
+int runLoop(L& learner, core::RunDirectory& dir, const Opts& o, int last, Start start,
+            Record record, Finish finish) {
+    using namespace core;
+    if (o.resume) {
+        dir.log("resumed at generation " + std::to_string(learner.generation()));
+    } else {
+        const auto baselines = start();
+        if (!o.quiet) {
+            std::string line = "baselines on the Figure-2 test trials:";
+            for (const auto& b : baselines)
+                line += "  " + b.name + " " + percent(b.summary.successRate());
+            std::cerr << line << "\n";
+        }
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    const int first = learner.generation();
+    double lastPoint = -1;
+    for (const auto& r : learner.curve())
+        if (r.checkpoint) lastPoint = r.test200SuccessRate;
+    while (!learner.finished()) {
+        const auto rec = learner.step();
+        const double elapsed =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        record(*rec, elapsed);
+        if (rec->checkpoint) lastPoint = rec->test200SuccessRate;
+        if (!o.quiet) {
+            const int done = rec->generation - first + 1;
+            const double left = elapsed / done * (last - rec->generation);
+            char line[256];
+            std::snprintf(
+                line, sizeof line,
+                "gen %3d/%d  best %.3f  mean %.3f  rules %5.1f  fig2 %s  elapsed %s  left %s",
+                rec->generation, last, rec->bestFitness, rec->meanFitness, rec->meanRules,
+                lastPoint < 0 ? "  -  "
+                              : (std::to_string(int(100 * lastPoint + 0.5)) + " %").c_str(),
+                clock(elapsed).c_str(), clock(left).c_str());
+            std::cerr << line << "\n";
+        }
+    }
+    std::cout << finish() << "\n";
+    return 0;
+}
+
 }  // namespace
 
 Action addLearn(CLI::App& app) {
     auto* cmd = app.add_subcommand("learn", "Run an experiment headless and write a run directory");
-    struct Opts {
-        std::string experiment;
-        std::string out;
-        std::vector<std::string> seeds;
-        std::optional<std::uint64_t> seed;
-        int threads = 0;
-        std::optional<int> generations;
-        bool resume = false;
-        bool quiet = false;
-        std::string interventions;
-    };
     auto o = std::make_shared<Opts>();
     cmd->add_option("--experiment", o->experiment, "Experiment file (*.experiment.json)");
     cmd->add_option("--out", o->out, "Run directory")->required();
@@ -47,63 +94,61 @@ Action addLearn(CLI::App& app) {
     cmd->add_flag("-q,--quiet", o->quiet, "No progress lines");
     return [=]() {
         using namespace core;
-        std::optional<Learner> learner;
         RunDirectory dir(o->out, o->resume);
-        if (o->resume) {
-            if (!o->interventions.empty())
-                throw std::runtime_error(
-                    "--interventions replays into a new run; a resumed run keeps its own");
-            learner.emplace(RunDirectory::resume(o->out, o->threads));
-            dir.log("resumed at generation " + std::to_string(learner->generation()));
-        } else {
+        if (o->resume && !o->interventions.empty())
+            throw std::runtime_error(
+                "--interventions replays into a new run; a resumed run keeps its own");
+        std::optional<Experiment> e;
+        if (!o->resume) {
             if (o->experiment.empty())
                 throw std::runtime_error("--experiment is required (or --resume)");
-            Experiment e = loadExperiment(o->experiment);
-            if (o->seed) e.masterSeed = *o->seed;
-            if (o->generations) e.ga.generations = *o->generations;
-            if (!o->seeds.empty()) e.seedFiles = o->seeds, e.seedWeights.clear();
-            learner.emplace(std::move(e), std::vector<RuleSet>{}, o->threads);
+            e = loadExperiment(o->experiment);
+            if (o->seed) e->masterSeed = *o->seed;
+            if (o->generations) {
+                if (e->learner == LearnerKind::CmaesMlp)
+                    e->reference.generations = *o->generations;
+                else
+                    e->ga.generations = *o->generations;
+            }
+            if (!o->seeds.empty()) e->seedFiles = o->seeds, e->seedWeights.clear();
+        }
+        const bool reference =
+            o->resume ? isReferenceRun(o->out) : e->learner == LearnerKind::CmaesMlp;
+        if (reference) {
+            if (!o->interventions.empty())
+                throw std::runtime_error("--interventions needs a SAMUEL run, not a reference one");
+            auto learner = o->resume ? resumeReferenceRun(o->out, o->threads)
+                                     : ReferenceLearner(std::move(*e), o->threads);
+            return runLoop(
+                learner, dir, *o, learner.experiment().reference.generations,
+                [&] { return startReferenceRun(dir, learner); },
+                [&](const GenerationRecord& r, double t) {
+                    recordReferenceRun(dir, learner, r, t);
+                },
+                [&] {
+                    const TrialSummary fresh = finishReferenceRun(dir, learner);
+                    return referenceChampionLine(learner, fresh) + " -> " +
+                           (dir.path() / "champion.policy.json").string();
+                });
+        }
+        std::optional<Learner> learner;
+        if (o->resume) {
+            learner.emplace(RunDirectory::resume(o->out, o->threads));
+        } else {
+            learner.emplace(std::move(*e), std::vector<RuleSet>{}, o->threads);
             if (!o->interventions.empty())
                 for (Intervention& iv : loadInterventions(o->interventions))
                     learner->planIntervention(std::move(iv));
-            const auto baselines = dir.start(*learner);
-            if (!o->quiet) {
-                std::string line = "baselines on the Figure-2 test trials:";
-                for (const auto& b : baselines)
-                    line += "  " + b.name + " " + percent(b.summary.successRate());
-                std::cerr << line << "\n";
-            }
         }
-        const auto t0 = std::chrono::steady_clock::now();
-        const int first = learner->generation();
-        const int last = learner->experiment().ga.generations;
-        double lastPoint = -1;
-        for (const auto& r : learner->curve())
-            if (r.checkpoint) lastPoint = r.test200SuccessRate;
-        while (!learner->finished()) {
-            const auto rec = learner->step();
-            const double elapsed =
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            dir.record(*learner, *rec, elapsed);
-            if (rec->checkpoint) lastPoint = rec->test200SuccessRate;
-            if (!o->quiet) {
-                const int done = rec->generation - first + 1;
-                const double left = elapsed / done * (last - rec->generation);
-                char line[256];
-                std::snprintf(
-                    line, sizeof line,
-                    "gen %3d/%d  best %.3f  mean %.3f  rules %5.1f  fig2 %s  elapsed %s  left %s",
-                    rec->generation, last, rec->bestFitness, rec->meanFitness, rec->meanRules,
-                    lastPoint < 0 ? "  -  "
-                                  : (std::to_string(int(100 * lastPoint + 0.5)) + " %").c_str(),
-                    clock(elapsed).c_str(), clock(left).c_str());
-                std::cerr << line << "\n";
-            }
-        }
-        const TrialSummary fresh = dir.finish(*learner);
-        std::cout << RunDirectory::championLine(*learner, fresh) << " -> "
-                  << (dir.path() / "champion.rules").string() << "\n";
-        return 0;
+        return runLoop(
+            *learner, dir, *o, learner->experiment().ga.generations,
+            [&] { return dir.start(*learner); },
+            [&](const GenerationRecord& r, double t) { dir.record(*learner, r, t); },
+            [&] {
+                const TrialSummary fresh = dir.finish(*learner);
+                return RunDirectory::championLine(*learner, fresh) + " -> " +
+                       (dir.path() / "champion.rules").string();
+            });
     };
 }
 

@@ -25,7 +25,7 @@ Action addReplay(CLI::App& app) {
     cmd->add_flag("--json", o->json, "Print one JSON object");
     return [=]() {
         const TrialSubject subject = resolveTrialSubject(o->subject);
-        const bool baseline = !subject.controller.empty();
+        const bool baseline = !subject.controller.empty() || subject.policy.has_value();
         core::TrialSeeds seeds;
         seeds.layout = o->layoutSeed;
         seeds.noise = core::deriveSeed(seeds.layout, core::Stream::Noise);

@@ -11,7 +11,7 @@ namespace samuel::app::cli {
 
 Action addTest(CLI::App& app) {
     auto* cmd =
-        app.add_subcommand("test", "Test a rule set (or a baseline controller) on random trials");
+        app.add_subcommand("test", "Test a rule set (or a policy, or a baseline controller) on random trials");
     struct Opts {
         TrialSubjectOptions subject;
         int trials = 200;
@@ -28,8 +28,9 @@ Action addTest(CLI::App& app) {
     cmd->add_flag("--json", o->json, "Print one JSON object");
     cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)");
     return [=]() {
-        if (!o->subject.controller.empty() && o->learn)
-            throw std::runtime_error("--learn needs --rules: a baseline has no strengths");
+        if ((!o->subject.controller.empty() || !o->subject.policy.empty()) && o->learn)
+            throw std::runtime_error(
+                "--learn needs --rules: a baseline or a policy has no strengths");
         TrialSubject subject = resolveTrialSubject(o->subject);
         std::vector<core::TrialSeeds> seeds(o->trials);
         for (int t = 0; t < o->trials; ++t)

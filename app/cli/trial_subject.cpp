@@ -10,9 +10,14 @@ namespace samuel::app::cli {
 
 void addTrialSubjectOptions(CLI::App* cmd, TrialSubjectOptions& o) {
     auto* rules = cmd->add_option("--rules", o.rules, "Rule file");
-    cmd->add_option("--controller", o.controller,
-                    "A hand-coded baseline instead of rules: " + core::baselineNameList())
-        ->excludes(rules);
+    auto* controller =
+        cmd->add_option("--controller", o.controller,
+                        "A hand-coded baseline instead of rules: " + core::baselineNameList())
+            ->excludes(rules);
+    cmd->add_option("--policy", o.policy,
+                    "A reference learner's policy (*.policy.json) instead of rules")
+        ->excludes(rules)
+        ->excludes(controller);
     cmd->add_option("--experiment", o.experiment,
                     "Take the task, the interpreter settings and (without --profile) the test "
                     "profile from this experiment");
@@ -21,8 +26,9 @@ void addTrialSubjectOptions(CLI::App* cmd, TrialSubjectOptions& o) {
 
 TrialSubject resolveTrialSubject(const TrialSubjectOptions& o) {
     const std::string names = core::baselineNameList();
-    if (o.rules.empty() == o.controller.empty())
-        throw std::runtime_error("give --rules FILE or --controller NAME (" + names + ")");
+    if (int(!o.rules.empty()) + int(!o.controller.empty()) + int(!o.policy.empty()) != 1)
+        throw std::runtime_error("give --rules FILE, --policy FILE or --controller NAME (" + names +
+                                 ")");
     if (!o.controller.empty() && !core::makeBaseline(o.controller))
         throw std::runtime_error("unknown controller '" + o.controller + "'; known: " + names);
     TrialSubject s;
@@ -34,15 +40,18 @@ TrialSubject resolveTrialSubject(const TrialSubjectOptions& o) {
         if (o.profileOption && o.profileOption->count() == 0) profileName = e.testProfileName;
     }
     if (!o.rules.empty()) s.rules = core::loadRuleSet(o.rules);
+    if (!o.policy.empty()) s.policy = core::loadPolicy(o.policy);
     s.controller = o.controller;
-    s.name = o.rules.empty() ? o.controller : o.rules;
+    s.name = !o.rules.empty() ? o.rules : !o.policy.empty() ? o.policy : o.controller;
     s.profile = core::loadProfile(profileName);
     return s;
 }
 
 core::EpisodeResult TrialSubject::run(const core::TrialSeeds& seeds, core::Trace* trace) const {
     std::unique_ptr<core::Controller> c;
-    if (controller.empty())
+    if (policy)
+        c = std::make_unique<core::PolicyController>(*policy);
+    else if (controller.empty())
         c = std::make_unique<core::Interpreter>(rules, interpreter);
     else
         c = core::makeBaseline(controller);

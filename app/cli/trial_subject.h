@@ -3,10 +3,12 @@
 /// (task, interpreter settings and profile, from the defaults or an experiment).
 
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
 
 #include "learn/interpreter.h"
 #include "learn/trials.h"
+#include "reference/mlp_policy.h"
 #include "sim/profile.h"
 #include "sim/task.h"
 
@@ -16,19 +18,21 @@ namespace samuel::app::cli {
 struct TrialSubjectOptions {
     std::string rules;
     std::string controller;
+    std::string policy;
     std::string experiment;
     std::string profile = "paper";
     CLI::Option* profileOption = nullptr;  ///< to tell a given --profile from the default
 };
 
-/// Registers --rules, --controller, --experiment and --profile on cmd.
+/// Registers --rules, --policy, --controller, --experiment and --profile on cmd.
 void addTrialSubjectOptions(CLI::App* cmd, TrialSubjectOptions& o);
 
 /// The resolved subject and setting.
 struct TrialSubject {
-    core::RuleSet rules;     ///< empty when a baseline runs
-    std::string controller;  ///< the baseline's name, empty when rules run
-    std::string name;        ///< the rule file or the baseline, for output
+    core::RuleSet rules;                    ///< empty when a baseline or a policy runs
+    std::optional<core::MlpPolicy> policy;  ///< a reference learner's policy, when given
+    std::string controller;                 ///< the baseline's name, empty when rules run
+    std::string name;                       ///< the rule file or the baseline, for output
     core::Task task;
     core::InterpreterOptions interpreter;
     core::Profile profile;

@@ -236,6 +236,7 @@ void EpisodePlayer::watch(const core::RuleSet& rs, const QString& who, std::uint
 void EpisodePlayer::watch(const core::RuleSet& rs, const QString& who) {
     rules_ = rs;
     baseline_.clear();
+    policy_.reset();
     title_->setText(who);
     ruleModel_->setRuleSet(rs);
     rerun();
@@ -251,6 +252,16 @@ void EpisodePlayer::watchBaseline(const std::string& name, const QString& who) {
     if (!core::makeBaseline(name)) return;
     rules_ = core::RuleSet{};
     baseline_ = name;
+    policy_.reset();
+    title_->setText(who);
+    ruleModel_->setRuleSet(rules_);
+    rerun();
+}
+
+void EpisodePlayer::watchPolicy(const core::MlpPolicy& policy, const QString& who) {
+    rules_ = core::RuleSet{};
+    baseline_.clear();
+    policy_ = policy;
     title_->setText(who);
     ruleModel_->setRuleSet(rules_);
     rerun();
@@ -261,7 +272,10 @@ void EpisodePlayer::rerun() {
     const core::TrialSeeds seeds = core::trialSeeds(experiment_.masterSeed, core::Stream::User,
                                                     {std::uint64_t(seedBox_->value())});
     trace_ = core::Trace{};
-    if (auto baseline = baseline_.empty() ? nullptr : core::makeBaseline(baseline_))
+    if (policy_) {
+        core::PolicyController controller(*policy_);
+        core::runTrial(controller, experiment_.task, experiment_.testProfile, seeds, &trace_);
+    } else if (auto baseline = baseline_.empty() ? nullptr : core::makeBaseline(baseline_))
         core::runTrial(*baseline, experiment_.task, experiment_.testProfile, seeds, &trace_);
     else
         core::runTrial(rules_, experiment_.task, experiment_.testProfile, seeds,

@@ -6,8 +6,10 @@
 #include <QStringList>
 #include <QWidget>
 #include <cstdint>
+#include <optional>
 
 #include "learn/experiment.h"
+#include "reference/mlp_policy.h"
 #include "sim/episode.h"
 
 class QLabel;
@@ -47,6 +49,8 @@ public:
     void setWatchChoice(const QString& what);
     /// Watches a hand-coded baseline (core::makeBaseline name) on the current trial seed.
     void watchBaseline(const std::string& name, const QString& who);
+    /// Watches a reference learner's policy on the current trial seed.
+    void watchPolicy(const core::MlpPolicy& policy, const QString& who);
 
     void play();
     void pause();
@@ -72,7 +76,8 @@ private:
 
     core::Experiment experiment_;
     core::RuleSet rules_;
-    std::string baseline_;  ///< when set, the baseline replaces rules_
+    std::string baseline_;                   ///< when set, the baseline replaces rules_
+    std::optional<core::MlpPolicy> policy_;  ///< when set, the policy replaces rules_
     core::Trace trace_;
     int step_ = 0;
     bool autoPlay_ = false;

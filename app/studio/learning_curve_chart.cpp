@@ -5,10 +5,10 @@
 #include <QLineSeries>
 #include <QPainter>
 #include <QScatterSeries>
-#include <QSvgGenerator>
 #include <QToolTip>
 #include <QValueAxis>
 
+#include "app/studio/chart_export.h"
 #include "learn/run_directory.h"
 
 namespace samuel::app {
@@ -239,17 +239,7 @@ void LearningCurveChart::redraw() {
 
 bool LearningCurveChart::exportImage(const QString& path) {
     redraw();
-    if (path.endsWith(".svg", Qt::CaseInsensitive)) {
-        QSvgGenerator svg;
-        svg.setFileName(path);
-        svg.setSize(size());
-        svg.setViewBox(rect());
-        svg.setTitle("Samuel Studio learning curve");
-        QPainter p(&svg);
-        render(&p);
-        return p.end();
-    }
-    return grab().save(path);
+    return exportWidgetImage(this, path, "Samuel Studio learning curve");
 }
 
 bool LearningCurveChart::exportCsv(const QString& path) const {

@@ -10,6 +10,7 @@
 #include <QTimer>
 #include <cstdio>
 
+#include "app/studio/compare_learners_window.h"
 #include "app/studio/learning_curve_chart.h"
 #include "app/studio/main_window.h"
 #include "app/studio/rule_editor_window.h"
@@ -54,8 +55,16 @@ int main(int argc, char** argv) {
                              "With --edit: test-drive the rule set on N test trials (with "
                              "--screenshot: once done, watching its first failure).",
                              "n");
-    cli.addOptions(
-        {run, out, exitWhenDone, threads, watch, shot, shotAt, shotDelay, tab, edit, drive});
+    QCommandLineOption policy("policy", "Watch a reference learner's policy file in the room view.",
+                              "file");
+    QCommandLineOption compare("compare",
+                               "Open Compare learners with this run directory (repeat for more; "
+                               "with --screenshot: save that window and exit).",
+                               "dir");
+    QCommandLineOption compareAxis(
+        "compare-axis", "Compare learners' x axis: episodes or generations.", "axis", "episodes");
+    cli.addOptions({run, out, exitWhenDone, threads, watch, shot, shotAt, shotDelay, tab, edit,
+                    drive, policy, compare, compareAxis});
     cli.process(app);
 
     samuel::app::MainWindow w;
@@ -124,6 +133,31 @@ int main(int argc, char** argv) {
             return 1;
         }
         tabs->setCurrentIndex(std::max(0, int(names.indexOf(name))));
+    }
+    if (cli.isSet(compare)) {
+        auto* cmp = w.compareLearners(cli.values(compare));
+        const QString axis = cli.value(compareAxis).toLower();
+        if (axis != "episodes" && axis != "generations") {
+            std::fprintf(stderr,
+                         "samuel-studio: --compare-axis: expected episodes or generations\n");
+            return 1;
+        }
+        cmp->setAxis(axis == "episodes" ? samuel::app::CompareLearnersWindow::Axis::Episodes
+                                        : samuel::app::CompareLearnersWindow::Axis::Generations);
+        const QString file = cli.value(shot);
+        if (!file.isEmpty()) {
+            QTimer::singleShot(cli.value(shotDelay).toInt() + 500, cmp, [cmp, file] {
+                cmp->grab().save(file);
+                std::fprintf(stderr, "screenshot saved to %s\n", qPrintable(file));
+                QApplication::exit(0);
+            });
+            return app.exec();
+        }
+    }
+    if (cli.isSet(policy) && !w.watchPolicyFile(cli.value(policy), true)) {
+        std::fprintf(stderr, "samuel-studio: --policy: cannot read %s\n",
+                     qPrintable(cli.value(policy)));
+        return 1;
     }
     if (cli.isSet(watch) && !w.watch(cli.value(watch))) {
         std::fprintf(stderr, "samuel-studio: --watch: unknown '%s'\n",

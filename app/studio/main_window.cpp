@@ -29,6 +29,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/robot/robot_client.h"
+#include "app/studio/compare_learners_window.h"
 #include "app/studio/episode_player.h"
 #include "app/studio/instruments_panel.h"
 #include "app/studio/learning_curve_chart.h"
@@ -228,6 +229,14 @@ void MainWindow::buildActions() {
         if (!d.isEmpty()) resumeRun(d);
     });
     file->addSeparator();
+    file->addAction("Watch a reference &policy…", this, [this] {
+        const QString p = QFileDialog::getOpenFileName(
+            this, "Watch a policy", QString::fromStdString(core::resourcePath("policies")),
+            "Policies (*.policy.json);;JSON (*.json)");
+        if (!p.isEmpty()) watchPolicyFile(p);
+    });
+    file->addAction("Compare &learners…", this, [this] { compareLearners(); });
+    file->addSeparator();
     exportChartAct_ = file->addAction("Export chart (PNG or SVG)…", this, &MainWindow::exportChart);
     exportCsvAct_ = file->addAction("Export curve data (CSV)…", this, &MainWindow::exportCsv);
     file->addSeparator();
@@ -409,6 +418,14 @@ void MainWindow::buildLayout() {
 bool MainWindow::openExperiment(const QString& path, bool quiet) {
     try {
         const core::Experiment e = core::loadExperiment(path.toStdString());
+        if (e.learner == core::LearnerKind::CmaesMlp)
+            throw std::runtime_error(
+                path.toStdString() +
+                " runs the reference learner (\"learner\": \"cmaes-mlp\"), which the studio "
+                "does not run live. Train it with\n  samuel learn --experiment " +
+                path.toStdString() +
+                " --out DIR\nthen watch DIR/champion.policy.json (File → Watch a reference "
+                "policy) and put DIR beside SAMUEL's runs (File → Compare learners).");
         setExperiment(e, path);
         addRecent(path);
         if (!seedProblems_.isEmpty() && !quiet)
@@ -502,6 +519,11 @@ bool MainWindow::resumeRun(const QString& dir) {
     QString error;
     try {
         const auto cp = core::readJsonFile((dir + "/checkpoint.json").toStdString());
+        if (cp.value("format", "") == "samuel-reference-checkpoint-1")
+            throw std::runtime_error(
+                dir.toStdString() +
+                " is a reference learner's run: resume it with samuel learn --out DIR --resume, "
+                "and show it with File → Compare learners.");
         const core::Learner l = core::Learner::fromCheckpoint(cp);
         setExperiment(l.experiment(), {});
         chart_->setCurve(l.curve(), l.experiment().ga.generations);
@@ -585,6 +607,40 @@ bool MainWindow::watch(const QString& what) {
                                       .arg(QString::fromStdString(m.name)));
     }
     return true;
+}
+
+bool MainWindow::watchPolicyFile(const QString& path, bool quiet) {
+    try {
+        const core::MlpPolicy p = core::loadPolicy(path.toStdString());
+        watchingBaseline_ = true;  // a fixed reference, like a baseline
+        player_->watchPolicy(p, QString("Policy '%1': %2-input MLP, %3 hidden units (%4)")
+                                    .arg(QString::fromStdString(p.name))
+                                    .arg(QString::fromUtf8(core::policyInputsName(p.inputs).data()))
+                                    .arg(p.hidden)
+                                    .arg(QFileInfo(path).fileName()));
+        return true;
+    } catch (const std::exception& e) {
+        if (!quiet)
+            QMessageBox::warning(this, "Cannot watch the policy", QString::fromStdString(e.what()));
+        return false;
+    }
+}
+
+CompareLearnersWindow* MainWindow::compareLearners(const QStringList& dirs) {
+    if (!compare_) {
+        compare_ = new CompareLearnersWindow(this);
+        compare_->setAttribute(Qt::WA_DeleteOnClose, false);
+    }
+    QStringList problems;
+    for (const QString& d : dirs) {
+        QString error;
+        if (!compare_->addRun(d, &error)) problems << error;
+    }
+    compare_->show();
+    compare_->raise();
+    if (!problems.isEmpty())
+        QMessageBox::warning(compare_, "Some runs could not be read", problems.join("\n"));
+    return compare_;
 }
 
 void MainWindow::updateActions() {

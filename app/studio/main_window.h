@@ -16,6 +16,7 @@ class QTableView;
 
 namespace samuel::app {
 
+class CompareLearnersWindow;
 class EpisodePlayer;
 class LearningCurveChart;
 class PopulationModel;
@@ -42,6 +43,12 @@ public:
     /// ("baseline:gap", "baseline:side-aware") in the room view.
     /// False (and nothing changes) for an unknown name.
     bool watch(const QString& what);
+    /// Watches a reference learner's policy file (*.policy.json) in the room view, until
+    /// something else is chosen. False, with a message unless quiet, when it cannot be read.
+    bool watchPolicyFile(const QString& path, bool quiet = false);
+    /// Opens the learner comparison (File → Compare learners) with these run directories;
+    /// directories that cannot be read are reported.
+    CompareLearnersWindow* compareLearners(const QStringList& dirs = {});
 
     /// Opens a rule-set file in a new editor window (an empty path: a new rule set).
     RuleEditorWindow* openRuleEditor(const QString& path = {});
@@ -114,6 +121,7 @@ private:
     bool haveUpdate_ = false;
     int selectedRow_ = -1;
     int watchedChampion_ = -1;  // generation of the champion on show
+    CompareLearnersWindow* compare_ = nullptr;
     bool watchingBaseline_ = false;
     int firstGeneration_ = 0;  // of this session's updates, for the time-left estimate
 };

@@ -108,6 +108,22 @@ void readProtocol(ConfigReader& parent, ProtocolSettings& p) {
     r.integer("final_trials", p.finalTrials, 1, 1000000);
 }
 
+void readReference(ConfigReader& parent, ReferenceSettings& s) {
+    ConfigReader r(parent.object("reference"), "reference", parent.errors());
+    std::string inputs = s.inputs == PolicyInputs::Virtual ? "virtual" : "ring";
+    r.choice("inputs", inputs, {"virtual", "ring"});
+    s.inputs = inputs == "virtual" ? PolicyInputs::Virtual : PolicyInputs::Ring;
+    r.integer("hidden", s.hidden, 1, 256);
+    r.integer("population", s.population, 0, 10000);
+    if (s.population == 1 || s.population == 2 || s.population == 3)
+        parent.errors().messages.push_back(
+            "key 'reference.population': CMA-ES needs at least 4 (or 0 for its default)");
+    r.number("sigma0", s.sigma0, 1e-6, 100);
+    r.integer("trials", s.trialsPerEvaluation, 1, 100000);
+    r.integer("redraw_every", s.redrawEvery, 1, 1000000);
+    r.integer("generations", s.generations, 0, 1000000);
+}
+
 }  // namespace
 
 Experiment experimentFromJson(const nlohmann::json& j, const std::filesystem::path& baseDir,
@@ -119,6 +135,10 @@ Experiment experimentFromJson(const nlohmann::json& j, const std::filesystem::pa
     readTask(r, e.task);
     readGa(r, e.ga);
     readProtocol(r, e.protocol);
+    std::string learner = e.learner == LearnerKind::Samuel ? "samuel" : "cmaes-mlp";
+    r.choice("learner", learner, {"samuel", "cmaes-mlp"});
+    e.learner = learner == "samuel" ? LearnerKind::Samuel : LearnerKind::CmaesMlp;
+    readReference(r, e.reference);
     if (e.protocol.candidates > e.ga.populationSize)
         errors.messages.push_back("key 'protocol.candidates': must not exceed ga.population_size");
     // Profiles: a shipped name, a path relative to the experiment, or an inline object.
@@ -262,6 +282,18 @@ nlohmann::json experimentToJson(const Experiment& e) {
                      {"final_trials", e.protocol.finalTrials}};
     j["seeds"] = e.seedFiles;
     if (!e.seedWeights.empty()) j["seed_weights"] = e.seedWeights;
+    if (e.learner == LearnerKind::CmaesMlp) {
+        // Only a reference run carries these, so SAMUEL's resolved experiments read as before.
+        const ReferenceSettings& s = e.reference;
+        j["learner"] = "cmaes-mlp";
+        j["reference"] = {{"inputs", s.inputs == PolicyInputs::Virtual ? "virtual" : "ring"},
+                          {"hidden", s.hidden},
+                          {"population", s.population},
+                          {"sigma0", s.sigma0},
+                          {"trials", s.trialsPerEvaluation},
+                          {"redraw_every", s.redrawEvery},
+                          {"generations", s.generations}};
+    }
     return j;
 }
 

@@ -10,6 +10,7 @@
 
 #include "config_reader.h"
 #include "learn/interpreter.h"
+#include "reference/reference_settings.h"
 #include "sim/profile.h"
 #include "sim/task.h"
 
@@ -83,6 +84,9 @@ struct Experiment {
     /// How many of generation 0's automatically made variants each seed contributes, as
     /// shares (`seed_weights`, one per seed); empty: equal shares, in seed order.
     std::vector<double> seedWeights;
+    /// `learner`: SAMUEL (default) or the reference learner with its `reference` settings.
+    LearnerKind learner = LearnerKind::Samuel;
+    ReferenceSettings reference;
 };
 
 /// Reads an experiment from JSON; relative seed paths resolve against baseDir, then the

@@ -64,6 +64,7 @@ bool Learner::evaluate(int phase, bool learn, bool record, const std::atomic<boo
                               seeds, opts);
     });
     if (cancelled) return false;
+    episodes_ += static_cast<long long>(records.size());
     for (int i = 0; i < n; ++i) {
         Rng rng(
             deriveSeed(experiment_.masterSeed, Stream::Breeding,
@@ -106,6 +107,7 @@ bool Learner::screenChildren(const std::atomic<bool>* cancel) {
                         .result.payoff;
     });
     if (cancelled) return false;
+    episodes_ += static_cast<long long>(payoff.size());
     for (std::size_t m = 0; m < members.size(); ++m) {
         double child = 0, parent = 0;
         for (int t = 0; t < trials; ++t) {
@@ -160,6 +162,7 @@ bool Learner::evaluateParents(int phase, const std::atomic<bool>* cancel) {
                          .result;
     });
     if (cancelled) return false;
+    episodes_ += static_cast<long long>(results.size());
     for (int i = 0; i < n; ++i) {
         if (job[i] < 0) continue;
         PairedScore& p = population_[i].paired;
@@ -175,11 +178,9 @@ bool Learner::evaluateParents(int phase, const std::atomic<bool>* cancel) {
     return true;
 }
 
-namespace {
-// n test trials of a stream with a fresh controller per trial (strengths never change).
-template <class MakeController>
-TrialSummary testTrials(const Experiment& e, Stream stream, int n, int threads,
-                        const std::atomic<bool>* cancel, const MakeController& make) {
+TrialSummary testControllerOnTrials(const Experiment& e, Stream stream, int n, int threads,
+                                    const std::atomic<bool>* cancel,
+                                    const std::function<std::unique_ptr<Controller>()>& make) {
     std::vector<EpisodeResult> results(n);
     parallelFor(results.size(), threads, [&](std::size_t t) {
         if (cancel && cancel->load()) return;
@@ -191,20 +192,21 @@ TrialSummary testTrials(const Experiment& e, Stream stream, int n, int threads,
     for (const auto& r : results) s.add(r);
     return s;
 }
-}  // namespace
 
 std::vector<BaselineScore> measureBaselines(const Experiment& e, int threads) {
     std::vector<BaselineScore> out;
     for (const char* name : {"gap", "side-aware"})
-        out.push_back({name, testTrials(e, Stream::TestLayout200, e.protocol.finalTrials, threads,
-                                        nullptr, [&] { return makeBaseline(name); })});
+        out.push_back(
+            {name, testControllerOnTrials(e, Stream::TestLayout200, e.protocol.finalTrials, threads,
+                                          nullptr, [&] { return makeBaseline(name); })});
     return out;
 }
 
 TrialSummary testOnTrials(const Experiment& e, const RuleSet& rs, Stream stream, int n, int threads,
                           const std::atomic<bool>* cancel) {
-    return testTrials(e, stream, n, threads, cancel,
-                      [&] { return std::make_unique<Interpreter>(rs, e.ga.interpreter); });
+    return testControllerOnTrials(e, stream, n, threads, cancel, [&] {
+        return std::make_unique<Interpreter>(rs, e.ga.interpreter);
+    });
 }
 
 TrialSummary Learner::test(const RuleSet& rs, Stream stream, int n,
@@ -237,8 +239,10 @@ std::optional<GenerationRecord> Learner::step(const std::atomic<bool>* cancel) {
     const std::vector<Member> before = population_;
     std::optional<Ledger> ledgerSaved;
     int idSaved = nextRuleId_;
+    const long long episodesSaved = episodes_;
     auto abort = [&]() {
         population_ = before;
+        episodes_ = episodesSaved;
         if (ledgerSaved) ledger_ = *ledgerSaved;
         nextRuleId_ = idSaved;
         return std::nullopt;
@@ -321,16 +325,31 @@ std::optional<GenerationRecord> Learner::step(const std::atomic<bool>* cancel) {
         assignRuleIds();
     }
     rec.baseline = baseline_;
+    rec.episodes = episodes_;
     curve_.push_back(rec);
     ++generation_;
     return rec;
 }
 
 // One field list serves both directions of the checkpoint's curve rows.
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenerationRecord, generation, bestFitness, meanFitness,
-                                   worstFitness, meanRules, minRules, maxRules, baseline,
-                                   bestSuccesses, checkpoint, test50BestSuccesses,
-                                   test200SuccessRate, testedRuleSet)
+// With defaults, so checkpoints written before a field existed still read.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(GenerationRecord, generation, bestFitness,
+                                                meanFitness, worstFitness, meanRules, minRules,
+                                                maxRules, baseline, bestSuccesses, checkpoint,
+                                                test50BestSuccesses, test200SuccessRate,
+                                                testedRuleSet, episodes)
+
+nlohmann::json curveToJson(const std::vector<GenerationRecord>& curve) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const auto& r : curve) j.push_back(r);
+    return j;
+}
+
+std::vector<GenerationRecord> curveFromJson(const nlohmann::json& j) {
+    std::vector<GenerationRecord> curve;
+    for (const auto& r : j) curve.push_back(r.get<GenerationRecord>());
+    return curve;
+}
 
 namespace {
 
@@ -357,8 +376,6 @@ nlohmann::json Learner::checkpointJson() const {
                          {"ops", m.breeding.ops},
                          {"deleted", m.breeding.deleted},
                          {"parent_rules", printRuleSet(m.breeding.parentRules)}}}});
-    nlohmann::json curve = nlohmann::json::array();
-    for (const auto& r : curve_) curve.push_back(r);
     return {{"format", "samuel-checkpoint-1"},
             {"experiment", experimentToJson(experiment_)},
             {"generation", generation_},
@@ -367,7 +384,8 @@ nlohmann::json Learner::checkpointJson() const {
             {"ledger", ledger_.toJson()},
             {"interventions", interventionsToJson(interventions_)},
             {"population", pop},
-            {"curve", curve},
+            {"curve", curveToJson(curve_)},
+            {"episodes", episodes_},
             {"champion",
              {{"generation", champion_.generation},
               {"success_rate", champion_.successRate},
@@ -406,7 +424,8 @@ Learner Learner::fromCheckpoint(const nlohmann::json& j, int threads) {
             }
             l.population_.push_back(std::move(mem));
         }
-        for (const auto& r : j.at("curve")) l.curve_.push_back(r.get<GenerationRecord>());
+        l.curve_ = curveFromJson(j.at("curve"));
+        l.episodes_ = j.value("episodes", l.curve_.empty() ? 0LL : l.curve_.back().episodes);
         const auto& c = j.at("champion");
         l.champion_.generation = c.at("generation");
         l.champion_.successRate = c.at("success_rate");

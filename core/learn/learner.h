@@ -6,6 +6,8 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
@@ -33,8 +35,13 @@ struct GenerationRecord {
     int test50BestSuccesses = 0;    ///< most successes of the candidates, out of screenTrials
     double test200SuccessRate = 0;  ///< the Figure-2 point, fraction
     std::string testedRuleSet;      ///< name of the rule set behind the point
+    long long episodes = 0;         ///< training episodes used up to and including this one
     bool operator==(const GenerationRecord&) const = default;
 };
+
+/// The curve as the checkpoints hold it, and back (rows missing newer fields read as 0).
+nlohmann::json curveToJson(const std::vector<GenerationRecord>& curve);
+std::vector<GenerationRecord> curveFromJson(const nlohmann::json& j);
 
 /// The best rule set measured so far.
 struct Champion {
@@ -67,6 +74,12 @@ struct BaselineScore {
 /// test trials of experiment e, the layouts of every Figure-2 point: where a learned rule
 /// set stands against known reactive behaviour. Deterministic for any thread count.
 std::vector<BaselineScore> measureBaselines(const Experiment& e, int threads = 0);
+
+/// Any controller (a fresh one from make() per trial) on the first n trials of a test stream
+/// of experiment e, on its test profile. Deterministic for any thread count.
+TrialSummary testControllerOnTrials(const Experiment& e, Stream stream, int n, int threads,
+                                    const std::atomic<bool>* cancel,
+                                    const std::function<std::unique_ptr<Controller>()>& make);
 
 /// Rule set rs on the first n trials of a test stream of experiment e (its test profile,
 /// strengths frozen): what the Figure-2 protocol measures. Deterministic for any thread count.
@@ -137,7 +150,9 @@ private:
     Ledger ledger_;
     int nextRuleId_ = 1;
     std::vector<Intervention> interventions_;
-    int intervenedFor_ = -1;  // the generation whose interventions are in population_
+    int intervenedFor_ = -1;
+    long long episodes_ =
+        0;  // training episodes so far  // the generation whose interventions are in population_
 };
 
 }  // namespace samuel::core

@@ -7,6 +7,7 @@
 #include <ctime>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <stdexcept>
 
 #include "resources.h"
@@ -31,7 +32,8 @@ RunDirectory::RunDirectory(std::filesystem::path dir, bool resuming) : dir_(std:
 std::string RunDirectory::curveCsv(const std::vector<GenerationRecord>& curve) {
     std::string out =
         "generation,best_fitness,mean_fitness,worst_fitness,mean_rules,min_rules,max_rules,"
-        "baseline,best_successes,test50_best_successes,test200_success_rate,tested_rule_set\n";
+        "baseline,best_successes,test50_best_successes,test200_success_rate,tested_rule_set,"
+        "episodes\n";
     for (const auto& r : curve) {
         out += std::to_string(r.generation) + "," + formatNumber(r.bestFitness) + "," +
                formatNumber(r.meanFitness) + "," + formatNumber(r.worstFitness) + "," +
@@ -43,9 +45,85 @@ std::string RunDirectory::curveCsv(const std::vector<GenerationRecord>& curve) {
                    formatNumber(r.test200SuccessRate) + "," + r.testedRuleSet;
         else
             out += ",,";
-        out += "\n";
+        out += "," + std::to_string(r.episodes) + "\n";
     }
     return out;
+}
+
+namespace {
+
+std::vector<std::string> splitCsvLine(const std::string& line) {
+    std::vector<std::string> cells(1);
+    for (char c : line) {
+        if (c == ',')
+            cells.emplace_back();
+        else if (c != '\r')
+            cells.back() += c;
+    }
+    return cells;
+}
+
+}  // namespace
+
+std::vector<GenerationRecord> RunDirectory::curveFromCsv(const std::string& text) {
+    std::istringstream in(text);
+    std::string line;
+    if (!std::getline(in, line)) throw std::runtime_error("curve.csv: empty");
+    const std::vector<std::string> header = splitCsvLine(line);
+    auto column = [&](const char* name, bool required) {
+        const auto it = std::find(header.begin(), header.end(), name);
+        if (it == header.end() && required)
+            throw std::runtime_error(std::string("curve.csv: no column '") + name + "'");
+        return it == header.end() ? -1 : int(it - header.begin());
+    };
+    const int gen = column("generation", true), best = column("best_fitness", true),
+              mean = column("mean_fitness", true), worst = column("worst_fitness", true),
+              rules = column("mean_rules", false), bestSucc = column("best_successes", false),
+              t50 = column("test50_best_successes", true),
+              t200 = column("test200_success_rate", true),
+              tested = column("tested_rule_set", false), eps = column("episodes", false),
+              minRules = column("min_rules", false), maxRules = column("max_rules", false),
+              baseline = column("baseline", false);
+    std::vector<GenerationRecord> curve;
+    for (int lineNo = 2; std::getline(in, line); ++lineNo) {
+        if (line.empty()) continue;
+        const std::vector<std::string> cells = splitCsvLine(line);
+        auto cell = [&](int c) -> const std::string& {
+            static const std::string none;
+            return c >= 0 && c < int(cells.size()) ? cells[std::size_t(c)] : none;
+        };
+        auto number = [&](int c, const char* what) {
+            try {
+                std::size_t used = 0;
+                const double v = std::stod(cell(c), &used);
+                if (used != cell(c).size()) throw std::invalid_argument(what);
+                return v;
+            } catch (const std::exception&) {
+                throw std::runtime_error("curve.csv: line " + std::to_string(lineNo) + ", " + what +
+                                         ": not a number: '" + cell(c) + "'");
+            }
+        };
+        GenerationRecord r;
+        r.generation = int(number(gen, "generation"));
+        r.bestFitness = number(best, "best_fitness");
+        r.meanFitness = number(mean, "mean_fitness");
+        r.worstFitness = number(worst, "worst_fitness");
+        if (rules >= 0) r.meanRules = number(rules, "mean_rules");
+        if (minRules >= 0) r.minRules = int(number(minRules, "min_rules"));
+        if (maxRules >= 0) r.maxRules = int(number(maxRules, "max_rules"));
+        if (baseline >= 0) r.baseline = number(baseline, "baseline");
+        if (bestSucc >= 0) r.bestSuccesses = int(number(bestSucc, "best_successes"));
+        r.checkpoint = !cell(t200).empty();
+        if (r.checkpoint) {
+            r.test50BestSuccesses = int(number(t50, "test50_best_successes"));
+            r.test200SuccessRate = number(t200, "test200_success_rate");
+            r.testedRuleSet = cell(tested);
+        }
+        if (eps >= 0 && !cell(eps).empty())
+            r.episodes = static_cast<long long>(number(eps, "episodes"));
+        curve.push_back(r);
+    }
+    return curve;
 }
 
 void RunDirectory::log(const std::string& line) {
@@ -56,13 +134,15 @@ void RunDirectory::log(const std::string& line) {
     f << stamp << "  " << line << "\n";
 }
 
-std::vector<BaselineScore> RunDirectory::start(const Learner& learner) {
-    const Experiment& e = learner.experiment();
+std::vector<BaselineScore> RunDirectory::begin(const Experiment& e,
+                                               const nlohmann::json& checkpoint,
+                                               const std::vector<GenerationRecord>& curve,
+                                               int threads) {
     writeFileAtomic(dir_ / "experiment.json", experimentToJson(e).dump(2) + "\n");
-    writeFileAtomic(dir_ / "checkpoint.json", learner.checkpointJson().dump() + "\n");
-    writeFileAtomic(dir_ / "curve.csv", curveCsv(learner.curve()));
+    writeFileAtomic(dir_ / "checkpoint.json", checkpoint.dump() + "\n");
+    writeFileAtomic(dir_ / "curve.csv", curveCsv(curve));
     log("run started: experiment '" + e.name + "', master seed " + std::to_string(e.masterSeed));
-    const std::vector<BaselineScore> scores = measureBaselines(e, learner.threads());
+    const std::vector<BaselineScore> scores = measureBaselines(e, threads);
     nlohmann::json j = {{"trials", e.protocol.finalTrials}, {"baselines", nlohmann::json::array()}};
     std::string line =
         "baselines on the " + std::to_string(e.protocol.finalTrials) + " test trials:";
@@ -78,10 +158,32 @@ std::vector<BaselineScore> RunDirectory::start(const Learner& learner) {
     return scores;
 }
 
-void RunDirectory::record(const Learner& learner, const GenerationRecord& rec, double elapsed) {
+std::vector<BaselineScore> RunDirectory::start(const Learner& learner) {
+    return begin(learner.experiment(), learner.checkpointJson(), learner.curve(),
+                 learner.threads());
+}
+
+void RunDirectory::progress(const nlohmann::json& checkpoint,
+                            const std::vector<GenerationRecord>& curve) {
     // The checkpoint goes first: whatever a crash interrupts after it is rewritten on resume.
-    writeFileAtomic(dir_ / "checkpoint.json", learner.checkpointJson().dump() + "\n");
-    writeFileAtomic(dir_ / "curve.csv", curveCsv(learner.curve()));
+    writeFileAtomic(dir_ / "checkpoint.json", checkpoint.dump() + "\n");
+    writeFileAtomic(dir_ / "curve.csv", curveCsv(curve));
+}
+
+void RunDirectory::logGeneration(const GenerationRecord& rec, double elapsed) {
+    std::string line = "generation " + std::to_string(rec.generation) + ": best " +
+                       formatNumber(rec.bestFitness) + " mean " + formatNumber(rec.meanFitness) +
+                       " rules " + formatNumber(rec.meanRules);
+    if (rec.checkpoint)
+        line += " test50 " + std::to_string(rec.test50BestSuccesses) + " test200 " +
+                formatNumber(rec.test200SuccessRate);
+    line +=
+        " episodes " + std::to_string(rec.episodes) + " elapsed " + formatNumber(elapsed) + " s";
+    log(line);
+}
+
+void RunDirectory::record(const Learner& learner, const GenerationRecord& rec, double elapsed) {
+    progress(learner.checkpointJson(), learner.curve());
     writeInstruments(learner);
     writeInterventions(learner);
     const Champion& c = learner.champion();
@@ -92,14 +194,7 @@ void RunDirectory::record(const Learner& learner, const GenerationRecord& rec, d
                              formatNumber(100 * c.successRate) + " % success on the final trials\n";
         writeFileAtomic(dir_ / "champion.rules", header + printRuleSet(rs));
     }
-    std::string line = "generation " + std::to_string(rec.generation) + ": best " +
-                       formatNumber(rec.bestFitness) + " mean " + formatNumber(rec.meanFitness) +
-                       " rules " + formatNumber(rec.meanRules);
-    if (rec.checkpoint)
-        line += " test50 " + std::to_string(rec.test50BestSuccesses) + " test200 " +
-                formatNumber(rec.test200SuccessRate);
-    line += " elapsed " + formatNumber(elapsed) + " s";
-    log(line);
+    logGeneration(rec, elapsed);
 }
 
 void RunDirectory::writeInstruments(const Learner& learner) {
@@ -117,30 +212,40 @@ std::string percent(double rate) {
     return buf;
 }
 
-TrialSummary RunDirectory::finish(const Learner& learner, int freshTrials) {
-    const Champion& c = learner.champion();
-    TrialSummary fresh;
-    if (c.generation >= 0) fresh = learner.test(c.rules, Stream::FreshTest, freshTrials);
+void RunDirectory::summarize(int generation, int testTrials, double testRate,
+                             const TrialSummary& fresh) {
     const nlohmann::json j = {{"champion",
-                               {{"generation", c.generation},
-                                {"test_trials", learner.experiment().protocol.finalTrials},
-                                {"test_success_rate", c.successRate},
+                               {{"generation", generation},
+                                {"test_trials", testTrials},
+                                {"test_success_rate", testRate},
                                 {"fresh_trials", fresh.trials},
                                 {"fresh_success_rate", fresh.successRate()},
                                 {"fresh_collisions", fresh.collisions},
                                 {"fresh_timeouts", fresh.timeouts}}}};
     writeFileAtomic(dir_ / "summary.json", j.dump(2) + "\n");
-    log("run finished: " + championLine(learner, fresh));
+    log("run finished: " + championLine(generation, testTrials, testRate, fresh));
+}
+
+TrialSummary RunDirectory::finish(const Learner& learner, int freshTrials) {
+    const Champion& c = learner.champion();
+    TrialSummary fresh;
+    if (c.generation >= 0) fresh = learner.test(c.rules, Stream::FreshTest, freshTrials);
+    summarize(c.generation, learner.experiment().protocol.finalTrials, c.successRate, fresh);
     return fresh;
+}
+
+std::string RunDirectory::championLine(int generation, int testTrials, double testRate,
+                                       const TrialSummary& fresh) {
+    if (generation < 0) return "no champion";
+    return "champion from generation " + std::to_string(generation) + ", " + percent(testRate) +
+           " on the " + std::to_string(testTrials) + " test trials, " +
+           percent(fresh.successRate()) + " on " + std::to_string(fresh.trials) + " fresh trials";
 }
 
 std::string RunDirectory::championLine(const Learner& learner, const TrialSummary& fresh) {
     const Champion& c = learner.champion();
-    if (c.generation < 0) return "no champion";
-    return "champion from generation " + std::to_string(c.generation) + ", " +
-           percent(c.successRate) + " on the " +
-           std::to_string(learner.experiment().protocol.finalTrials) + " test trials, " +
-           percent(fresh.successRate()) + " on " + std::to_string(fresh.trials) + " fresh trials";
+    return championLine(c.generation, learner.experiment().protocol.finalTrials, c.successRate,
+                        fresh);
 }
 
 void RunDirectory::writeInterventions(const Learner& learner) {

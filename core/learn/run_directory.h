@@ -8,6 +8,7 @@
 /// when a person put edited rule sets into the run.
 
 #include <filesystem>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 
 #include "learn/learner.h"
@@ -26,6 +27,18 @@ public:
 
     /// Writes everything a new run starts with; returns the baselines it measured.
     std::vector<BaselineScore> start(const Learner& learner);
+    /// start() for any learner: experiment.json, checkpoint.json, curve.csv, baselines.json.
+    std::vector<BaselineScore> begin(const Experiment& e, const nlohmann::json& checkpoint,
+                                     const std::vector<GenerationRecord>& curve, int threads);
+    /// Rewrites checkpoint.json (first) and curve.csv.
+    void progress(const nlohmann::json& checkpoint, const std::vector<GenerationRecord>& curve);
+    /// Appends a generation's line to run.log.
+    void logGeneration(const GenerationRecord& rec, double elapsedSeconds);
+    /// Writes summary.json for a champion and its fresh re-test, and logs it.
+    void summarize(int generation, int testTrials, double testRate, const TrialSummary& fresh);
+    /// The champion line from its parts.
+    static std::string championLine(int generation, int testTrials, double testRate,
+                                    const TrialSummary& fresh);
     /// Records one generation: checkpoint first, then curve and champion, then the log line.
     void record(const Learner& learner, const GenerationRecord& rec, double elapsedSeconds);
     /// Ends a finished run: tests the champion on `freshTrials` layouts no checkpoint has
@@ -49,6 +62,9 @@ public:
 
     /// The curve as CSV text (header row first; checkpoint columns empty elsewhere).
     static std::string curveCsv(const std::vector<GenerationRecord>& curve);
+    /// Reads curveCsv()'s text back, columns by name (files without `episodes` read 0).
+    /// Throws std::runtime_error naming the line and column that is wrong.
+    static std::vector<GenerationRecord> curveFromCsv(const std::string& text);
 
 private:
     std::filesystem::path dir_;

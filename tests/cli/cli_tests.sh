@@ -17,6 +17,26 @@ small() {
 JSON
 }
 
+# kill_and_resume EXPERIMENT "DELAYS" FILES...: runs EXPERIMENT into $tmp/cut, kills it with
+# SIGKILL after each delay, resumes, and compares FILES with the uninterrupted run in $tmp/whole.
+kill_and_resume() {
+  local experiment=$1 delays=$2; shift 2
+  for delay in $delays; do
+    rm -rf "$tmp/cut"
+    "$samuel" learn --experiment "$experiment" --out "$tmp/cut" -q > /dev/null 2>&1 &
+    local pid=$!
+    sleep "$delay"; kill -9 "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
+    if [[ -f "$tmp/cut/checkpoint.json" ]]; then
+      "$samuel" learn --out "$tmp/cut" --resume -q > /dev/null || fail "resume failed after $delay s"
+    else
+      "$samuel" learn --experiment "$experiment" --out "$tmp/cut" -q > /dev/null || fail "rerun failed"
+    fi
+    for f in "$@"; do
+      cmp -s "$tmp/whole/$f" "$tmp/cut/$f" || fail "$f differs after kill at $delay s"
+    done
+  done
+}
+
 case "$test" in
   layout)
     "$samuel" layout --seed 12345 --json > "$tmp/a.json" || fail "layout failed"
@@ -73,7 +93,7 @@ case "$test" in
     "$samuel" test --controller nosuch --trials 5 2> "$tmp/e"; [[ $? -eq 1 ]] || fail "unknown controller accepted"
     has "$tmp/e" "unknown controller 'nosuch'"
     "$samuel" test --trials 5 2> "$tmp/e"; [[ $? -eq 1 ]] || fail "neither --rules nor --controller accepted"
-    has "$tmp/e" "give --rules FILE or --controller NAME"
+    has "$tmp/e" "give --rules FILE, --policy FILE or --controller NAME"
     "$samuel" test --controller gap --learn --trials 5 2> "$tmp/e"; [[ $? -eq 1 ]] || fail "--learn accepted for a baseline"
     has "$tmp/e" "--learn needs --rules"
     exit 0 ;;
@@ -85,7 +105,7 @@ case "$test" in
     "$samuel" replay --controller gap --layout-seed 4544504273300784341 --json > "$tmp/r.json" || fail "baseline replay failed"
     has "$tmp/r.json" '"trace"'
     "$samuel" replay --layout-seed 1 2> "$tmp/e"; [[ $? -eq 1 ]] || fail "replay without rules accepted"
-    has "$tmp/e" "give --rules FILE or --controller NAME"
+    has "$tmp/e" "give --rules FILE, --policy FILE or --controller NAME"
     exit 0 ;;
   learn_run)
     small 3 4
@@ -107,20 +127,33 @@ case "$test" in
   learn_kill_resume)
     small 5 10
     "$samuel" learn --experiment "$tmp/small.experiment.json" --out "$tmp/whole" -q > /dev/null || fail "reference run failed"
-    for delay in 0.3 0.7 1.1; do
-      rm -rf "$tmp/cut"
-      "$samuel" learn --experiment "$tmp/small.experiment.json" --out "$tmp/cut" -q > /dev/null 2>&1 &
-      pid=$!
-      sleep "$delay"; kill -9 "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
-      if [[ -f "$tmp/cut/checkpoint.json" ]]; then
-        "$samuel" learn --out "$tmp/cut" --resume -q > /dev/null || fail "resume failed after $delay s"
-      else
-        "$samuel" learn --experiment "$tmp/small.experiment.json" --out "$tmp/cut" -q > /dev/null || fail "rerun failed"
-      fi
-      cmp -s "$tmp/whole/curve.csv" "$tmp/cut/curve.csv" || fail "curve differs after kill at $delay s"
-      cmp -s "$tmp/whole/champion.rules" "$tmp/cut/champion.rules" || fail "champion differs after kill at $delay s"
-      cmp -s "$tmp/whole/summary.json" "$tmp/cut/summary.json" || fail "summary differs after kill at $delay s"
-    done
+    kill_and_resume "$tmp/small.experiment.json" "0.3 0.7 1.1" curve.csv champion.rules summary.json
+    exit 0 ;;
+  reference_learn)
+    cat > "$tmp/ref.experiment.json" <<JSON
+{ "name": "ref", "master_seed": 2, "learner": "cmaes-mlp",
+  "reference": { "hidden": 4, "population": 6, "trials": 8, "redraw_every": 3, "generations": 6 },
+  "protocol": { "every": 3, "candidates": 3, "screen_trials": 10, "final_trials": 20 } }
+JSON
+    "$samuel" learn --experiment "$tmp/ref.experiment.json" --out "$tmp/whole" > "$tmp/out" 2> "$tmp/progress" || fail "reference learn failed: $(cat "$tmp/progress")"
+    for f in experiment.json curve.csv champion.policy.json checkpoint.json run.log baselines.json summary.json; do [[ -s "$tmp/whole/$f" ]] || fail "missing $f"; done
+    has "$tmp/out" "champion.policy.json"
+    has "$tmp/whole/curve.csv" "tested_rule_set,episodes"
+    has "$tmp/whole/curve.csv" "g0-mean"
+    [[ $(wc -l < "$tmp/whole/curve.csv") -eq 8 ]] || fail "curve.csv should have a header and 7 rows"
+    tail -1 "$tmp/whole/curve.csv" | grep -q ',336$' || fail "7 generations x 6 candidates x 8 trials = 336 episodes: $(tail -1 "$tmp/whole/curve.csv")"
+    "$samuel" test --policy "$tmp/whole/champion.policy.json" --trials 5 --json > "$tmp/t.json" || fail "test --policy failed"
+    has "$tmp/t.json" '"trials": 5'
+    "$samuel" replay --policy "$tmp/whole/champion.policy.json" --layout-seed 4544504273300784341 > "$tmp/r" || fail "replay --policy failed"
+    tail -1 "$tmp/r" | grep -Eq "^(success|collision|timeout) after [0-9]+ steps" || fail "no outcome line"
+    ! grep -q " rules " "$tmp/r" || fail "a policy has no rules to show"
+    # Killed and resumed: the same files.
+    kill_and_resume "$tmp/ref.experiment.json" "0.4 0.9" curve.csv champion.policy.json summary.json
+    # Malformed policies: the file and the problem are named.
+    echo '{"format": "samuel-policy", "version": 1, "inputs": "virtual", "hidden": 2, "layers": []}' > "$tmp/bad.policy.json"
+    "$samuel" test --policy "$tmp/bad.policy.json" --trials 5 2> "$tmp/e"; [[ $? -eq 1 ]] || fail "bad policy accepted"
+    has "$tmp/e" "bad.policy.json: layers: expected two layers"
+    "$samuel" test --policy "$tmp/bad.policy.json" --rules "$res/seeds/wanderer.rules" --trials 5 2> "$tmp/e"; [[ $? -ne 0 ]] || fail "--policy with --rules accepted"
     exit 0 ;;
   bad_experiment)
     echo '{"ga": {"population_sise": 5}}' > "$tmp/x.experiment.json"

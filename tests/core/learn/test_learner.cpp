@@ -93,6 +93,9 @@ private slots:
         QVERIFY(csv.rfind("generation,best_fitness,mean_fitness,worst_fitness,mean_rules,", 0) ==
                 0);
         QVERIFY(csv.find("test50_best_successes") != std::string::npos);
+        // The file reads back into the same records (what Compare learners plots).
+        QVERIFY(RunDirectory::curveFromCsv(csv) == l.curve());
+        QVERIFY(l.curve().back().episodes > 0);
         QVERIFY(parseRuleFile((dir / "champion.rules").string()).ok());
         // A second run into the same folder is refused: nothing saved is overwritten.
         QVERIFY_THROWS_EXCEPTION(std::runtime_error, RunDirectory(dir, false));

@@ -147,7 +147,12 @@ private slots:
         Learner a(small(), {}), b(off, {});
         while (!a.finished()) a.step();
         while (!b.finished()) b.step();
-        QVERIFY(a.curve() == b.curve());
+        // The same run; only the episodes spent differ (the parents' runs are counted).
+        auto ca = a.curve(), cb = b.curve();
+        QVERIFY(ca.back().episodes > cb.back().episodes);
+        for (auto* c : {&ca, &cb})
+            for (auto& r : *c) r.episodes = 0;
+        QVERIFY(ca == cb);
         QVERIFY(a.champion() == b.champion());
     }
 
