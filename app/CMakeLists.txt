@@ -11,6 +11,9 @@ add_executable(samuel
 )
 target_include_directories(samuel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(samuel PRIVATE samuel_core CLI11::CLI11 samuel_warnings)
+# The version, from project(), only where it is printed (a global define would rebuild all).
+set_source_files_properties(cli/main.cpp studio/main_window.cpp
+                            PROPERTIES COMPILE_DEFINITIONS SAMUEL_VERSION="${PROJECT_VERSION}")
 install(TARGETS samuel RUNTIME DESTINATION bin)
 
 if(SAMUEL_WITH_QT)

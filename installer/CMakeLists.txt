@@ -3,6 +3,8 @@
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/profiles ${PROJECT_SOURCE_DIR}/resources/seeds
                   ${PROJECT_SOURCE_DIR}/resources/bench
                   ${PROJECT_SOURCE_DIR}/resources/experiments
+                  ${PROJECT_SOURCE_DIR}/resources/policies
+                  ${PROJECT_SOURCE_DIR}/resources/reference
         DESTINATION share/samuel-studio)
 install(FILES ${PROJECT_SOURCE_DIR}/resources/samuel-studio.desktop DESTINATION share/applications)
 install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/samuel-studio.svg

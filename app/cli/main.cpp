@@ -2,12 +2,14 @@
 #include <exception>
 #include <iostream>
 #include <map>
+#include <string>
 
 #include "cli/commands.h"
 
 int main(int argc, char** argv) {
     using namespace samuel::app::cli;
     CLI::App app{"samuel: learn robot behaviours with SAMUEL's genetic algorithm"};
+    app.set_version_flag("--version", std::string("samuel ") + SAMUEL_VERSION);
     app.require_subcommand(1);
     std::map<CLI::App*, Action> actions;
     auto add = [&](Action (*reg)(CLI::App&)) {

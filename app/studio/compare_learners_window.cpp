@@ -55,6 +55,9 @@ ComparedRun readComparedRun(const QString& dir) {
                     .arg(learnerTitle(run.learner))
                     .arg(QString::fromStdString(extra))
                     .arg(e.value("master_seed", 0ULL));
+    run.shortLabel = QString("%1 · %2")
+                         .arg(QString::fromStdString(e.value("name", std::string("run"))))
+                         .arg(learnerTitle(run.learner));
     try {
         run.curve = core::RunDirectory::curveFromCsv(core::readTextFile(d / "curve.csv"));
     } catch (const std::exception& ex) {
@@ -192,7 +195,7 @@ void CompareLearnersWindow::redraw() {
         const ComparedRun& r = runs_[i];
         const QColor c = kColors[i % std::size(kColors)];
         auto* line = new QLineSeries;
-        line->setName(r.label);
+        line->setName(r.shortLabel);
         line->setPen(QPen(c, 2.2));
         auto* dots = new QScatterSeries;
         dots->setMarkerSize(6);

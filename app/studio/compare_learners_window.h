@@ -18,8 +18,9 @@ namespace samuel::app {
 /// One run directory as the comparison shows it.
 struct ComparedRun {
     QString dir;
-    QString label;    ///< experiment, learner, master seed
-    QString learner;  ///< "samuel" or "cmaes-mlp"
+    QString label;       ///< experiment, learner, master seed
+    QString shortLabel;  ///< experiment and learner, for the legend
+    QString learner;     ///< "samuel" or "cmaes-mlp"
     std::vector<core::GenerationRecord> curve;
     double freshRate = -1;  ///< the champion's fresh re-test (summary.json), when finished
 };

@@ -214,8 +214,12 @@ EpisodePlayer::EpisodePlayer(QWidget* parent) : QWidget(parent) {
     connect(seedBox_, &QSpinBox::valueChanged, this, [this] { rerun(); });
     connect(newTrial, &QToolButton::clicked, this,
             [this] { seedBox_->setValue(seedBox_->value() + 1); });
-    connect(watchBox_, &QComboBox::activated, this,
-            [this](int i) { emit watchRequested(watchChoices().value(i)); });
+    connect(watchBox_, &QComboBox::activated, this, [this](int i) {
+        if (i >= int(watchChoices().size()) && policyChoice_)  // the policy item, once there
+            watchPolicy(policyChoice_->first, policyChoice_->second);
+        else
+            emit watchRequested(watchChoices().value(i));
+    });
     connect(sonar, &QCheckBox::toggled, room_, &simview::RoomView::setShowSonar);
     connect(ir, &QCheckBox::toggled, room_, &simview::RoomView::setShowIr);
     connect(path, &QCheckBox::toggled, room_, &simview::RoomView::setShowPath);
@@ -262,6 +266,17 @@ void EpisodePlayer::watchPolicy(const core::MlpPolicy& policy, const QString& wh
     rules_ = core::RuleSet{};
     baseline_.clear();
     policy_ = policy;
+    policyChoice_ = {policy, who};
+    {
+        // The Watch box says what is on show: an item of its own after the fixed choices.
+        QSignalBlocker block(watchBox_);
+        const QString item = "Policy: " + QString::fromStdString(policy.name);
+        if (watchBox_->count() == int(watchChoices().size()))
+            watchBox_->addItem(item);
+        else
+            watchBox_->setItemText(watchBox_->count() - 1, item);
+        watchBox_->setCurrentIndex(watchBox_->count() - 1);
+    }
     title_->setText(who);
     ruleModel_->setRuleSet(rules_);
     rerun();

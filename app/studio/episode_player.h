@@ -7,6 +7,7 @@
 #include <QWidget>
 #include <cstdint>
 #include <optional>
+#include <utility>
 
 #include "learn/experiment.h"
 #include "reference/mlp_policy.h"
@@ -78,6 +79,7 @@ private:
     core::RuleSet rules_;
     std::string baseline_;                   ///< when set, the baseline replaces rules_
     std::optional<core::MlpPolicy> policy_;  ///< when set, the policy replaces rules_
+    std::optional<std::pair<core::MlpPolicy, QString>> policyChoice_;  ///< the Watch box's policy
     core::Trace trace_;
     int step_ = 0;
     bool autoPlay_ = false;

@@ -4,6 +4,7 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDateTime>
+#include <QDesktopServices>
 #include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
@@ -23,6 +24,7 @@
 #include <QTabWidget>
 #include <QTableView>
 #include <QToolBar>
+#include <QUrl>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <fstream>
@@ -280,12 +282,50 @@ void MainWindow::buildActions() {
         d->setAttribute(Qt::WA_DeleteOnClose);
         d->show();
     });
+    help->addAction("&User guide", this, [this] {
+        // Installed: share/doc/samuel-studio; from a build tree: the repository's docs/.
+        const std::filesystem::path res = core::resourceDir();
+        std::filesystem::path guide = res.parent_path() / "doc" / "samuel-studio" / "user-guide.md";
+        if (!std::filesystem::exists(guide)) guide = res.parent_path() / "docs" / "user-guide.md";
+        if (!std::filesystem::exists(guide) ||
+            !QDesktopServices::openUrl(QUrl::fromLocalFile(QString::fromStdString(guide.string()))))
+            QMessageBox::information(
+                this, "User guide",
+                "The user guide is docs/user-guide.md in the source tree, "
+                "or /usr/share/doc/samuel-studio/user-guide.md when installed" +
+                    QString(std::filesystem::exists(guide)
+                                ? " (no program here opens it)."
+                                : "; it was not found on this machine."));
+    });
+    help->addAction("&Keyboard shortcuts", this, [this] {
+        // Listed from the menus themselves, so the list is never out of date.
+        QString rows;
+        for (QAction* menuAction : menuBar()->actions()) {
+            const QMenu* m = menuAction->menu();
+            if (!m) continue;
+            for (QAction* a : m->actions())
+                if (!a->shortcut().isEmpty())
+                    rows += QString("<tr><td>%1 → %2</td><td>&nbsp;&nbsp;<b>%3</b></td></tr>")
+                                .arg(menuAction->text().remove('&'), a->text().remove('&'),
+                                     a->shortcut().toString(QKeySequence::NativeText));
+        }
+        QMessageBox box(this);
+        box.setWindowTitle("Keyboard shortcuts");
+        box.setTextFormat(Qt::RichText);
+        box.setText("<table>" + rows + "</table>");
+        box.exec();
+    });
     help->addAction("&About Samuel Studio", this, [this] {
         QMessageBox::about(
             this, "About Samuel Studio",
-            "<b>Samuel Studio</b><br>Learning robot behaviours with SAMUEL's genetic algorithm: "
-            "a population of stimulus-response rule sets evolves in a simulation of a Nomad 200 "
-            "crossing a room of random boxes.");
+            QString("<b>Samuel Studio %1</b><br>Learning robot behaviours with SAMUEL's genetic "
+                    "algorithm: a population of stimulus-response rule sets evolves in a "
+                    "simulation of a Nomad 200 crossing a room of random boxes, and the best is "
+                    "deployed to a robot.<p>It re-implements the system of A. C. Schultz and "
+                    "J. J. Grefenstette, <i>Learning Robot Behaviors Using Genetic Algorithms</i> "
+                    "(Naval Research Laboratory), with the operators of Grefenstette's SAMUEL-97."
+                    "<p>Built with Qt %2, Box2D, Eigen, oneTBB, pagmo2, nlohmann-json and CLI11.")
+                .arg(SAMUEL_VERSION, qVersion()));
     });
 
     QToolBar* bar = addToolBar("Run");
@@ -613,11 +653,12 @@ bool MainWindow::watchPolicyFile(const QString& path, bool quiet) {
     try {
         const core::MlpPolicy p = core::loadPolicy(path.toStdString());
         watchingBaseline_ = true;  // a fixed reference, like a baseline
-        player_->watchPolicy(p, QString("Policy '%1': %2-input MLP, %3 hidden units (%4)")
-                                    .arg(QString::fromStdString(p.name))
-                                    .arg(QString::fromUtf8(core::policyInputsName(p.inputs).data()))
-                                    .arg(p.hidden)
-                                    .arg(QFileInfo(path).fileName()));
+        QString name = QFileInfo(path).fileName();
+        name.chop(name.endsWith(".policy.json") ? 12 : 0);
+        player_->watchPolicy(p,
+                             QString("Policy %1 (%2 inputs)")
+                                 .arg(name)
+                                 .arg(QString::fromUtf8(core::policyInputsName(p.inputs).data())));
         return true;
     } catch (const std::exception& e) {
         if (!quiet)

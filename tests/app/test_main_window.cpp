@@ -7,6 +7,9 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <QMenu>
+#include <QMenuBar>
+
 #include <nlohmann/json.hpp>
 #include "app/studio/episode_player.h"
 #include "app/studio/learning_curve_chart.h"
@@ -43,6 +46,17 @@ private slots:
         QVERIFY(w.experiment().seedFiles.size() >= 5);
         QCOMPARE(w.controller()->state(), app::LearnerController::State::Idle);
         QVERIFY(!w.player()->trace().steps.empty());  // the best seed is on show at once
+    }
+
+    void helpMenuHasGuideShortcutsAndAbout() {
+        app::MainWindow w;
+        QStringList help;
+        for (QAction* a : w.menuBar()->actions())
+            if (a->text().remove('&') == "Help")
+                for (QAction* h : a->menu()->actions()) help << h->text().remove('&');
+        for (const char* want :
+             {"Rule language", "User guide", "Keyboard shortcuts", "About Samuel Studio"})
+            QVERIFY2(help.contains(want), want);
     }
 
     void watchingABaselinePlaysItsEpisode() {

@@ -39,6 +39,7 @@ kill_and_resume() {
 
 case "$test" in
   layout)
+    "$samuel" --version | grep -Eq '^samuel [0-9]+\.[0-9]+\.[0-9]+$' || fail "--version: $("$samuel" --version)"
     "$samuel" layout --seed 12345 --json > "$tmp/a.json" || fail "layout failed"
     for k in '"room"' '"width": 360' '"height": 288' '"start"' '"goal"' '"goal_radius": 18' '"boxes"' '"side"'; do
       has "$tmp/a.json" "$k"; done

@@ -6,7 +6,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "learn/learner.h"
 #include "reference/mlp_policy.h"
+#include "resources.h"
 
 using namespace samuel::core;
 
@@ -107,6 +109,22 @@ private slots:
         QCOMPARE(j["layers"][0]["weights"].size(), std::size_t(5));
         QCOMPARE(j["layers"][0]["weights"][0].size(), std::size_t(34));
         QCOMPARE(j["layers"][1]["bias"].size(), std::size_t(2));
+    }
+
+    void shippedPoliciesStillDrive() {
+        // A change of the network's inputs or scaling would silently spoil the trained policies
+        // in resources/policies; on 100 test trials they must still drive as measured
+        // (92-93 % and 97 % on 1000, docs/results.md).
+        const Experiment e;
+        for (auto [file, floor] : {std::pair{"policies/reference-virtual.policy.json", 0.85},
+                                   std::pair{"policies/reference-ring.policy.json", 0.92}}) {
+            const MlpPolicy p = loadPolicy(resourcePath(file));
+            const TrialSummary s =
+                testControllerOnTrials(e, Stream::FreshTest, 100, 2, nullptr,
+                                       [&] { return std::make_unique<PolicyController>(p); });
+            QVERIFY2(s.successRate() >= floor,
+                     qPrintable(QString("%1: %2 of 100").arg(file).arg(s.successes)));
+        }
     }
 
     void malformedFilesAreRejected() {
