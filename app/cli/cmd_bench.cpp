@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -17,6 +18,9 @@
 #include "resources.h"
 #include "rules/rule_text.h"
 #include "sim/episode.h"
+#include "sim/layout.h"
+#include "sim/sensors.h"
+#include "sim/units.h"
 
 namespace samuel::app::cli {
 
@@ -46,6 +50,61 @@ double simStepsPerSecond(const core::Profile& profile, int episodes, int reps) {
         }
         const double s = std::chrono::duration<double>(Clock::now() - t0).count();
         rates.push_back(steps / s);
+    }
+    return median(rates);
+}
+
+// The analytic reference kernel (issue #13): the same decisions as simStepsPerSecond's paper
+// profile — the same rays against the room's boxes and walls, the same virtual-sensor groups,
+// the same controller — with exact unicycle kinematics and a disc-against-box overlap test in
+// place of the physics engine. What a decision costs without Box2D; the simulator's figure
+// divided by this one is the ratio that holds across machines.
+double kernelStepsPerSecond(int episodes, int reps) {
+    const core::Task task;
+    const core::Profile paper = core::loadProfile("paper");
+    std::vector<double> rates;
+    for (int r = 0; r < reps; ++r) {
+        long steps = 0;
+        const auto t0 = Clock::now();
+        for (int e = 0; e < episodes; ++e) {
+            const auto seed = core::deriveSeed(42, core::Stream::User, {std::uint64_t(e)});
+            const core::Layout layout = core::generateLayout(task, seed);
+            core::SensorArray sensors(task, layout, paper, nullptr);
+            core::HeadingController c;
+            core::Pose pose{task.startX, task.startY, core::units::degToRad(task.startHeading)};
+            core::Action prev;
+            core::RawSensors raw;
+            for (int step = 0; step < task.maxSteps; ++step, ++steps) {
+                sensors.read(pose, raw);
+                const core::SensorState vs =
+                    core::virtualSensors(raw, pose, task, step, prev.speed);
+                prev = c.decide(vs, prev).action;
+                const double v = prev.speed, w = core::units::degToRad(prev.turn),
+                             dt = task.decisionPeriod;
+                if (std::abs(w) > 1e-9) {
+                    pose.x += v / w * (std::sin(pose.theta + w * dt) - std::sin(pose.theta));
+                    pose.y -= v / w * (std::cos(pose.theta + w * dt) - std::cos(pose.theta));
+                } else {
+                    pose.x += v * dt * std::cos(pose.theta);
+                    pose.y += v * dt * std::sin(pose.theta);
+                }
+                pose.theta += w * dt;
+                bool hit = pose.x < task.robotRadius || pose.y < task.robotRadius ||
+                           pose.x > task.roomWidth - task.robotRadius ||
+                           pose.y > task.roomHeight - task.robotRadius;
+                for (const core::Box& b : layout.boxes) {
+                    const double dx = std::max({b.minX() - pose.x, 0.0, pose.x - b.maxX()});
+                    const double dy = std::max({b.minY() - pose.y, 0.0, pose.y - b.maxY()});
+                    hit = hit || dx * dx + dy * dy < task.robotRadius * task.robotRadius;
+                }
+                if (hit || std::hypot(pose.x - task.goalX, pose.y - task.goalY) < task.goalRadius) {
+                    ++steps;
+                    break;
+                }
+            }
+        }
+        const double sec = std::chrono::duration<double>(Clock::now() - t0).count();
+        rates.push_back(steps / sec);
     }
     return median(rates);
 }
@@ -115,6 +174,9 @@ Action addBench(CLI::App& app) {
         nlohmann::json out;
         out["sim_decision_steps_per_second"] =
             simStepsPerSecond(core::loadProfile("paper"), episodes, reps);
+        out["reference_kernel_steps_per_second"] = kernelStepsPerSecond(episodes, reps);
+        out["sim_to_kernel_ratio"] = out["sim_decision_steps_per_second"].get<double>() /
+                                     out["reference_kernel_steps_per_second"].get<double>();
         out["sim_decision_steps_per_second_reality"] =
             simStepsPerSecond(core::loadProfile("reality"), episodes, reps);
         out["interpreter_ns_per_decision_50_rules"] = interpreterNsPerDecision(reps);
@@ -131,6 +193,11 @@ Action addBench(CLI::App& app) {
             std::cout << std::fixed << std::setprecision(0) << "simulator, paper profile:   "
                       << out["sim_decision_steps_per_second"].get<double>()
                       << " decision steps/s (one thread, median of " << reps << ")\n"
+                      << "reference kernel:           "
+                      << out["reference_kernel_steps_per_second"].get<double>()
+                      << " decision steps/s (no physics engine; simulator at "
+                      << std::setprecision(2) << out["sim_to_kernel_ratio"].get<double>()
+                      << std::setprecision(0) << " of it)\n"
                       << "simulator, reality profile: "
                       << out["sim_decision_steps_per_second_reality"].get<double>()
                       << " decision steps/s\n"

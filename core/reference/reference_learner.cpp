@@ -83,6 +83,20 @@ struct PolicyProblem {
     }
 };
 
+// The next mean as CMA-ES recombines it: log-rank weights over the better half, best first.
+std::vector<double> recombine(const std::vector<Evaluated>& evs,
+                              const std::vector<std::size_t>& order) {
+    const std::size_t mu = evs.size() / 2;
+    std::vector<double> w(mu);
+    for (std::size_t i = 0; i < mu; ++i)
+        w[i] = std::log(double(mu) + 0.5) - std::log(double(i) + 1);
+    const double wsum = std::accumulate(w.begin(), w.end(), 0.0);
+    std::vector<double> mean(evs.front().x.size(), 0.0);
+    for (std::size_t i = 0; i < mu; ++i)
+        for (std::size_t d = 0; d < mean.size(); ++d) mean[d] += w[i] / wsum * evs[order[i]].x[d];
+    return mean;
+}
+
 int defaultLambda(std::size_t n) {
     return 4 + int(std::floor(3 * std::log(double(n))));
 }
@@ -189,15 +203,7 @@ std::optional<GenerationRecord> ReferenceLearner::step(const std::atomic<bool>* 
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(),
                      [&](std::size_t a, std::size_t b) { return evs[a].payoff > evs[b].payoff; });
-    // The next mean as CMA-ES recombines it: log-rank weights over the best half.
-    const std::size_t mu = evs.size() / 2;
-    std::vector<double> w(mu);
-    for (std::size_t i = 0; i < mu; ++i)
-        w[i] = std::log(double(mu) + 0.5) - std::log(double(i) + 1);
-    const double wsum = std::accumulate(w.begin(), w.end(), 0.0);
-    std::vector<double> mean(mean_.size(), 0.0);
-    for (std::size_t i = 0; i < mu; ++i)
-        for (std::size_t d = 0; d < mean.size(); ++d) mean[d] += w[i] / wsum * evs[order[i]].x[d];
+    std::vector<double> mean = recombine(evs, order);
 
     GenerationRecord rec;
     rec.generation = generation_;
@@ -211,28 +217,15 @@ std::optional<GenerationRecord> ReferenceLearner::step(const std::atomic<bool>* 
     PolicyChampion champion = champion_;
     const ProtocolSettings& p = experiment_.protocol;
     if (generation_ % p.every == 0 || generation_ == s.generations) {
-        // Figure 2: the new mean and the fittest candidates on the screening trials, the best
-        // of them on the final trials, exactly as for rule sets.
         std::vector<MlpPolicy> candidates{
             policyOf(mean, "g" + std::to_string(generation_) + "-mean")};
         for (std::size_t c = 0; int(candidates.size()) < p.candidates && c < order.size(); ++c)
             candidates.push_back(policyOf(evs[order[c]].x, "g" + std::to_string(generation_) +
                                                                "-c" + std::to_string(order[c])));
-        int best = -1, bestSucc = -1;
-        for (std::size_t c = 0; c < candidates.size(); ++c) {
-            const TrialSummary t =
-                test(candidates[c], Stream::TestLayout50, p.screenTrials, cancel);
-            if (t.successes > bestSucc) bestSucc = t.successes, best = int(c);
-        }
-        const TrialSummary fin =
-            test(candidates[best], Stream::TestLayout200, p.finalTrials, cancel);
-        if (cancel && cancel->load()) return std::nullopt;
-        rec.checkpoint = true;
-        rec.test50BestSuccesses = bestSucc;
-        rec.test200SuccessRate = fin.successRate();
-        rec.testedRuleSet = candidates[best].name;
+        const int best = measureFigure2(candidates, rec, cancel);
+        if (best < 0) return std::nullopt;
         if (rec.test200SuccessRate > champion.successRate)
-            champion = {candidates[best], generation_, rec.test200SuccessRate};
+            champion = {candidates[std::size_t(best)], generation_, rec.test200SuccessRate};
     }
     // Commit.
     state_->algorithm = std::move(next);
@@ -243,6 +236,26 @@ std::optional<GenerationRecord> ReferenceLearner::step(const std::atomic<bool>* 
     curve_.push_back(rec);
     ++generation_;
     return rec;
+}
+
+int ReferenceLearner::measureFigure2(const std::vector<MlpPolicy>& candidates,
+                                     GenerationRecord& rec, const std::atomic<bool>* cancel) const {
+    // The candidates on the screening trials, the best of them on the final trials, exactly
+    // as for rule sets (spec §7).
+    const ProtocolSettings& p = experiment_.protocol;
+    int best = -1, bestSucc = -1;
+    for (std::size_t c = 0; c < candidates.size(); ++c) {
+        const TrialSummary t = test(candidates[c], Stream::TestLayout50, p.screenTrials, cancel);
+        if (t.successes > bestSucc) bestSucc = t.successes, best = int(c);
+    }
+    const TrialSummary fin =
+        test(candidates[std::size_t(best)], Stream::TestLayout200, p.finalTrials, cancel);
+    if (cancel && cancel->load()) return -1;
+    rec.checkpoint = true;
+    rec.test50BestSuccesses = bestSucc;
+    rec.test200SuccessRate = fin.successRate();
+    rec.testedRuleSet = candidates[std::size_t(best)].name;
+    return best;
 }
 
 nlohmann::json ReferenceLearner::checkpointJson() const {

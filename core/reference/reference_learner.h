@@ -58,6 +58,10 @@ public:
 private:
     ReferenceLearner() = default;
     MlpPolicy policyOf(const std::vector<double>& x, const std::string& name) const;
+    // Tests the candidates by the Figure-2 protocol into rec; the index of the one tested on
+    // the final trials, or -1 when cancelled.
+    int measureFigure2(const std::vector<MlpPolicy>& candidates, GenerationRecord& rec,
+                       const std::atomic<bool>* cancel) const;
 
     struct State;  // pagmo's algorithm; kept out of this header
     Experiment experiment_;
