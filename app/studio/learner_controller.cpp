@@ -185,6 +185,7 @@ void LearnerController::launch(std::unique_ptr<LearnerWorker> worker) {
     });
     connect(worker_.get(), &LearnerWorker::intervened, this, &LearnerController::intervened);
     if (threads_) worker_->setThreads(threads_);
+    if (startPaused_) worker_->setPaused(true);  // it reports Paused before generation 0
     setState(State::Running);
     worker_->start();
 }

@@ -30,6 +30,10 @@ public:
     /// Continues the run in dir from its checkpoint.
     bool resumeFrom(const QString& dir, QString* error);
 
+    /// When on, a run started or resumed from now on waits before its first generation, so
+    /// it can be stepped from the very start.
+    void setStartPaused(bool on) { startPaused_ = on; }
+    bool startPaused() const { return startPaused_; }
     /// Pauses after the generation in progress.
     void pause();
     /// Continues a paused run.
@@ -68,6 +72,7 @@ private:
 
     std::unique_ptr<LearnerWorker> worker_;
     State state_ = State::Idle;
+    bool startPaused_ = false;
     QString runDir_;
     int threads_ = 0;
 };

@@ -137,9 +137,11 @@ void MainWindow::setSeeds(const QStringList& files, const std::vector<double>& w
 bool MainWindow::saveRuleSetAs(const core::RuleSet& rs, const QString& name, const QString& path) {
     QString p = path;
     if (p.isEmpty())
-        p = QFileDialog::getSaveFileName(this, "Save rule set", name + ".rules",
-                                         "Rule sets (*.rules)");
+        p = QFileDialog::getSaveFileName(
+            this, "Save rule set", dialogDir("rules", defaultRunDir()) + "/" + name + ".rules",
+            "Rule sets (*.rules)");
     if (p.isEmpty()) return false;
+    rememberDialogDir("rules", p);
     if (!p.endsWith(".rules")) p += ".rules";
     try {
         // Statistics included: the file reads back as this very rule set.
@@ -246,6 +248,18 @@ void MainWindow::buildActions() {
 
     QMenu* run = menuBar()->addMenu("&Run");
     startAct_ = run->addAction("&Start", QKeySequence(Qt::Key_F5), this, [this] { startRun(); });
+    QAction* startPaused = run->addAction("Start &paused");
+    startPaused->setObjectName("startPausedAction");
+    startPaused->setCheckable(true);
+    startPaused->setToolTip(
+        "Start and Resume wait before the first generation, so a run can be "
+        "stepped (F8) and watched from generation 0");
+    startPaused->setChecked(QSettings().value("run/startPaused", false).toBool());
+    controller_->setStartPaused(startPaused->isChecked());
+    connect(startPaused, &QAction::toggled, this, [this](bool on) {
+        controller_->setStartPaused(on);
+        QSettings().setValue("run/startPaused", on);
+    });
     pauseAct_ =
         run->addAction("&Pause", QKeySequence(Qt::Key_F6), controller_, &LearnerController::pause);
     resumeAct_ = run->addAction("&Resume", QKeySequence(Qt::Key_F7), controller_,
@@ -445,6 +459,11 @@ void MainWindow::buildLayout() {
     progress_->setMaximumWidth(240);
     progress_->setTextVisible(true);
     timeLabel_ = new QLabel;
+    runLink_ = new QLabel;
+    runLink_->setObjectName("runLink");
+    runLink_->setTextFormat(Qt::RichText);
+    runLink_->setOpenExternalLinks(true);
+    statusBar()->addPermanentWidget(runLink_);
     statusBar()->addPermanentWidget(generationLabel_);
     statusBar()->addPermanentWidget(progress_);
     statusBar()->addPermanentWidget(timeLabel_);
@@ -530,7 +549,12 @@ void MainWindow::setExperiment(const core::Experiment& e, const QString& path) {
     }
     progress_->setRange(0, e.ga.generations + 1);
     progress_->setValue(0);
+    // A new experiment starts clean: nothing of the previous run stays in the status bar.
+    showRunDir({});
+    timeLabel_->clear();
+    statusBar()->clearMessage();
     updateActions();
+    if (!controller_->isActive()) generationLabel_->setText("Ready");
 }
 
 bool MainWindow::startRun(const QString& outDir) {
@@ -551,6 +575,7 @@ bool MainWindow::startRun(const QString& outDir) {
         QMessageBox::warning(this, "Cannot start the run", error);
         return false;
     }
+    showRunDir(dir);
     statusBar()->showMessage("Running into " + dir, 5000);
     return true;
 }
@@ -581,6 +606,7 @@ bool MainWindow::resumeRun(const QString& dir) {
         QMessageBox::warning(this, "Cannot resume", error);
         return false;
     }
+    showRunDir(dir);
     return true;
 }
 
@@ -731,12 +757,49 @@ void MainWindow::rebuildRecentMenu() {
     if (list.isEmpty()) recentMenu_->addAction("(none)")->setEnabled(false);
 }
 
+QString MainWindow::experimentFileName(const QString& chosen) {
+    // The Open dialog lists *.experiment.json: a name without that suffix gets it, so the
+    // file saved is the file found again ("x" and "x.json" both become "x.experiment.json").
+    if (chosen.endsWith(".experiment.json")) return chosen;
+    QString base = chosen;
+    if (base.endsWith(".json")) base.chop(5);
+    return base + ".experiment.json";
+}
+
+QString MainWindow::dialogDir(const QString& kind, const QString& fallback) const {
+    const QString d = QSettings().value("dialogs/" + kind).toString();
+    return !d.isEmpty() && QDir(d).exists() ? d : fallback;
+}
+
+void MainWindow::rememberDialogDir(const QString& kind, const QString& file) {
+    QSettings().setValue("dialogs/" + kind, QFileInfo(file).absolutePath());
+}
+
+QString MainWindow::exportFallbackDir() const {
+    // The run on show, if any, else the runs folder.
+    return !runDir_.isEmpty() && QDir(runDir_).exists() ? runDir_ : defaultRunDir();
+}
+
+void MainWindow::showRunDir(const QString& dir) {
+    runDir_ = dir;
+    if (dir.isEmpty()) {
+        runLink_->clear();
+        runLink_->setToolTip({});
+        return;
+    }
+    // A link that opens the folder; the label shows its name, the tooltip the whole path.
+    runLink_->setText(QString("<a href=\"%1\">%2</a>")
+                          .arg(QUrl::fromLocalFile(dir).toString(), QFileInfo(dir).fileName()));
+    runLink_->setToolTip("Open the run directory " + QDir::toNativeSeparators(dir));
+}
+
 void MainWindow::saveExperimentAs() {
-    QString p =
-        QFileDialog::getSaveFileName(this, "Save experiment", QFileInfo(experimentPath_).path(),
-                                     "Experiments (*.experiment.json)");
+    QString p = QFileDialog::getSaveFileName(
+        this, "Save experiment", dialogDir("experiments", QFileInfo(experimentPath_).path()),
+        "Experiments (*.experiment.json)");
     if (p.isEmpty()) return;
-    if (!p.endsWith(".json")) p += ".experiment.json";
+    p = experimentFileName(p);
+    rememberDialogDir("experiments", p);
     try {
         core::writeFileAtomic(p.toStdString(), core::experimentToJson(experiment_).dump(2) + "\n");
         experimentPath_ = p;
@@ -755,15 +818,19 @@ void MainWindow::chooseSeeds() {
 }
 
 void MainWindow::exportChart() {
-    const QString p = QFileDialog::getSaveFileName(this, "Export chart", "learning-curve.png",
-                                                   "Images (*.png *.svg)");
+    const QString p = QFileDialog::getSaveFileName(
+        this, "Export chart", dialogDir("exports", exportFallbackDir()) + "/learning-curve.png",
+        "Images (*.png *.svg)");
+    if (!p.isEmpty()) rememberDialogDir("exports", p);
     if (!p.isEmpty() && !chart_->exportImage(p))
         QMessageBox::warning(this, "Export failed", "Cannot write " + p);
 }
 
 void MainWindow::exportCsv() {
-    const QString p =
-        QFileDialog::getSaveFileName(this, "Export curve", "curve.csv", "CSV (*.csv)");
+    const QString p = QFileDialog::getSaveFileName(
+        this, "Export curve", dialogDir("exports", exportFallbackDir()) + "/curve.csv",
+        "CSV (*.csv)");
+    if (!p.isEmpty()) rememberDialogDir("exports", p);
     if (!p.isEmpty() && !chart_->exportCsv(p))
         QMessageBox::warning(this, "Export failed", "Cannot write " + p);
 }

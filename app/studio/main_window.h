@@ -74,6 +74,10 @@ public:
     EpisodePlayer* player() const { return player_; }
     PopulationModel* populationModel() const { return population_; }
     RobotPanel* robotPanel() const { return robot_; }
+    /// The run directory on show in the status bar (empty when none).
+    const QString& runDir() const { return runDir_; }
+    /// The file Save experiment as… writes for a chosen name: always *.experiment.json.
+    static QString experimentFileName(const QString& chosen);
 
 protected:
     void closeEvent(QCloseEvent* e) override;
@@ -91,6 +95,12 @@ private:
     void exportChart();
     void exportCsv();
     QString defaultRunDir() const;
+    // File dialogs start where the user last saved that kind of file (QSettings), else at
+    // fallback.
+    QString dialogDir(const QString& kind, const QString& fallback) const;
+    void rememberDialogDir(const QString& kind, const QString& file);
+    QString exportFallbackDir() const;
+    void showRunDir(const QString& dir);
 
     core::Experiment experiment_;
     QString experimentPath_;
@@ -122,6 +132,8 @@ private:
     int selectedRow_ = -1;
     int watchedChampion_ = -1;  // generation of the champion on show
     CompareLearnersWindow* compare_ = nullptr;
+    QLabel* runLink_ = nullptr;  // the run directory, a link that opens it
+    QString runDir_;
     bool watchingBaseline_ = false;
     int firstGeneration_ = 0;  // of this session's updates, for the time-left estimate
 };

@@ -7,8 +7,11 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
+#include <QStatusBar>
+#include <QUrl>
 
 #include <nlohmann/json.hpp>
 #include "app/studio/episode_player.h"
@@ -57,6 +60,45 @@ private slots:
         for (const char* want :
              {"Rule language", "User guide", "Keyboard shortcuts", "About Samuel Studio"})
             QVERIFY2(help.contains(want), want);
+    }
+
+    void saveAsAlwaysWritesAnExperimentFile() {
+        QCOMPARE(app::MainWindow::experimentFileName("/t/x"), QString("/t/x.experiment.json"));
+        QCOMPARE(app::MainWindow::experimentFileName("/t/x.json"), QString("/t/x.experiment.json"));
+        QCOMPARE(app::MainWindow::experimentFileName("/t/x.experiment.json"),
+                 QString("/t/x.experiment.json"));
+    }
+
+    void startPausedWaitsBeforeGenerationZeroAndTheStatusBarFollowsTheRun() {
+        QTemporaryDir tmp;
+        const QString exp = tmp.filePath("small.experiment.json");
+        core::writeFileAtomic(exp.toStdString(), core::experimentToJson(small(3)).dump());
+        app::MainWindow w;
+        QVERIFY(w.openExperiment(exp, true));
+        auto* startPaused = w.findChild<QAction*>("startPausedAction");
+        QVERIFY(startPaused);
+        startPaused->setChecked(true);
+        QSignalSpy records(w.controller(), &app::LearnerController::generationFinished);
+        QVERIFY(w.startRun(tmp.filePath("run")));
+        QTRY_COMPARE_WITH_TIMEOUT(w.controller()->state(), app::LearnerController::State::Paused,
+                                  30000);
+        QTest::qWait(200);
+        QCOMPARE(int(records.count()), 0);  // nothing evaluated yet: generation 0 is next
+        // The run directory is a link in the status bar that opens it.
+        QCOMPARE(w.runDir(), tmp.filePath("run"));
+        auto* link = w.findChild<QLabel*>("runLink");
+        QVERIFY(link && link->openExternalLinks());
+        QVERIFY(link->text().contains(QUrl::fromLocalFile(tmp.filePath("run")).toString()));
+        w.controller()->stepOne();
+        QTRY_COMPARE_WITH_TIMEOUT(int(records.count()), 1, 30000);
+        QCOMPARE(records.first().first().value<app::GenerationUpdate>().record.generation, 0);
+        w.controller()->stop();
+        startPaused->setChecked(false);
+        // A new experiment: nothing of the old run stays.
+        QVERIFY(w.openExperiment(exp, true));
+        QVERIFY(w.runDir().isEmpty());
+        QVERIFY(link->text().isEmpty());
+        QCOMPARE(w.statusBar()->currentMessage(), QString());
     }
 
     void watchingABaselinePlaysItsEpisode() {
