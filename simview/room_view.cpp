@@ -26,7 +26,7 @@ const QColor kTactile(230, 40, 30);
 }  // namespace
 
 RoomView::RoomView(QWidget* parent) : QWidget(parent) {
-    setMinimumSize(360, 300);
+    setMinimumSize(320, 200);  // the window must work from 1024×640 up
     setMouseTracking(false);
     setSnapshot(snapshotOfLayout(core::Task{}, core::Layout{}));
 }

@@ -184,6 +184,7 @@ EpisodePlayer::EpisodePlayer(QWidget* parent) : QWidget(parent) {
     rulesLayout->addWidget(rulesLabel);
     rulesLayout->addWidget(ruleTable_, 1);
     auto* rightSplit = new QSplitter(Qt::Vertical);
+    rightSplit->setObjectName("playerSensorsSplit");
     rightSplit->setChildrenCollapsible(false);
     rightSplit->addWidget(sensors_);
     rightSplit->addWidget(rulesBox);
@@ -194,6 +195,7 @@ EpisodePlayer::EpisodePlayer(QWidget* parent) : QWidget(parent) {
     right->setMinimumWidth(380);
 
     auto* split = new QSplitter;
+    split->setObjectName("playerSplit");
     split->addWidget(left);
     split->addWidget(right);
     split->setStretchFactor(0, 5);

@@ -82,7 +82,7 @@ LearningCurveChart::LearningCurveChart(QWidget* parent) : QChartView(parent) {
     chart->legend()->markers(edits_).first()->setVisible(false);
     setChart(chart);
     setRenderHint(QPainter::Antialiasing);
-    setMinimumSize(360, 260);
+    setMinimumSize(320, 180);
 
     auto hover = [this](const QString& what) {
         return [this, what](const QPointF& p, bool state) {

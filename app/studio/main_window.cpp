@@ -91,6 +91,16 @@ MainWindow::MainWindow(QWidget* parent)
 
     QSettings settings;
     restoreGeometry(settings.value("window/geometry").toByteArray());
+    // A geometry saved on a bigger screen is cut down to this one.
+    if (const QScreen* screen = QGuiApplication::primaryScreen())
+        if (const QSize avail = screen->availableGeometry().size();
+            width() > avail.width() || height() > avail.height())
+            resize(size().boundedTo(avail));
+    // Splitters where the user left them (saved on close, by object name).
+    for (QSplitter* sp : findChildren<QSplitter*>())
+        if (const QByteArray st = settings.value("splitters/" + sp->objectName()).toByteArray();
+            !sp->objectName().isEmpty() && !st.isEmpty())
+            sp->restoreState(st);
     overlayAct_->setChecked(settings.value("chart/paperOverlay", true).toBool());
     baselinesAct_->setChecked(settings.value("chart/baselines", true).toBool());
     // setChecked emits nothing when the state does not change: apply both explicitly.
@@ -413,11 +423,13 @@ void MainWindow::buildLayout() {
     tabs->addTab(instruments_, "Instruments");
     tabs->addTab(composer_, "Seeds");
     auto* bottom = new QSplitter(Qt::Horizontal);
+    bottom->setObjectName("bottomSplit");
     bottom->addWidget(chart_);
     bottom->addWidget(tabs);
     bottom->setStretchFactor(0, 1);
     bottom->setStretchFactor(1, 1);
     auto* main = new QSplitter(Qt::Vertical);
+    main->setObjectName("mainSplit");
     main->addWidget(player_);
     main->addWidget(bottom);
     main->setStretchFactor(0, 3);
@@ -845,6 +857,9 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     // Stopping keeps the run directory and its checkpoint: the run can be resumed later.
     controller_->stop();
     QSettings().setValue("window/geometry", saveGeometry());
+    for (const QSplitter* sp : findChildren<QSplitter*>())
+        if (!sp->objectName().isEmpty())
+            QSettings().setValue("splitters/" + sp->objectName(), sp->saveState());
     e->accept();
 }
 

@@ -62,6 +62,15 @@ private slots:
             QVERIFY2(help.contains(want), want);
     }
 
+    void fitsA1024By640Screen() {
+        app::MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        const QSize min = w.minimumSizeHint();
+        QVERIFY2(min.width() <= 1024 && min.height() <= 640,
+                 qPrintable(QString("minimum %1 x %2").arg(min.width()).arg(min.height())));
+    }
+
     void saveAsAlwaysWritesAnExperimentFile() {
         QCOMPARE(app::MainWindow::experimentFileName("/t/x"), QString("/t/x.experiment.json"));
         QCOMPARE(app::MainWindow::experimentFileName("/t/x.json"), QString("/t/x.experiment.json"));
