@@ -16,8 +16,11 @@ namespace samuel::app {
 class LearnerWorker : public QThread {
     Q_OBJECT
 public:
-    LearnerWorker(std::unique_ptr<core::Learner> learner, std::unique_ptr<core::RunDirectory> dir)
-        : learner_(std::move(learner)), dir_(std::move(dir)) {}
+    /// `fresh`: a new run, whose directory is begun (files written, baselines measured) on
+    /// this thread before generation 0 rather than on the GUI's.
+    LearnerWorker(std::unique_ptr<core::Learner> learner, std::unique_ptr<core::RunDirectory> dir,
+                  bool fresh)
+        : learner_(std::move(learner)), dir_(std::move(dir)), fresh_(fresh) {}
 
     ~LearnerWorker() override { stopAndWait(); }
 
@@ -60,9 +63,13 @@ signals:
 
 protected:
     void run() override {
-        const auto t0 = std::chrono::steady_clock::now();
+        auto t0 = std::chrono::steady_clock::now();
         std::chrono::steady_clock::duration pausedFor{};  // not counted as run time
         try {
+            if (fresh_) {
+                dir_->start(*learner_);
+                t0 = std::chrono::steady_clock::now();  // run time, as samuel learn counts it
+            }
             while (!learner_->finished()) {
                 {
                     // Between generations: apply queued requests, honour pause and stop.
@@ -106,6 +113,7 @@ protected:
 private:
     std::unique_ptr<core::Learner> learner_;
     std::unique_ptr<core::RunDirectory> dir_;
+    const bool fresh_;
     QMutex mutex_;
     QWaitCondition wake_;
     // guarded by mutex_
@@ -196,9 +204,8 @@ bool LearnerController::start(const core::Experiment& experiment, const QString&
         auto dir = std::make_unique<core::RunDirectory>(outDir.toStdString(), false);
         auto learner =
             std::make_unique<core::Learner>(experiment, std::vector<core::RuleSet>{}, threads_);
-        dir->start(*learner);
         runDir_ = outDir;
-        launch(std::make_unique<LearnerWorker>(std::move(learner), std::move(dir)));
+        launch(std::make_unique<LearnerWorker>(std::move(learner), std::move(dir), true));
         return true;
     } catch (const std::exception& e) {
         if (error) *error = QString::fromStdString(e.what());
@@ -213,7 +220,7 @@ bool LearnerController::resumeFrom(const QString& dirPath, QString* error) {
             core::RunDirectory::resume(dirPath.toStdString(), threads_));
         dir->log("resumed at generation " + std::to_string(learner->generation()));
         runDir_ = dirPath;
-        launch(std::make_unique<LearnerWorker>(std::move(learner), std::move(dir)));
+        launch(std::make_unique<LearnerWorker>(std::move(learner), std::move(dir), false));
         return true;
     } catch (const std::exception& e) {
         if (error) *error = QString::fromStdString(e.what());

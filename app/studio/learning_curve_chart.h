@@ -30,6 +30,7 @@ public:
     bool paperOverlay() const { return overlay_; }
     /// Sets the hand-coded baselines measured on the run's test trials (dotted lines).
     void setBaselines(const std::vector<core::BaselineScore>& baselines);
+    const std::vector<core::BaselineScore>& baselines() const { return baselines_; }
     /// Shows or hides the baseline lines.
     void setBaselinesShown(bool on);
     bool baselinesShown() const { return showBaselines_; }

@@ -111,7 +111,9 @@ MainWindow::MainWindow(QWidget* parent)
     updateActions();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+    baselineJob_.stop();  // before anything it reports to goes
+}
 
 void MainWindow::deployFromEditor(const core::RuleSet& rs, const QString& name) {
     robotDockAct_->setChecked(true);  // show the panel
@@ -542,8 +544,16 @@ void MainWindow::setExperiment(const core::Experiment& e, const QString& path) {
     setWindowTitle(QString::fromStdString(e.name));
     chart_->setCurve({}, e.ga.generations);
     composer_->setExperiment(e);
-    // Cheap (two controllers on the final test trials) and the same for every run of e.
-    chart_->setBaselines(core::measureBaselines(e));
+    // The same for every run of e, measured off the GUI thread (hundreds of episodes); the
+    // chart gains its baseline lines when they are in. A newer experiment cancels the job.
+    chart_->setBaselines({});
+    baselineJob_.start([this, e](const std::atomic<bool>& cancel) {
+        auto scores = core::measureBaselines(e, 0, &cancel);
+        if (cancel) return;
+        QMetaObject::invokeMethod(
+            this, [this, scores = std::move(scores)] { chart_->setBaselines(scores); },
+            Qt::QueuedConnection);
+    });
     population_->setPopulation({}, 0);
     instruments_->clear();
     haveUpdate_ = false;

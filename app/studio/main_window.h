@@ -5,6 +5,7 @@
 #include <QMainWindow>
 #include <QString>
 
+#include "app/studio/background_thread.h"
 #include "app/studio/learner_controller.h"
 #include "learn/experiment.h"
 
@@ -132,7 +133,8 @@ private:
     int selectedRow_ = -1;
     int watchedChampion_ = -1;  // generation of the champion on show
     CompareLearnersWindow* compare_ = nullptr;
-    QLabel* runLink_ = nullptr;  // the run directory, a link that opens it
+    QLabel* runLink_ = nullptr;     // the run directory, a link that opens it
+    BackgroundThread baselineJob_;  // measures the experiment's baselines for the chart
     QString runDir_;
     bool watchingBaseline_ = false;
     int firstGeneration_ = 0;  // of this session's updates, for the time-left estimate

@@ -193,12 +193,13 @@ TrialSummary testControllerOnTrials(const Experiment& e, Stream stream, int n, i
     return s;
 }
 
-std::vector<BaselineScore> measureBaselines(const Experiment& e, int threads) {
+std::vector<BaselineScore> measureBaselines(const Experiment& e, int threads,
+                                            const std::atomic<bool>* cancel) {
     std::vector<BaselineScore> out;
     for (const char* name : {"gap", "side-aware"})
         out.push_back(
             {name, testControllerOnTrials(e, Stream::TestLayout200, e.protocol.finalTrials, threads,
-                                          nullptr, [&] { return makeBaseline(name); })});
+                                          cancel, [&] { return makeBaseline(name); })});
     return out;
 }
 

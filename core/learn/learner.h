@@ -73,7 +73,9 @@ struct BaselineScore {
 /// The baselines "gap" (whole sonar ring) and "side-aware" (virtual sensors) on the final
 /// test trials of experiment e, the layouts of every Figure-2 point: where a learned rule
 /// set stands against known reactive behaviour. Deterministic for any thread count.
-std::vector<BaselineScore> measureBaselines(const Experiment& e, int threads = 0);
+/// With `cancel` raised it returns early with partial scores, to be discarded.
+std::vector<BaselineScore> measureBaselines(const Experiment& e, int threads = 0,
+                                            const std::atomic<bool>* cancel = nullptr);
 
 /// Any controller (a fresh one from make() per trial) on the first n trials of a test stream
 /// of experiment e, on its test profile. Deterministic for any thread count.

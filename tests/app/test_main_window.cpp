@@ -93,6 +93,11 @@ private slots:
                                   30000);
         QTest::qWait(200);
         QCOMPARE(int(records.count()), 0);  // nothing evaluated yet: generation 0 is next
+        // The worker began the run directory (baselines measured there, not on this thread).
+        QVERIFY(QFile::exists(tmp.filePath("run/baselines.json")));
+        QVERIFY(QFile::exists(tmp.filePath("run/checkpoint.json")));
+        // The experiment's baselines reach the chart from their own thread.
+        QTRY_VERIFY_WITH_TIMEOUT(!w.chart()->baselines().empty(), 30000);
         // The run directory is a link in the status bar that opens it.
         QCOMPARE(w.runDir(), tmp.filePath("run"));
         auto* link = w.findChild<QLabel*>("runLink");
