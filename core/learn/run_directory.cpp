@@ -1,6 +1,7 @@
 #include "learn/run_directory.h"
 
 #include <algorithm>
+#include <charconv>
 
 #include <chrono>
 #include <cstdio>
@@ -93,15 +94,14 @@ std::vector<GenerationRecord> RunDirectory::curveFromCsv(const std::string& text
             return c >= 0 && c < int(cells.size()) ? cells[std::size_t(c)] : none;
         };
         auto number = [&](int c, const char* what) {
-            try {
-                std::size_t used = 0;
-                const double v = std::stod(cell(c), &used);
-                if (used != cell(c).size()) throw std::invalid_argument(what);
-                return v;
-            } catch (const std::exception&) {
+            // from_chars: the C locale whatever the process's (Qt sets the user's).
+            const std::string& t = cell(c);
+            double v = 0;
+            const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+            if (ec != std::errc() || end != t.data() + t.size() || t.empty())
                 throw std::runtime_error("curve.csv: line " + std::to_string(lineNo) + ", " + what +
-                                         ": not a number: '" + cell(c) + "'");
-            }
+                                         ": not a number: '" + t + "'");
+            return v;
         };
         GenerationRecord r;
         r.generation = int(number(gen, "generation"));
