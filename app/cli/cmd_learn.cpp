@@ -120,7 +120,7 @@ Action addLearn(CLI::App& app) {
             auto learner = o->resume ? resumeReferenceRun(o->out, o->threads)
                                      : ReferenceLearner(std::move(*e), o->threads);
             return runLoop(
-                learner, dir, *o, learner.experiment().reference.generations,
+                learner, dir, *o, learner.lastGeneration(),
                 [&] { return startReferenceRun(dir, learner); },
                 [&](const GenerationRecord& r, double t) {
                     recordReferenceRun(dir, learner, r, t);

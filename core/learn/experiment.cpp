@@ -122,6 +122,7 @@ void readReference(ConfigReader& parent, ReferenceSettings& s) {
     r.integer("trials", s.trialsPerEvaluation, 1, 100000);
     r.integer("redraw_every", s.redrawEvery, 1, 1000000);
     r.integer("generations", s.generations, 0, 1000000);
+    r.integer("episodes", s.episodes, 0, 2000000000);
 }
 
 }  // namespace
@@ -292,7 +293,8 @@ nlohmann::json experimentToJson(const Experiment& e) {
                           {"sigma0", s.sigma0},
                           {"trials", s.trialsPerEvaluation},
                           {"redraw_every", s.redrawEvery},
-                          {"generations", s.generations}};
+                          {"generations", s.generations},
+                          {"episodes", s.episodes}};
     }
     return j;
 }

@@ -161,6 +161,15 @@ int ReferenceLearner::populationSize() const {
     return s.population > 0 ? s.population : defaultLambda(mean_.size());
 }
 
+int ReferenceLearner::lastGeneration() const {
+    const ReferenceSettings& s = experiment_.reference;
+    if (s.episodes <= 0) return s.generations;
+    const long long perGeneration =
+        static_cast<long long>(populationSize()) * s.trialsPerEvaluation;
+    // Generation 0 is always run, whatever the budget.
+    return int(std::min<long long>(s.generations, std::max(1LL, s.episodes / perGeneration) - 1));
+}
+
 MlpPolicy ReferenceLearner::policyOf(const std::vector<double>& x, const std::string& name) const {
     return shapedPolicy(experiment_.reference, x, name);
 }
@@ -216,7 +225,7 @@ std::optional<GenerationRecord> ReferenceLearner::step(const std::atomic<bool>* 
 
     PolicyChampion champion = champion_;
     const ProtocolSettings& p = experiment_.protocol;
-    if (generation_ % p.every == 0 || generation_ == s.generations) {
+    if (generation_ % p.every == 0 || generation_ == lastGeneration()) {
         std::vector<MlpPolicy> candidates{
             policyOf(mean, "g" + std::to_string(generation_) + "-mean")};
         for (std::size_t c = 0; int(candidates.size()) < p.candidates && c < order.size(); ++c)

@@ -38,7 +38,10 @@ public:
     /// Evaluates one generation, measures it when due, and updates the distribution. Returns
     /// nullopt, with the learner unchanged, when cancel became true.
     std::optional<GenerationRecord> step(const std::atomic<bool>* cancel = nullptr);
-    bool finished() const { return generation_ > experiment_.reference.generations; }
+    bool finished() const { return generation_ > lastGeneration(); }
+    /// The last generation: `reference.generations`, or fewer when `reference.episodes` pays
+    /// for fewer (each generation costs λ × trials episodes).
+    int lastGeneration() const;
     int generation() const { return generation_; }
     const Experiment& experiment() const { return experiment_; }
     const std::vector<GenerationRecord>& curve() const { return curve_; }

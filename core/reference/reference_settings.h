@@ -24,6 +24,8 @@ struct ReferenceSettings {
     int trialsPerEvaluation = 300;  ///< training trials per candidate
     int redrawEvery = 20;           ///< generations that share one set of training layouts
     int generations = 500;          ///< after generation 0
+    int episodes =
+        0;  ///< training-episode budget: stop at the last generation it pays for (0: none)
     bool operator==(const ReferenceSettings&) const = default;
 };
 

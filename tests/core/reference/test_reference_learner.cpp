@@ -111,6 +111,19 @@ private slots:
         QVERIFY(!experimentToJson(Experiment{}).contains("reference"));
     }
 
+    void anEpisodeBudgetEndsTheRun() {
+        Experiment e = small(50);
+        e.reference.episodes = 100;  // 6 candidates × 6 trials = 36 a generation: 2 of them
+        ReferenceLearner l(e, 1);
+        QCOMPARE(l.lastGeneration(), 1);
+        const auto curve = runAll(l);
+        QCOMPARE(curve.size(), std::size_t(2));
+        QVERIFY(curve.back().checkpoint);  // the last generation is always measured
+        QCOMPARE(curve.back().episodes, 72LL);
+        e.reference.episodes = 10;  // less than one generation: generation 0 still runs
+        QCOMPARE(ReferenceLearner(e, 1).lastGeneration(), 0);
+    }
+
     void cmaesImprovesThePolicy() {
         Experiment e = small(12);
         e.reference.population = 10;
