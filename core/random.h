@@ -29,7 +29,7 @@ enum class Stream : std::uint64_t {
     TestLayout200 = 6,
     Initial = 8,
     User = 9,
-    FreshTest = 10,  ///< the champion's re-test at the end of a run, unseen by any checkpoint
+    FreshTest = 10,       ///< the champion's re-test at the end of a run, unseen by any checkpoint
     ReferenceTrain = 11,  ///< the reference learner's training layouts and its CMA-ES seed
 };
 

@@ -33,25 +33,30 @@ double median(std::vector<double> v) {
     return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
-// Decision steps per second of the simulator with the hand-coded controller, one thread:
-// the median of `reps` repetitions of `episodes` episodes.
-double simStepsPerSecond(const core::Profile& profile, int episodes, int reps) {
-    const core::Task task;
+// Decision steps per second of one thread: the median of `reps` repetitions of `episodes`
+// episodes, episode e run by episode(seed of e), which returns its decisions.
+template <class Episode>
+double stepsPerSecond(int episodes, int reps, const Episode& episode) {
     std::vector<double> rates;
     for (int r = 0; r < reps; ++r) {
         long steps = 0;
         const auto t0 = Clock::now();
-        for (int e = 0; e < episodes; ++e) {
-            const auto seed = core::deriveSeed(42, core::Stream::User, {std::uint64_t(e)});
-            core::HeadingController c;
-            steps +=
-                core::runEpisode(task, profile, core::generateLayout(task, seed), c, seed, seed)
-                    .steps;
-        }
+        for (int e = 0; e < episodes; ++e)
+            steps += episode(core::deriveSeed(42, core::Stream::User, {std::uint64_t(e)}));
         const double s = std::chrono::duration<double>(Clock::now() - t0).count();
         rates.push_back(steps / s);
     }
     return median(rates);
+}
+
+// The simulator with the hand-coded controller.
+double simStepsPerSecond(const core::Profile& profile, int episodes, int reps) {
+    const core::Task task;
+    return stepsPerSecond(episodes, reps, [&](std::uint64_t seed) {
+        core::HeadingController c;
+        return core::runEpisode(task, profile, core::generateLayout(task, seed), c, seed, seed)
+            .steps;
+    });
 }
 
 // The analytic reference kernel (issue #13): the same decisions as simStepsPerSecond's paper
@@ -62,51 +67,43 @@ double simStepsPerSecond(const core::Profile& profile, int episodes, int reps) {
 double kernelStepsPerSecond(int episodes, int reps) {
     const core::Task task;
     const core::Profile paper = core::loadProfile("paper");
-    std::vector<double> rates;
-    for (int r = 0; r < reps; ++r) {
-        long steps = 0;
-        const auto t0 = Clock::now();
-        for (int e = 0; e < episodes; ++e) {
-            const auto seed = core::deriveSeed(42, core::Stream::User, {std::uint64_t(e)});
-            const core::Layout layout = core::generateLayout(task, seed);
-            core::SensorArray sensors(task, layout, paper, nullptr);
-            core::HeadingController c;
-            core::Pose pose{task.startX, task.startY, core::units::degToRad(task.startHeading)};
-            core::Action prev;
-            core::RawSensors raw;
-            for (int step = 0; step < task.maxSteps; ++step, ++steps) {
-                sensors.read(pose, raw);
-                const core::SensorState vs =
-                    core::virtualSensors(raw, pose, task, step, prev.speed);
-                prev = c.decide(vs, prev).action;
-                const double v = prev.speed, w = core::units::degToRad(prev.turn),
-                             dt = task.decisionPeriod;
-                if (std::abs(w) > 1e-9) {
-                    pose.x += v / w * (std::sin(pose.theta + w * dt) - std::sin(pose.theta));
-                    pose.y -= v / w * (std::cos(pose.theta + w * dt) - std::cos(pose.theta));
-                } else {
-                    pose.x += v * dt * std::cos(pose.theta);
-                    pose.y += v * dt * std::sin(pose.theta);
-                }
-                pose.theta += w * dt;
-                bool hit = pose.x < task.robotRadius || pose.y < task.robotRadius ||
-                           pose.x > task.roomWidth - task.robotRadius ||
-                           pose.y > task.roomHeight - task.robotRadius;
-                for (const core::Box& b : layout.boxes) {
-                    const double dx = std::max({b.minX() - pose.x, 0.0, pose.x - b.maxX()});
-                    const double dy = std::max({b.minY() - pose.y, 0.0, pose.y - b.maxY()});
-                    hit = hit || dx * dx + dy * dy < task.robotRadius * task.robotRadius;
-                }
-                if (hit || std::hypot(pose.x - task.goalX, pose.y - task.goalY) < task.goalRadius) {
-                    ++steps;
-                    break;
-                }
+    return stepsPerSecond(episodes, reps, [&](std::uint64_t seed) {
+        int steps = 0;
+        const core::Layout layout = core::generateLayout(task, seed);
+        core::SensorArray sensors(task, layout, paper, nullptr);
+        core::HeadingController c;
+        core::Pose pose{task.startX, task.startY, core::units::degToRad(task.startHeading)};
+        core::Action prev;
+        core::RawSensors raw;
+        for (int step = 0; step < task.maxSteps; ++step, ++steps) {
+            sensors.read(pose, raw);
+            const core::SensorState vs = core::virtualSensors(raw, pose, task, step, prev.speed);
+            prev = c.decide(vs, prev).action;
+            const double v = prev.speed, w = core::units::degToRad(prev.turn),
+                         dt = task.decisionPeriod;
+            if (std::abs(w) > 1e-9) {
+                pose.x += v / w * (std::sin(pose.theta + w * dt) - std::sin(pose.theta));
+                pose.y -= v / w * (std::cos(pose.theta + w * dt) - std::cos(pose.theta));
+            } else {
+                pose.x += v * dt * std::cos(pose.theta);
+                pose.y += v * dt * std::sin(pose.theta);
+            }
+            pose.theta += w * dt;
+            bool hit = pose.x < task.robotRadius || pose.y < task.robotRadius ||
+                       pose.x > task.roomWidth - task.robotRadius ||
+                       pose.y > task.roomHeight - task.robotRadius;
+            for (const core::Box& b : layout.boxes) {
+                const double dx = std::max({b.minX() - pose.x, 0.0, pose.x - b.maxX()});
+                const double dy = std::max({b.minY() - pose.y, 0.0, pose.y - b.maxY()});
+                hit = hit || dx * dx + dy * dy < task.robotRadius * task.robotRadius;
+            }
+            if (hit || std::hypot(pose.x - task.goalX, pose.y - task.goalY) < task.goalRadius) {
+                ++steps;
+                break;
             }
         }
-        const double sec = std::chrono::duration<double>(Clock::now() - t0).count();
-        rates.push_back(steps / sec);
-    }
-    return median(rates);
+        return steps;
+    });
 }
 
 // Nanoseconds per decision of the interpreter on a 50-rule set, over sensor states recorded

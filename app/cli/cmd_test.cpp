@@ -10,8 +10,8 @@
 namespace samuel::app::cli {
 
 Action addTest(CLI::App& app) {
-    auto* cmd =
-        app.add_subcommand("test", "Test a rule set (or a policy, or a baseline controller) on random trials");
+    auto* cmd = app.add_subcommand(
+        "test", "Test a rule set (or a policy, or a baseline controller) on random trials");
     struct Opts {
         TrialSubjectOptions subject;
         int trials = 200;
