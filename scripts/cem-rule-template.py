@@ -7,7 +7,11 @@ bearing dead band and proportional gains). Each candidate is written out as a ru
 scored with `samuel test` on common layouts per iteration; the final mean is re-tested on 1000
 trials for --seed 1, 2, 3 and written to resources/reference/cem-side-aware.rules.
 
-  python3 scripts/cem-rule-template.py [ITERATIONS [TRIALS]]     (defaults 50 and 300)
+  python3 scripts/cem-rule-template.py [ITERATIONS [TRIALS [CANDIDATES]]]   (defaults 50, 300, 20)
+
+CEM_WORKERS (default 2) sets the parallel `samuel test` runs; CEM_OUT where the result is written
+(default resources/reference/cem-side-aware.rules). With 50 iterations, 50 trials and 20
+candidates the search spends SAMUEL's own budget (50,000 episodes; docs/results.md).
 
 Not part of the learner: it answers what the rule language can express (docs/results.md).
 """
@@ -97,7 +101,9 @@ if __name__ == "__main__":
     random.seed(1)
     iters = int(sys.argv[1]) if len(sys.argv) > 1 else 50
     trials = int(sys.argv[2]) if len(sys.argv) > 2 else 300
-    pop, elite = 20, 5
+    pop = int(sys.argv[3]) if len(sys.argv) > 3 else 20
+    elite = max(2, pop // 4)
+    workers = int(os.environ.get("CEM_WORKERS", "2"))
     mu = [8, 24, 5, 6, 20, 24, 18, 12, 40, 10, 0.5, 12, 40, 0.5]  # round hand values
     sd = [(hi - lo) / 4 for _, lo, hi, _ in P]
     best = (0, mu)
@@ -105,14 +111,14 @@ if __name__ == "__main__":
         xs = [[random.gauss(m, s) for m, s in zip(mu, sd)] for _ in range(pop)]
         xs[0] = mu[:]
         seed = 100 + it  # common layouts within an iteration
-        with cf.ThreadPoolExecutor(2) as ex:
+        with cf.ThreadPoolExecutor(workers) as ex:
             sc = list(ex.map(lambda ix: score(ix[1], seed, trials, ix[0]), enumerate(xs)))
         order = sorted(range(pop), key=lambda i: -sc[i])
         el = [xs[i] for i in order[:elite]]
         mu = [sum(v) / elite for v in zip(*el)]
         sd = [max(math.sqrt(sum((v - m) ** 2 for v in c) / elite), 0.02 * (hi - lo)) for c, m, (_, lo, hi, _) in zip(zip(*el), mu, P)]
-        print(f"it {it}: best {sc[order[0]]:.3f} mean-elite {sum(sc[i] for i in order[:elite])/elite:.3f} mu-score {sc[0]:.3f}", flush=True)
-    out = os.path.join(ROOT, "resources/reference/cem-side-aware.rules")
+        print(f"it {it}: episodes {(it + 1) * pop * trials} best {sc[order[0]]:.3f} mean-elite {sum(sc[i] for i in order[:elite])/elite:.3f} mu-score {sc[0]:.3f}", flush=True)
+    out = os.environ.get("CEM_OUT", os.path.join(ROOT, "resources/reference/cem-side-aware.rules"))
     open(out, "w").write(HEADER + rules(mu).replace('ruleset "cem"', 'ruleset "cem-side-aware"'))
     for s in (1, 2, 3):
         print("final mu on 1000 trials seed", s, score(mu, s, 1000, "final"), flush=True)

@@ -12,6 +12,7 @@ gui_pkgs=(
   qt6-base-dev qt6-base-dev-tools qt6-charts-dev qt6-websockets-dev qt6-svg-dev
   libqt6opengl6-dev libgl1-mesa-dev libxkbcommon-dev
   qt6-qpa-plugins fonts-dejavu-core xvfb xauth dpkg-dev file
+  librsvg2-bin lintian desktop-file-utils appstream
 )
 
 pkgs=("${core_pkgs[@]}")

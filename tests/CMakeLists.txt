@@ -30,6 +30,11 @@ if(SAMUEL_WITH_QT)
                    $<TARGET_FILE:samuel-robotd> ${SAMUEL_RESOURCE_DIR})
   set_tests_properties(cli_deploy PROPERTIES ENVIRONMENT "${SAMUEL_TEST_ENV}" TIMEOUT 120
                        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  # The Debian package, checked as Debian would and run from a scratch root (tests/installer).
+  add_test(NAME package
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/installer/package_test.sh ${CMAKE_BINARY_DIR}
+                   ${PROJECT_VERSION})
+  set_tests_properties(package PROPERTIES TIMEOUT 300)
 endif()
 add_subdirectory(cli)
 if(SAMUEL_FUZZ)

@@ -5,11 +5,14 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "resources.h"
 
 int main(int argc, char** argv) {
     using namespace samuel::app::cli;
     CLI::App app{"samuel: learn robot behaviours with SAMUEL's genetic algorithm"};
-    app.set_version_flag("--version", std::string("samuel ") + SAMUEL_VERSION);
+    // The data folder too: it says whether an installed program found its installed data.
+    app.set_version_flag("--version", std::string("samuel ") + SAMUEL_VERSION +
+                                          "\ndata: " + samuel::core::resourceDir().string());
     app.require_subcommand(1);
     std::map<CLI::App*, Action> actions;
     auto add = [&](Action (*reg)(CLI::App&)) {

@@ -5,6 +5,7 @@
 //                 [--edit FILE.rules [--drive N] | FILE.rules]
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QIcon>
 #include <QScreen>
 #include <QTabWidget>
 #include <QTimer>
@@ -21,6 +22,9 @@ int main(int argc, char** argv) {
     QApplication::setApplicationName("samuel-studio");
     QApplication::setOrganizationName("SamuelStudio");
     QApplication::setApplicationDisplayName("Samuel Studio");
+    // The desktop entry's name, so a desktop matches the window to its entry and icon.
+    QGuiApplication::setDesktopFileName("org.samuelstudio.Studio");
+    QApplication::setWindowIcon(QIcon::fromTheme("org.samuelstudio.Studio"));
 
     QCommandLineParser cli;
     cli.setApplicationDescription(
