@@ -22,6 +22,7 @@ if(SAMUEL_WITH_QT)
     studio/learner_controller.cpp
     studio/learning_curve_chart.cpp
     studio/chart_export.cpp
+    studio/export_size_dialog.cpp
     studio/compare_learners_window.cpp
     studio/population_model.cpp
     studio/instruments_panel.cpp
@@ -31,6 +32,7 @@ if(SAMUEL_WITH_QT)
     studio/seed_composer.cpp
     studio/rule_reference_dialog.cpp
     studio/episode_player.cpp
+    studio/experiment_dialog.cpp
     studio/main_window.cpp
   )
   target_include_directories(samuel_app PUBLIC ${PROJECT_SOURCE_DIR})

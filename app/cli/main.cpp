@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", std::string("samuel ") + SAMUEL_VERSION +
                                           "\ndata: " + samuel::core::resourceDir().string());
     app.require_subcommand(1);
+    // Every option's help shows its default (subcommands inherit this).
+    app.option_defaults()->always_capture_default();
     std::map<CLI::App*, Action> actions;
     auto add = [&](Action (*reg)(CLI::App&)) {
         Action a = reg(app);

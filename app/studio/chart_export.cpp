@@ -1,4 +1,4 @@
-/// Chart export shared by the learning curve and the learner comparison.
+// Chart export shared by the learning curve and the learner comparison.
 #include "app/studio/chart_export.h"
 
 #include <QPainter>
@@ -8,7 +8,13 @@
 
 namespace samuel::app {
 
-bool exportWidgetImage(QWidget* w, const QString& path, const QString& title) {
+bool exportWidgetImage(QWidget* w, const QString& path, const QString& title, QSize size,
+                       double scale) {
+    // A visible widget gets its resize event at once, so it is laid out at the export size
+    // for the render and then given its own size back.
+    const QSize onScreen = w->size();
+    if (size.isValid() && !size.isEmpty() && size != onScreen) w->resize(size);
+    bool ok = false;
     if (path.endsWith(".svg", Qt::CaseInsensitive)) {
         QSvgGenerator svg;
         svg.setFileName(path);
@@ -17,9 +23,19 @@ bool exportWidgetImage(QWidget* w, const QString& path, const QString& title) {
         svg.setTitle(title);
         QPainter p(&svg);
         w->render(&p);
-        return p.end();
+        ok = p.end();
+    } else {
+        QPixmap pixmap(w->size() * scale);
+        pixmap.setDevicePixelRatio(scale);
+        pixmap.fill(Qt::white);
+        QPainter p(&pixmap);
+        p.setRenderHint(QPainter::Antialiasing);
+        w->render(&p);
+        p.end();
+        ok = pixmap.save(path);
     }
-    return w->grab().save(path);
+    if (w->size() != onScreen) w->resize(onScreen);
+    return ok;
 }
 
 }  // namespace samuel::app

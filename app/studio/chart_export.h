@@ -1,6 +1,7 @@
 #pragma once
 /// Writing a chart (or any widget) as PNG or SVG, one way for every chart of the studio.
 
+#include <QSize>
 #include <QString>
 
 class QWidget;
@@ -8,6 +9,9 @@ class QWidget;
 namespace samuel::app {
 
 /// Renders w to path: SVG when the name ends in .svg, else a bitmap; false on failure.
-bool exportWidgetImage(QWidget* w, const QString& path, const QString& title);
+/// `size` (logical pixels; empty: as on screen) lays the widget out at that size for the
+/// export; `scale` multiplies the bitmap's pixels (2: twice the resolution, same layout).
+bool exportWidgetImage(QWidget* w, const QString& path, const QString& title, QSize size = {},
+                       double scale = 1.0);
 
 }  // namespace samuel::app

@@ -361,6 +361,7 @@ void EpisodePlayer::pause() {
 
 void EpisodePlayer::tick() {
     if (step_ >= int(trace_.steps.size())) {
+        emit episodeEnded();
         if (!autoPlay_) return pause();
         // Loop, holding the last frame for a moment so the outcome can be seen.
         timer_->stop();

@@ -67,6 +67,8 @@ signals:
     /// The user asked for a different thing to watch ("champion", "best", "selected",
     /// "baseline:gap", "baseline:side-aware").
     void watchRequested(const QString& what);
+    /// Playback reached the last step of the watched episode.
+    void episodeEnded();
     /// Double-click, Enter/F2 or the context menu on a rule: edit the watched rule set there.
     void editRequested(const samuel::core::RuleSet& rs, const QString& who, int rule);
 

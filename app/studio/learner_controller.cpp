@@ -53,6 +53,16 @@ public:
         QMutexLocker lock(&mutex_);
         threads_ = t;
     }
+    void setPaced(bool on) {
+        QMutexLocker lock(&mutex_);
+        paced_ = on;
+        wake_.wakeAll();
+    }
+    void releasePace() {
+        QMutexLocker lock(&mutex_);
+        paceReleased_ = true;
+        wake_.wakeAll();
+    }
 
 signals:
     void generationFinished(const samuel::app::GenerationUpdate& update);
@@ -98,9 +108,16 @@ protected:
                 u.operatorTotals = learner_->ledger().totals();
                 u.lineage = learner_->ledger().lineage(u.champion.rules.name);
                 u.strengths = learner_->ledger().strengths();
-                emit generationFinished(u);
                 QMutexLocker lock(&mutex_);
+                paceReleased_ = false;  // only an episode shown after this update releases
+                emit generationFinished(u);
                 if (stepsLeft_ > 0 && --stepsLeft_ == 0) paused_ = true;
+                // Paced: the next generation waits until the watched episode has been shown;
+                // the wait is not run time.
+                const auto paceStart = std::chrono::steady_clock::now();
+                while (paced_ && !paceReleased_ && !paused_ && !stop_ && !learner_->finished())
+                    wake_.wait(&mutex_);
+                pausedFor += std::chrono::steady_clock::now() - paceStart;
             }
             const core::TrialSummary fresh = dir_->finish(*learner_);
             emit completed(
@@ -120,6 +137,8 @@ private:
     bool paused_ = false;
     bool stop_ = false;
     int stepsLeft_ = -1;
+    bool paced_ = false;
+    bool paceReleased_ = false;
     struct Request {
         std::string text, source, mode;
     };
@@ -193,6 +212,7 @@ void LearnerController::launch(std::unique_ptr<LearnerWorker> worker) {
     });
     connect(worker_.get(), &LearnerWorker::intervened, this, &LearnerController::intervened);
     if (threads_) worker_->setThreads(threads_);
+    worker_->setPaced(paced_);
     if (startPaused_) worker_->setPaused(true);  // it reports Paused before generation 0
     setState(State::Running);
     worker_->start();
@@ -260,6 +280,15 @@ void LearnerController::stop() {
 void LearnerController::intervene(const QString& rulesText, const QString& source,
                                   const QString& mode) {
     if (worker_) worker_->intervene(rulesText, source, mode);
+}
+
+void LearnerController::setPaced(bool on) {
+    paced_ = on;
+    if (worker_) worker_->setPaced(on);
+}
+
+void LearnerController::episodeShown() {
+    if (worker_) worker_->releasePace();
 }
 
 void LearnerController::setThreads(int threads) {

@@ -50,6 +50,13 @@ public:
     void intervene(const QString& rulesText, const QString& source, const QString& mode);
     /// Worker threads for evaluation (0 = all cores); applies between generations.
     void setThreads(int threads);
+    int threads() const { return threads_; }
+    /// Paced: after each generation the run waits until episodeShown() (the watched episode
+    /// has been played to its end), so a run goes no faster than one can watch it.
+    void setPaced(bool on);
+    bool paced() const { return paced_; }
+    /// The watched episode reached its end: a paced run may go on.
+    void episodeShown();
 
     State state() const { return state_; }
     bool isActive() const { return state_ == State::Running || state_ == State::Paused; }
@@ -73,6 +80,7 @@ private:
     std::unique_ptr<LearnerWorker> worker_;
     State state_ = State::Idle;
     bool startPaused_ = false;
+    bool paced_ = false;
     QString runDir_;
     int threads_ = 0;
 };

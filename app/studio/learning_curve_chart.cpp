@@ -237,9 +237,9 @@ void LearningCurveChart::redraw() {
     }
 }
 
-bool LearningCurveChart::exportImage(const QString& path) {
+bool LearningCurveChart::exportImage(const QString& path, QSize size, double scale) {
     redraw();
-    return exportWidgetImage(this, path, "Samuel Studio learning curve");
+    return exportWidgetImage(this, path, "Samuel Studio learning curve", size, scale);
 }
 
 bool LearningCurveChart::exportCsv(const QString& path) const {

@@ -43,8 +43,9 @@ public:
     void markIntervention(int generation);
     const std::vector<int>& interventions() const { return editGenerations_; }
 
-    /// Writes the chart as an image (PNG) or vector graphic (SVG); false on failure.
-    bool exportImage(const QString& path);
+    /// Writes the chart as an image (PNG) or vector graphic (SVG), laid out at `size` (empty:
+    /// as on screen) with `scale` times the pixels; false on failure.
+    bool exportImage(const QString& path, QSize size = {}, double scale = 1.0);
     /// Writes the data as CSV (the run directory's curve.csv format).
     bool exportCsv(const QString& path) const;
 

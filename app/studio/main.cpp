@@ -72,7 +72,8 @@ int main(int argc, char** argv) {
     cli.process(app);
 
     samuel::app::MainWindow w;
-    w.controller()->setThreads(cli.value(threads).toInt());
+    if (cli.isSet(threads))
+        w.controller()->setThreads(cli.value(threads).toInt());  // else the saved setting
     // A .rules argument opens the editor on it; anything else is an experiment.
     QString positional = cli.positionalArguments().value(0);
     QString rulesFile = cli.value(edit);

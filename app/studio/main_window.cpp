@@ -11,6 +11,7 @@
 #include <QFileInfo>
 #include <QGuiApplication>
 #include <QHeaderView>
+#include <QInputDialog>
 #include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
@@ -23,6 +24,7 @@
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QTableView>
+#include <QThread>
 #include <QToolBar>
 #include <QUrl>
 #include <QVBoxLayout>
@@ -33,6 +35,8 @@
 #include "app/robot/robot_client.h"
 #include "app/studio/compare_learners_window.h"
 #include "app/studio/episode_player.h"
+#include "app/studio/experiment_dialog.h"
+#include "app/studio/export_size_dialog.h"
 #include "app/studio/instruments_panel.h"
 #include "app/studio/learning_curve_chart.h"
 #include "app/studio/population_model.h"
@@ -66,6 +70,7 @@ MainWindow::MainWindow(QWidget* parent)
     buildActions();
     buildLayout();
     connect(controller_, &LearnerController::generationFinished, this, &MainWindow::onGeneration);
+    connect(player_, &EpisodePlayer::episodeEnded, controller_, &LearnerController::episodeShown);
     connect(controller_, &LearnerController::stateChanged, this, [this] {
         updateActions();
         composer_->setEditable(!controller_->isActive());
@@ -144,6 +149,7 @@ void MainWindow::setSeeds(const QStringList& files, const std::vector<double>& w
     for (const QString& f : files) e.seedFiles.push_back(f.toStdString());
     e.seedWeights = weights;
     setExperiment(e, experimentPath_);
+    setWindowModified(true);
 }
 
 bool MainWindow::saveRuleSetAs(const core::RuleSet& rs, const QString& name, const QString& path) {
@@ -214,6 +220,9 @@ void MainWindow::buildActions() {
     });
     openAct_->setShortcut(QKeySequence::Open);
     recentMenu_ = file->addMenu("Open &recent");
+    settingsAct_ = file->addAction("Experiment se&ttings…", this, &MainWindow::editExperiment);
+    settingsAct_->setObjectName("experimentSettingsAction");
+    settingsAct_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
     saveAct_ = file->addAction("&Save experiment as…", this, &MainWindow::saveExperimentAs);
     saveAct_->setShortcut(QKeySequence::SaveAs);
     file->addSeparator();
@@ -272,6 +281,34 @@ void MainWindow::buildActions() {
         controller_->setStartPaused(on);
         QSettings().setValue("run/startPaused", on);
     });
+    QAction* paced = run->addAction("&Wait for the watched episode");
+    paced->setObjectName("pacedAction");
+    paced->setCheckable(true);
+    paced->setToolTip(
+        "Each generation waits until the episode in the room view has been played to its end, "
+        "so a run goes no faster than it can be watched (set the pace with the player's speed)");
+    paced->setChecked(QSettings().value("run/paced", false).toBool());
+    controller_->setPaced(paced->isChecked());
+    connect(paced, &QAction::toggled, this, [this](bool on) {
+        controller_->setPaced(on);
+        QSettings().setValue("run/paced", on);
+    });
+    QAction* threads = run->addAction("Worker &threads…");
+    threads->setObjectName("threadsAction");
+    controller_->setThreads(QSettings().value("run/threads", 0).toInt());
+    connect(threads, &QAction::triggered, this, [this] {
+        bool ok = false;
+        const int n = QInputDialog::getInt(
+            this, "Worker threads",
+            QString("Threads that evaluate rule sets (0 = all %1 cores). Results are the same "
+                    "for any number; a running experiment changes between generations.")
+                .arg(QThread::idealThreadCount()),
+            controller_->threads(), 0, 256, 1, &ok);
+        if (!ok) return;
+        controller_->setThreads(n);
+        QSettings().setValue("run/threads", n);
+    });
+    run->addSeparator();
     pauseAct_ =
         run->addAction("&Pause", QKeySequence(Qt::Key_F6), controller_, &LearnerController::pause);
     resumeAct_ = run->addAction("&Resume", QKeySequence(Qt::Key_F7), controller_,
@@ -541,7 +578,8 @@ void MainWindow::setExperiment(const core::Experiment& e, const QString& path) {
                            .arg(seedProblems_.size())));
     experimentLabel_->setToolTip(seedProblems_.join("\n"));
     // Qt appends the application's display name ("… — Samuel Studio") itself.
-    setWindowTitle(QString::fromStdString(e.name));
+    setWindowTitle(QString::fromStdString(e.name) + "[*]");
+    setWindowModified(false);
     chart_->setCurve({}, e.ga.generations);
     composer_->setExperiment(e);
     // The same for every run of e, measured off the GUI thread (hundreds of episodes); the
@@ -741,7 +779,8 @@ void MainWindow::updateActions() {
     resumeAct_->setEnabled(s == S::Paused);
     stepAct_->setEnabled(s == S::Paused);
     stopAct_->setEnabled(active);
-    for (QAction* a : {newAct_, openAct_, seedsAct_, resumeDirAct_}) a->setEnabled(!active);
+    for (QAction* a : {newAct_, openAct_, settingsAct_, seedsAct_, resumeDirAct_})
+        a->setEnabled(!active);
     recentMenu_->setEnabled(!active);
     static const char* names[] = {"Ready", "Running", "Paused", "Finished"};
     if (!haveUpdate_ || s == S::Paused) generationLabel_->setText(names[int(s)]);
@@ -825,10 +864,24 @@ void MainWindow::saveExperimentAs() {
     try {
         core::writeFileAtomic(p.toStdString(), core::experimentToJson(experiment_).dump(2) + "\n");
         experimentPath_ = p;
+        setWindowModified(false);
         addRecent(p);
     } catch (const std::exception& e) {
         QMessageBox::warning(this, "Cannot save", QString::fromStdString(e.what()));
     }
+}
+
+void MainWindow::editExperiment() {
+    if (controller_->isActive()) return;
+    const std::filesystem::path base =
+        experimentPath_.isEmpty()
+            ? std::filesystem::current_path()
+            : std::filesystem::path(experimentPath_.toStdString()).parent_path();
+    ExperimentDialog d(experiment_, base, this);
+    if (d.exec() != QDialog::Accepted) return;
+    setExperiment(d.experiment(), experimentPath_);
+    setWindowModified(true);  // until Save experiment as… writes it
+    statusBar()->showMessage("Experiment changed: Save experiment as… keeps it", 6000);
 }
 
 void MainWindow::chooseSeeds() {
@@ -843,8 +896,17 @@ void MainWindow::exportChart() {
     const QString p = QFileDialog::getSaveFileName(
         this, "Export chart", dialogDir("exports", exportFallbackDir()) + "/learning-curve.png",
         "Images (*.png *.svg)");
-    if (!p.isEmpty()) rememberDialogDir("exports", p);
-    if (!p.isEmpty() && !chart_->exportImage(p))
+    if (p.isEmpty()) return;
+    rememberDialogDir("exports", p);
+    // The size and resolution of the image, remembered between exports.
+    QSettings settings;
+    ExportSizeDialog size(settings.value("export/size", chart_->size()).toSize(),
+                          settings.value("export/scale", 1.0).toDouble(),
+                          !p.endsWith(".svg", Qt::CaseInsensitive), this);
+    if (size.exec() != QDialog::Accepted) return;
+    settings.setValue("export/size", size.size());
+    settings.setValue("export/scale", size.scale());
+    if (!chart_->exportImage(p, size.size(), size.scale()))
         QMessageBox::warning(this, "Export failed", "Cannot write " + p);
 }
 

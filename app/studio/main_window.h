@@ -92,6 +92,7 @@ private:
     void addRecent(const QString& path);
     void rebuildRecentMenu();
     void saveExperimentAs();
+    void editExperiment();  // the experiment panel (File → Experiment settings…)
     void chooseSeeds();
     void exportChart();
     void exportCsv();
@@ -124,6 +125,7 @@ private:
     QLabel* timeLabel_;
     QProgressBar* progress_;
     QMenu* recentMenu_;
+    QAction* settingsAct_ = nullptr;
     QAction *newAct_, *openAct_, *saveAct_, *seedsAct_, *resumeDirAct_, *exportChartAct_,
         *exportCsvAct_;
     QAction *startAct_, *pauseAct_, *resumeAct_, *stepAct_, *stopAct_, *overlayAct_;

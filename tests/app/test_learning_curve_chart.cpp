@@ -35,6 +35,11 @@ private slots:
         QTemporaryDir tmp;
         QVERIFY(chart.exportImage(tmp.filePath("c.png")));
         QVERIFY(QImage(tmp.filePath("c.png")).width() > 100);
+        // At a chosen size and resolution, and the chart keeps its own size afterwards.
+        chart.resize(640, 400);
+        QVERIFY(chart.exportImage(tmp.filePath("big.png"), QSize(900, 500), 2.0));
+        QCOMPARE(QImage(tmp.filePath("big.png")).size(), QSize(1800, 1000));
+        QCOMPARE(chart.size(), QSize(640, 400));
         QVERIFY(chart.exportImage(tmp.filePath("c.svg")));
         QFile svg(tmp.filePath("c.svg"));
         QVERIFY(svg.open(QIODevice::ReadOnly));

@@ -10,6 +10,7 @@
 #include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
+#include <QSettings>
 #include <QStatusBar>
 #include <QUrl>
 
@@ -349,6 +350,45 @@ private slots:
         QVERIFY(records.count() > before);
         c.stop();
         QVERIFY(!c.hasWorker());
+    }
+
+    void aPacedRunWaitsForTheWatchedEpisode() {
+        app::LearnerController c;
+        c.setPaced(true);
+        QSignalSpy records(&c, &app::LearnerController::generationFinished);
+        QSignalSpy done(&c, &app::LearnerController::runFinished);
+        QTemporaryDir tmp;
+        QString err;
+        QVERIFY(c.start(small(4), tmp.filePath("run"), &err));
+        QVERIFY(records.wait(30000));
+        QTest::qWait(400);
+        QCOMPARE(int(records.count()), 1);  // generation 1 waits for the episode
+        QCOMPARE(c.state(), app::LearnerController::State::Running);
+        c.episodeShown();
+        QTRY_COMPARE_WITH_TIMEOUT(int(records.count()), 2, 30000);
+        QTest::qWait(400);
+        QCOMPARE(int(records.count()), 2);
+        c.setPaced(false);  // off again: the run goes on by itself
+        QVERIFY(done.wait(60000));
+        QCOMPARE(int(records.count()), 5);
+    }
+
+    void threadsAndPaceAreSettingsThatPersist() {
+        QSettings().setValue("run/threads", 1);
+        QSettings().setValue("run/paced", true);
+        {
+            app::MainWindow w;
+            QCOMPARE(w.controller()->threads(), 1);
+            QVERIFY(w.controller()->paced());
+            auto* paced = w.findChild<QAction*>("pacedAction");
+            QVERIFY(paced && paced->isChecked());
+            QVERIFY(w.findChild<QAction*>("threadsAction"));
+            paced->setChecked(false);
+            QVERIFY(!w.controller()->paced());
+        }
+        QCOMPARE(QSettings().value("run/paced").toBool(), false);
+        QSettings().remove("run/threads");
+        QSettings().remove("run/paced");
     }
 
     void guiRunWritesTheSameCurveAsTheLearner() {
