@@ -1,6 +1,7 @@
 #include "app/studio/learning_curve_chart.h"
 
 #include <QFile>
+#include <QFontMetrics>
 #include <QLegendMarker>
 #include <QLineSeries>
 #include <QPainter>
@@ -183,13 +184,22 @@ void LearningCurveChart::resizeEvent(QResizeEvent* e) {
 }
 
 void LearningCurveChart::updateLegendNames() {
-    // A narrow chart cannot fit the long names in one legend row: short ones, full on hover.
-    const bool narrow = width() < 760;
+    // Full names when the legend's row holds them all, else short ones (full on hover).
+    const QFontMetrics fm(chart()->legend()->font());
+    int needed = 0;
     for (QAbstractSeries* s : chart()->series()) {
-        if (!s->property("shortName").isValid()) continue;
-        if (!s->property("fullName").isValid()) s->setProperty("fullName", s->name());
-        s->setName(s->property(narrow ? "shortName" : "fullName").toString());
+        if (s->property("shortName").isValid() && !s->property("fullName").isValid())
+            s->setProperty("fullName", s->name());
+        const auto markers = chart()->legend()->markers(s);
+        if (markers.isEmpty() || !markers.front()->isVisible()) continue;
+        const QString full =
+            s->property("fullName").isValid() ? s->property("fullName").toString() : s->name();
+        needed += fm.horizontalAdvance(full) + 3 * fm.height();  // marker and spacing
     }
+    const bool narrow = needed > width() - 24;
+    for (QAbstractSeries* s : chart()->series())
+        if (s->property("shortName").isValid())
+            s->setName(s->property(narrow ? "shortName" : "fullName").toString());
 }
 
 void LearningCurveChart::setInterventions(const std::vector<int>& generations) {
@@ -235,6 +245,7 @@ void LearningCurveChart::redraw() {
         baselineLines_[i]->setVisible(showBaselines_);
         for (auto* m : chart()->legend()->markers(baselineLines_[i])) m->setVisible(showBaselines_);
     }
+    updateLegendNames();
 }
 
 bool LearningCurveChart::exportImage(const QString& path, QSize size, double scale) {
