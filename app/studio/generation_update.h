@@ -21,6 +21,17 @@ struct GenerationUpdate {
     std::vector<core::StrengthRow> strengths;     ///< the strength check, one row a generation
 };
 
+/// What a resumed run is, sent once by the worker after it has read the checkpoint (on its
+/// thread: a long run's checkpoint is large), before its first generation.
+struct ResumedRun {
+    core::Experiment experiment;
+    std::vector<core::GenerationRecord> curve;
+    std::vector<int> interventionGenerations;
+    int generation = 0;  ///< the next generation to evaluate
+    bool finished = false;
+};
+
 }  // namespace samuel::app
 
 Q_DECLARE_METATYPE(samuel::app::GenerationUpdate)
+Q_DECLARE_METATYPE(samuel::app::ResumedRun)

@@ -1,5 +1,6 @@
 #include "app/studio/learner_controller.h"
 
+#include <QFileInfo>
 #include <QMutex>
 #include <QThread>
 #include <QWaitCondition>
@@ -8,6 +9,7 @@
 #include <optional>
 
 #include "learn/run_directory.h"
+#include "reference/reference_run.h"
 
 namespace samuel::app {
 
@@ -21,6 +23,10 @@ public:
     LearnerWorker(std::unique_ptr<core::Learner> learner, std::unique_ptr<core::RunDirectory> dir,
                   bool fresh)
         : learner_(std::move(learner)), dir_(std::move(dir)), fresh_(fresh) {}
+    /// A resumed run: the worker reads the checkpoint in dir (once), reports resumed(), and
+    /// goes on from there.
+    LearnerWorker(std::string resumeDir, int threads)
+        : fresh_(false), resumeDir_(std::move(resumeDir)), resumeThreads_(threads) {}
 
     ~LearnerWorker() override { stopAndWait(); }
 
@@ -68,6 +74,7 @@ signals:
     void generationFinished(const samuel::app::GenerationUpdate& update);
     void pausedChanged(bool paused);
     void failed(const QString& message);
+    void resumed(const samuel::app::ResumedRun& run);
     void completed(const QString& championLine);
     void intervened(int generation, const QString& description);
 
@@ -76,6 +83,10 @@ protected:
         auto t0 = std::chrono::steady_clock::now();
         std::chrono::steady_clock::duration pausedFor{};  // not counted as run time
         try {
+            if (!resumeDir_.empty()) {
+                readCheckpoint();
+                t0 = std::chrono::steady_clock::now();
+            }
             if (fresh_) {
                 dir_->start(*learner_);
                 t0 = std::chrono::steady_clock::now();  // run time, as samuel learn counts it
@@ -128,9 +139,31 @@ protected:
     }
 
 private:
+    void readCheckpoint() {
+        if (core::isReferenceRun(resumeDir_))
+            throw std::runtime_error(
+                resumeDir_ +
+                " is a reference learner's run: resume it with samuel learn --out DIR --resume, "
+                "and show it with File → Compare learners.");
+        dir_ = std::make_unique<core::RunDirectory>(resumeDir_, true);
+        learner_ =
+            std::make_unique<core::Learner>(core::RunDirectory::resume(resumeDir_, resumeThreads_));
+        dir_->log("resumed at generation " + std::to_string(learner_->generation()));
+        ResumedRun r;
+        r.experiment = learner_->experiment();
+        r.curve = learner_->curve();
+        for (const auto& iv : learner_->interventions())
+            r.interventionGenerations.push_back(iv.generation);
+        r.generation = learner_->generation();
+        r.finished = learner_->finished();
+        emit resumed(r);
+    }
+
     std::unique_ptr<core::Learner> learner_;
     std::unique_ptr<core::RunDirectory> dir_;
     const bool fresh_;
+    const std::string resumeDir_;
+    const int resumeThreads_ = 0;
     QMutex mutex_;
     QWaitCondition wake_;
     // guarded by mutex_
@@ -180,6 +213,7 @@ private:
 
 LearnerController::LearnerController(QObject* parent) : QObject(parent) {
     qRegisterMetaType<GenerationUpdate>();
+    qRegisterMetaType<ResumedRun>();
 }
 
 LearnerController::~LearnerController() {
@@ -211,6 +245,7 @@ void LearnerController::launch(std::unique_ptr<LearnerWorker> worker) {
         emit runFinished(line);
     });
     connect(worker_.get(), &LearnerWorker::intervened, this, &LearnerController::intervened);
+    connect(worker_.get(), &LearnerWorker::resumed, this, &LearnerController::resumed);
     if (threads_) worker_->setThreads(threads_);
     worker_->setPaced(paced_);
     if (startPaused_) worker_->setPaused(true);  // it reports Paused before generation 0
@@ -234,18 +269,14 @@ bool LearnerController::start(const core::Experiment& experiment, const QString&
 }
 
 bool LearnerController::resumeFrom(const QString& dirPath, QString* error) {
-    try {
-        auto dir = std::make_unique<core::RunDirectory>(dirPath.toStdString(), true);
-        auto learner = std::make_unique<core::Learner>(
-            core::RunDirectory::resume(dirPath.toStdString(), threads_));
-        dir->log("resumed at generation " + std::to_string(learner->generation()));
-        runDir_ = dirPath;
-        launch(std::make_unique<LearnerWorker>(std::move(learner), std::move(dir), false));
-        return true;
-    } catch (const std::exception& e) {
-        if (error) *error = QString::fromStdString(e.what());
+    if (!QFileInfo::exists(dirPath + "/checkpoint.json")) {
+        if (error) *error = dirPath + ": no checkpoint.json here (not a run directory)";
         return false;
     }
+    // The checkpoint is read on the worker; resumed() or failed() says how that went.
+    runDir_ = dirPath;
+    launch(std::make_unique<LearnerWorker>(dirPath.toStdString(), threads_));
+    return true;
 }
 
 bool LearnerController::hasWorker() const {

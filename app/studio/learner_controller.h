@@ -27,7 +27,9 @@ public:
 
     /// Starts a new run writing to outDir. Returns false with a message when it cannot.
     bool start(const core::Experiment& experiment, const QString& outDir, QString* error);
-    /// Continues the run in dir from its checkpoint.
+    /// Continues the run in dir from its checkpoint, which the worker reads: resumed() follows
+    /// (then the generations), or failed() with what is wrong with the checkpoint. False (and
+    /// error) only when dir holds no checkpoint at all.
     bool resumeFrom(const QString& dir, QString* error);
 
     /// When on, a run started or resumed from now on waits before its first generation, so
@@ -68,6 +70,8 @@ signals:
     void generationFinished(const samuel::app::GenerationUpdate& update);
     void stateChanged(samuel::app::LearnerController::State state);
     void failed(const QString& message);
+    /// A resumed run's checkpoint has been read: what the run is and how far it got.
+    void resumed(const samuel::app::ResumedRun& run);
     /// The run ended; championLine says how the champion did on fresh trials.
     void runFinished(const QString& championLine);
     /// An intervention was recorded; it applies when `generation` is evaluated.

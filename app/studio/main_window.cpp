@@ -71,6 +71,7 @@ MainWindow::MainWindow(QWidget* parent)
     buildLayout();
     connect(controller_, &LearnerController::generationFinished, this, &MainWindow::onGeneration);
     connect(player_, &EpisodePlayer::episodeEnded, controller_, &LearnerController::episodeShown);
+    connect(controller_, &LearnerController::resumed, this, &MainWindow::onResumed);
     connect(controller_, &LearnerController::stateChanged, this, [this] {
         updateActions();
         composer_->setEditable(!controller_->isActive());
@@ -118,6 +119,9 @@ MainWindow::MainWindow(QWidget* parent)
 
 MainWindow::~MainWindow() {
     baselineJob_.stop();  // before anything it reports to goes
+    // The run's worker too, and without telling this half-destroyed window about it.
+    controller_->disconnect(this);
+    controller_->stop();
 }
 
 void MainWindow::deployFromEditor(const core::RuleSet& rs, const QString& name) {
@@ -506,7 +510,9 @@ void MainWindow::buildLayout() {
     if (viewMenu_) viewMenu_->addAction(robotDockAct_);
 
     generationLabel_ = new QLabel("Ready");
+    generationLabel_->setObjectName("generationLabel");
     progress_ = new QProgressBar;
+    progress_->setObjectName("runProgress");
     progress_->setMaximumWidth(240);
     progress_->setTextVisible(true);
     timeLabel_ = new QLabel;
@@ -641,33 +647,26 @@ bool MainWindow::startRun(const QString& outDir) {
 }
 
 bool MainWindow::resumeRun(const QString& dir) {
+    // The worker reads the checkpoint (a long run's is large) and reports back: onResumed.
     QString error;
-    try {
-        const auto cp = core::readJsonFile((dir + "/checkpoint.json").toStdString());
-        if (cp.value("format", "") == "samuel-reference-checkpoint-1")
-            throw std::runtime_error(
-                dir.toStdString() +
-                " is a reference learner's run: resume it with samuel learn --out DIR --resume, "
-                "and show it with File → Compare learners.");
-        const core::Learner l = core::Learner::fromCheckpoint(cp);
-        setExperiment(l.experiment(), {});
-        chart_->setCurve(l.curve(), l.experiment().ga.generations);
-        std::vector<int> edits;
-        for (const auto& iv : l.interventions()) edits.push_back(iv.generation);
-        chart_->setInterventions(edits);
-        // A finished (or half-done) run shows how far it got.
-        progress_->setValue(l.generation());
-        if (l.finished()) generationLabel_->setText("Finished");
-    } catch (const std::exception& e) {
-        QMessageBox::warning(this, "Cannot resume", QString::fromStdString(e.what()));
-        return false;
-    }
     if (!controller_->resumeFrom(dir, &error)) {
         QMessageBox::warning(this, "Cannot resume", error);
         return false;
     }
-    showRunDir(dir);
+    generationLabel_->setText("Reading the checkpoint…");
     return true;
+}
+
+void MainWindow::onResumed(const ResumedRun& r) {
+    const QString dir = controller_->runDirectory();
+    setExperiment(r.experiment, {});
+    chart_->setCurve(r.curve, r.experiment.ga.generations);
+    chart_->setInterventions(r.interventionGenerations);
+    // A finished (or half-done) run shows how far it got.
+    progress_->setValue(r.generation);
+    generationLabel_->setText(r.finished ? "Finished"
+                                         : QString("Resumed at generation %1").arg(r.generation));
+    showRunDir(dir);
 }
 
 void MainWindow::onGeneration(const GenerationUpdate& u) {

@@ -89,6 +89,7 @@ private:
     void setExperiment(const core::Experiment& e, const QString& path);
     void updateActions();
     void onGeneration(const GenerationUpdate& u);
+    void onResumed(const ResumedRun& r);
     void addRecent(const QString& path);
     void rebuildRecentMenu();
     void saveExperimentAs();

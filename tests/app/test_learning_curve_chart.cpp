@@ -75,9 +75,15 @@ private slots:
         QCOMPARE(lines.size(), 2);
         QCOMPARE(full(lines[0]), QString("Gap seeker 88.5 %"));
         QCOMPARE(full(lines[1]), QString("Side-aware 80.0 %"));
-        // A narrow chart (this one is not shown: default size) uses the short legend names.
+        // A chart too narrow for the full names in one legend row uses the short ones.
+        chart.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&chart));
+        chart.resize(420, 300);
         QCOMPARE(lines[0]->name(), QString("Gap 89"));
         QCOMPARE(lines[1]->name(), QString("Side 80"));
+        chart.resize(1600, 500);
+        QCOMPARE(lines[0]->name(), QString("Gap seeker 88.5 %"));
+        chart.resize(420, 300);
         QCOMPARE(lines[1]->count(), 2);
         QCOMPARE(lines[1]->at(0).y(), 80.0);
         // Setting them again replaces rather than adds.
