@@ -391,7 +391,9 @@ void MainWindow::buildActions() {
                     "deployed to a robot.<p>It re-implements the system of A. C. Schultz and "
                     "J. J. Grefenstette, <i>Learning Robot Behaviors Using Genetic Algorithms</i> "
                     "(Naval Research Laboratory), with the operators of Grefenstette's SAMUEL-97."
-                    "<p>Built with Qt %2, Box2D, Eigen, oneTBB, pagmo2, nlohmann-json and CLI11.")
+                    "<p>Built with Qt %2, Box2D, Eigen, oneTBB, pagmo2, nlohmann-json and CLI11."
+                    "<p>Free software under the MIT licence (see /usr/share/doc/samuel-studio/"
+                    "copyright).")
                 .arg(SAMUEL_VERSION, qVersion()));
     });
 
@@ -826,7 +828,7 @@ QString MainWindow::experimentFileName(const QString& chosen) {
     return base + ".experiment.json";
 }
 
-QString MainWindow::dialogDir(const QString& kind, const QString& fallback) const {
+QString MainWindow::dialogDir(const QString& kind, const QString& fallback) {
     const QString d = QSettings().value("dialogs/" + kind).toString();
     return !d.isEmpty() && QDir(d).exists() ? d : fallback;
 }

@@ -79,6 +79,11 @@ public:
     const QString& runDir() const { return runDir_; }
     /// The file Save experiment as… writes for a chosen name: always *.experiment.json.
     static QString experimentFileName(const QString& chosen);
+    /// Where a file dialog of this kind ("experiments", "exports", …) starts: the folder of the
+    /// file last chosen in one (QSettings), else fallback.
+    static QString dialogDir(const QString& kind, const QString& fallback);
+    /// Remembers file's folder for the next dialog of this kind.
+    static void rememberDialogDir(const QString& kind, const QString& file);
 
 protected:
     void closeEvent(QCloseEvent* e) override;
@@ -98,10 +103,6 @@ private:
     void exportChart();
     void exportCsv();
     QString defaultRunDir() const;
-    // File dialogs start where the user last saved that kind of file (QSettings), else at
-    // fallback.
-    QString dialogDir(const QString& kind, const QString& fallback) const;
-    void rememberDialogDir(const QString& kind, const QString& file);
     QString exportFallbackDir() const;
     void showRunDir(const QString& dir);
 
