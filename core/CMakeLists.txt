@@ -12,6 +12,8 @@ add_library(samuel_core STATIC
   learn/selection.cpp
   learn/population.cpp
   learn/learner.cpp
+  learn/protocol.cpp
+  learn/checkpoint.cpp
   learn/intervention.cpp
   learn/ledger.cpp
   learn/run_directory.cpp

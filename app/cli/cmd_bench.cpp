@@ -11,6 +11,7 @@
 #include <filesystem>
 
 #include "cli/commands.h"
+#include "learn/experiment.h"
 #include "learn/learner.h"
 #include "learn/run_directory.h"
 #include "learn/trials.h"

@@ -53,7 +53,9 @@ void readGa(ConfigReader& parent, GaSettings& g) {
     r.integer("trials_per_evaluation", g.trialsPerEvaluation, 1, 100000);
     r.boolean("common_layouts", g.commonLayouts);
     r.integer("generations", g.generations, 0, 100000);
-    r.choice("selection", g.selection, {"proportional", "ranking"});
+    std::string selection = selectionName(g.selection);
+    r.choice("selection", selection, {"proportional", "ranking"});
+    g.selection = selection == "ranking" ? Selection::Ranking : Selection::Proportional;
     r.number("baseline_rate", g.baselineRate, 0, 1);
     r.number("ranking_pressure", g.rankingPressure, 1, 2);
     r.integer("elitism", g.elitism, 0, 1000);
@@ -87,7 +89,9 @@ void readGa(ConfigReader& parent, GaSettings& g) {
     r.integer("seed_variant_mutations", g.seedVariantMutations, 0, 100);
     r.boolean("specialize_all_attributes", g.specializeAllAttributes);
     r.boolean("mutate_all_attributes", g.mutateAllAttributes);
-    r.choice("generation_mode", g.generationMode, {"single", "four_phase"});
+    std::string mode = generationModeName(g.generationMode);
+    r.choice("generation_mode", mode, {"single", "four_phase"});
+    g.generationMode = mode == "four_phase" ? GenerationMode::FourPhase : GenerationMode::Single;
     r.boolean("paired_parents", g.pairedParents);
     r.number("alpha", g.credit.alpha, 0, 1);
     r.number("beta", g.credit.beta, 0, 100);
@@ -236,7 +240,7 @@ nlohmann::json experimentToJson(const Experiment& e) {
                {"trials_per_evaluation", g.trialsPerEvaluation},
                {"common_layouts", g.commonLayouts},
                {"generations", g.generations},
-               {"selection", g.selection},
+               {"selection", selectionName(g.selection)},
                {"baseline_rate", g.baselineRate},
                {"ranking_pressure", g.rankingPressure},
                {"elitism", g.elitism},
@@ -270,7 +274,7 @@ nlohmann::json experimentToJson(const Experiment& e) {
                {"seed_variant_mutations", g.seedVariantMutations},
                {"specialize_all_attributes", g.specializeAllAttributes},
                {"mutate_all_attributes", g.mutateAllAttributes},
-               {"generation_mode", g.generationMode},
+               {"generation_mode", generationModeName(g.generationMode)},
                {"paired_parents", g.pairedParents},
                {"alpha", g.credit.alpha},
                {"beta", g.credit.beta},

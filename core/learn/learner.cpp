@@ -178,38 +178,6 @@ bool Learner::evaluateParents(int phase, const std::atomic<bool>* cancel) {
     return true;
 }
 
-TrialSummary testControllerOnTrials(const Experiment& e, Stream stream, int n, int threads,
-                                    const std::atomic<bool>* cancel,
-                                    const std::function<std::unique_ptr<Controller>()>& make) {
-    std::vector<EpisodeResult> results(n);
-    parallelFor(results.size(), threads, [&](std::size_t t) {
-        if (cancel && cancel->load()) return;
-        const TrialSeeds seeds = trialSeeds(e.masterSeed, stream, {std::uint64_t(t)});
-        auto controller = make();
-        results[t] = runTrial(*controller, e.task, e.testProfile, seeds);
-    });
-    TrialSummary s;
-    for (const auto& r : results) s.add(r);
-    return s;
-}
-
-std::vector<BaselineScore> measureBaselines(const Experiment& e, int threads,
-                                            const std::atomic<bool>* cancel) {
-    std::vector<BaselineScore> out;
-    for (const char* name : {"gap", "side-aware"})
-        out.push_back(
-            {name, testControllerOnTrials(e, Stream::TestLayout200, e.protocol.finalTrials, threads,
-                                          cancel, [&] { return makeBaseline(name); })});
-    return out;
-}
-
-TrialSummary testOnTrials(const Experiment& e, const RuleSet& rs, Stream stream, int n, int threads,
-                          const std::atomic<bool>* cancel) {
-    return testControllerOnTrials(e, stream, n, threads, cancel, [&] {
-        return std::make_unique<Interpreter>(rs, e.ga.interpreter);
-    });
-}
-
 TrialSummary Learner::test(const RuleSet& rs, Stream stream, int n,
                            const std::atomic<bool>* cancel) const {
     return testOnTrials(experiment_, rs, stream, n, threads_, cancel);
@@ -227,46 +195,34 @@ void Learner::planIntervention(Intervention iv) {
     interventions_.insert(at, std::move(iv));
 }
 
-std::optional<GenerationRecord> Learner::step(const std::atomic<bool>* cancel) {
-    if (finished()) return std::nullopt;
-    if (intervenedFor_ != generation_) {
-        // Before anything of this generation runs, so a replay applies them at the same point.
-        bool applied = false;
-        for (const Intervention& iv : interventions_)
-            if (iv.generation == generation_) applyIntervention(population_, iv), applied = true;
-        intervenedFor_ = generation_;
-        if (applied) assignRuleIds();
-    }
-    const std::vector<Member> before = population_;
-    std::optional<Ledger> ledgerSaved;
-    int idSaved = nextRuleId_;
-    const long long episodesSaved = episodes_;
-    auto abort = [&]() {
-        population_ = before;
-        episodes_ = episodesSaved;
-        if (ledgerSaved) ledger_ = *ledgerSaved;
-        nextRuleId_ = idSaved;
-        return std::nullopt;
-    };
-    if (!screenChildren(cancel)) return abort();
-    if (experiment_.ga.generationMode == "four_phase") {
+void Learner::applyDueInterventions() {
+    if (intervenedFor_ == generation_) return;
+    // Before anything of this generation runs, so a replay applies them at the same point.
+    bool applied = false;
+    for (const Intervention& iv : interventions_)
+        if (iv.generation == generation_) applyIntervention(population_, iv), applied = true;
+    intervenedFor_ = generation_;
+    if (applied) assignRuleIds();
+}
+
+bool Learner::evaluateGeneration(const std::atomic<bool>* cancel) {
+    if (!screenChildren(cancel)) return false;
+    if (experiment_.ga.generationMode == GenerationMode::FourPhase) {
         // SAMUEL-97: gather experience, re-evaluate, cluster, then fitness with strengths frozen.
         if (!evaluate(0, true, false, cancel) || !evaluate(1, true, false, cancel) ||
             !evaluate(2, true, true, cancel))
-            return abort();
+            return false;
         std::vector<EvaluationLog> logs;
         for (auto& m : population_) logs.push_back(m.log);
-        if (!evaluate(3, false, false, cancel)) return abort();
+        if (!evaluate(3, false, false, cancel)) return false;
         for (std::size_t i = 0; i < population_.size(); ++i) population_[i].log = logs[i];
-        if (experiment_.ga.pairedParents && !evaluateParents(3, cancel)) return abort();
-    } else if (!evaluate(0, true, true, cancel)) {
-        return abort();
-    } else if (experiment_.ga.pairedParents && !evaluateParents(0, cancel)) {
-        return abort();
+        return !experiment_.ga.pairedParents || evaluateParents(3, cancel);
     }
-    ledgerSaved = ledger_;
-    ledger_.observe(generation_, population_);
+    return evaluate(0, true, true, cancel) &&
+           (!experiment_.ga.pairedParents || evaluateParents(0, cancel));
+}
 
+GenerationRecord Learner::summarize(std::vector<int>& order) {
     GenerationRecord rec;
     rec.generation = generation_;
     std::vector<double> fitness;
@@ -275,7 +231,7 @@ std::optional<GenerationRecord> Learner::step(const std::atomic<bool>* cancel) {
         fitness.push_back(m.fitness);
         sizes.push_back(static_cast<int>(m.rules.rules.size()));
     }
-    std::vector<int> order(population_.size());
+    order.resize(population_.size());
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(),
                      [&](int a, int b) { return fitness[a] > fitness[b]; });
@@ -295,30 +251,54 @@ std::optional<GenerationRecord> Learner::step(const std::atomic<bool>* cancel) {
         summaries_.push_back({m.rules.name, m.rules.origin, m.born, age, m.fitness, m.successes,
                               m.trials, static_cast<int>(m.rules.rules.size()), m.rules});
     }
+    return rec;
+}
 
-    const ProtocolSettings& p = experiment_.protocol;
-    if (generation_ % p.every == 0 || generation_ == experiment_.ga.generations) {
-        // Figure 2: the top candidates on the screening trials, the best of them on more.
-        rec.checkpoint = true;
-        int bestIdx = -1, bestSucc = -1;
-        for (int c = 0; c < p.candidates && c < static_cast<int>(order.size()); ++c) {
-            const TrialSummary s =
-                test(population_[order[c]].rules, Stream::TestLayout50, p.screenTrials, cancel);
-            if (s.successes > bestSucc) bestSucc = s.successes, bestIdx = order[c];
-        }
-        const TrialSummary fin =
-            test(population_[bestIdx].rules, Stream::TestLayout200, p.finalTrials, cancel);
-        if (cancel && cancel->load()) return abort();
-        rec.test50BestSuccesses = bestSucc;
-        rec.test200SuccessRate = fin.successRate();
-        rec.testedRuleSet = population_[bestIdx].rules.name;
-        if (rec.test200SuccessRate > champion_.successRate) {
-            champion_.rules = population_[bestIdx].rules;
-            champion_.generation = generation_;
-            champion_.successRate = rec.test200SuccessRate;
-        }
+bool Learner::measurePoint(GenerationRecord& rec, const std::vector<int>& order,
+                           const std::atomic<bool>* cancel) {
+    if (generation_ % experiment_.protocol.every != 0 && generation_ != experiment_.ga.generations)
+        return true;
+    std::vector<const RuleSet*> candidates;
+    for (int i : order) candidates.push_back(&population_[i].rules);
+    const auto point = measureFigure2(experiment_, candidates, threads_, cancel);
+    if (!point) return false;
+    const RuleSet& tested = *candidates[point->candidate];
+    rec.checkpoint = true;
+    rec.test50BestSuccesses = point->screenSuccesses;
+    rec.test200SuccessRate = point->final.successRate();
+    rec.testedRuleSet = tested.name;
+    if (rec.test200SuccessRate > champion_.successRate) {
+        champion_.rules = tested;
+        champion_.generation = generation_;
+        champion_.successRate = rec.test200SuccessRate;
     }
+    return true;
+}
 
+std::optional<GenerationRecord> Learner::step(const std::atomic<bool>* cancel) {
+    if (finished()) return std::nullopt;
+    applyDueInterventions();
+    // A cancelled generation leaves the learner as it was.
+    const std::vector<Member> before = population_;
+    const Ledger ledgerBefore = ledger_;
+    const Champion championBefore = champion_;
+    const std::vector<MemberSummary> summariesBefore = summaries_;
+    const int idBefore = nextRuleId_;
+    const long long episodesBefore = episodes_;
+    auto abort = [&]() -> std::optional<GenerationRecord> {
+        population_ = before;
+        ledger_ = ledgerBefore;
+        champion_ = championBefore;
+        summaries_ = summariesBefore;
+        nextRuleId_ = idBefore;
+        episodes_ = episodesBefore;
+        return std::nullopt;
+    };
+    if (!evaluateGeneration(cancel)) return abort();
+    ledger_.observe(generation_, population_);
+    std::vector<int> order;
+    GenerationRecord rec = summarize(order);
+    if (!measurePoint(rec, order, cancel)) return abort();
     if (generation_ < experiment_.ga.generations) {
         Rng rng(deriveSeed(experiment_.masterSeed, Stream::Breeding, {std::uint64_t(generation_)}));
         population_ = breed(population_, experiment_.ga, defaultAttributes(), generation_ + 1,
@@ -330,111 +310,6 @@ std::optional<GenerationRecord> Learner::step(const std::atomic<bool>* cancel) {
     curve_.push_back(rec);
     ++generation_;
     return rec;
-}
-
-// One field list serves both directions of the checkpoint's curve rows.
-// With defaults, so checkpoints written before a field existed still read.
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(GenerationRecord, generation, bestFitness,
-                                                meanFitness, worstFitness, meanRules, minRules,
-                                                maxRules, baseline, bestSuccesses, checkpoint,
-                                                test50BestSuccesses, test200SuccessRate,
-                                                testedRuleSet, episodes)
-
-nlohmann::json curveToJson(const std::vector<GenerationRecord>& curve) {
-    nlohmann::json j = nlohmann::json::array();
-    for (const auto& r : curve) j.push_back(r);
-    return j;
-}
-
-std::vector<GenerationRecord> curveFromJson(const nlohmann::json& j) {
-    std::vector<GenerationRecord> curve;
-    for (const auto& r : j) curve.push_back(r.get<GenerationRecord>());
-    return curve;
-}
-
-namespace {
-
-RuleSet parseOrThrow(const std::string& text, const std::string& what) {
-    ParseResult r = parseRuleSet(text);
-    if (!r.ok())
-        throw std::runtime_error("checkpoint: " + what + ": " +
-                                 r.diagnostics.front().format("rules"));
-    return std::move(r.ruleSet);
-}
-
-}  // namespace
-
-nlohmann::json Learner::checkpointJson() const {
-    nlohmann::json pop = nlohmann::json::array();
-    for (const Member& m : population_)
-        pop.push_back({{"born", m.born},
-                       {"rules", printRuleSet(m.rules)},
-                       {"past_payoff", m.pastPayoff},
-                       {"past_trials", m.pastTrials},
-                       {"breeding",
-                        {{"parent", m.breeding.parent},
-                         {"mate", m.breeding.mate},
-                         {"ops", m.breeding.ops},
-                         {"deleted", m.breeding.deleted},
-                         {"parent_rules", printRuleSet(m.breeding.parentRules)}}}});
-    return {{"format", "samuel-checkpoint-1"},
-            {"experiment", experimentToJson(experiment_)},
-            {"generation", generation_},
-            {"baseline", baseline_},
-            {"next_rule_id", nextRuleId_},
-            {"ledger", ledger_.toJson()},
-            {"interventions", interventionsToJson(interventions_)},
-            {"population", pop},
-            {"curve", curveToJson(curve_)},
-            {"episodes", episodes_},
-            {"champion",
-             {{"generation", champion_.generation},
-              {"success_rate", champion_.successRate},
-              {"rules", printRuleSet(champion_.rules)}}}};
-}
-
-Learner Learner::fromCheckpoint(const nlohmann::json& j, int threads) {
-    try {
-        if (j.value("format", "") != "samuel-checkpoint-1")
-            throw std::runtime_error("not a Samuel Studio checkpoint");
-        Learner l;
-        ConfigErrors errors;
-        l.experiment_ = experimentFromJson(j.at("experiment"), ".", errors);
-        if (!errors.empty()) throw std::runtime_error(errors.join("experiment"));
-        l.threads_ = threads;
-        l.generation_ = j.at("generation");
-        l.baseline_ = j.at("baseline");
-        l.nextRuleId_ = j.value("next_rule_id", 1);
-        if (j.contains("ledger")) l.ledger_ = Ledger::fromJson(j.at("ledger"));
-        if (j.contains("interventions"))
-            l.interventions_ = interventionsFromJson(j.at("interventions"), "checkpoint");
-        for (const auto& m : j.at("population")) {
-            Member mem;
-            mem.born = m.at("born");
-            mem.rules = parseOrThrow(m.at("rules"), "population");
-            mem.pastPayoff = m.value("past_payoff", 0.0);
-            mem.pastTrials = m.value("past_trials", 0);
-            if (m.contains("breeding")) {
-                const auto& b = m.at("breeding");
-                mem.breeding.parent = b.at("parent");
-                mem.breeding.mate = b.at("mate");
-                mem.breeding.ops = b.at("ops").get<std::vector<std::string>>();
-                mem.breeding.deleted = b.at("deleted");
-                const std::string parent = b.at("parent_rules");
-                if (!parent.empty()) mem.breeding.parentRules = parseOrThrow(parent, "parent");
-            }
-            l.population_.push_back(std::move(mem));
-        }
-        l.curve_ = curveFromJson(j.at("curve"));
-        l.episodes_ = j.value("episodes", l.curve_.empty() ? 0LL : l.curve_.back().episodes);
-        const auto& c = j.at("champion");
-        l.champion_.generation = c.at("generation");
-        l.champion_.successRate = c.at("success_rate");
-        l.champion_.rules = parseOrThrow(c.at("rules"), "champion");
-        return l;
-    } catch (const nlohmann::json::exception& e) {
-        throw std::runtime_error(std::string("checkpoint: ") + e.what());
-    }
 }
 
 }  // namespace samuel::core

@@ -13,10 +13,11 @@
 #include <string>
 #include <vector>
 
-#include "learn/experiment.h"
 #include "learn/intervention.h"
 #include "learn/ledger.h"
 #include "learn/population.h"
+#include "learn/protocol.h"
+#include "learn/settings.h"
 
 namespace samuel::core {
 
@@ -63,30 +64,6 @@ struct MemberSummary {
     int rules = 0;
     RuleSet ruleSet;  ///< as evaluated (strengths after its evaluation)
 };
-
-/// A hand-coded reactive baseline measured on a run's test trials (docs/results.md).
-struct BaselineScore {
-    std::string name;
-    TrialSummary summary;
-};
-
-/// The baselines "gap" (whole sonar ring) and "side-aware" (virtual sensors) on the final
-/// test trials of experiment e, the layouts of every Figure-2 point: where a learned rule
-/// set stands against known reactive behaviour. Deterministic for any thread count.
-/// With `cancel` raised it returns early with partial scores, to be discarded.
-std::vector<BaselineScore> measureBaselines(const Experiment& e, int threads = 0,
-                                            const std::atomic<bool>* cancel = nullptr);
-
-/// Any controller (a fresh one from make() per trial) on the first n trials of a test stream
-/// of experiment e, on its test profile. Deterministic for any thread count.
-TrialSummary testControllerOnTrials(const Experiment& e, Stream stream, int n, int threads,
-                                    const std::atomic<bool>* cancel,
-                                    const std::function<std::unique_ptr<Controller>()>& make);
-
-/// Rule set rs on the first n trials of a test stream of experiment e (its test profile,
-/// strengths frozen): what the Figure-2 protocol measures. Deterministic for any thread count.
-TrialSummary testOnTrials(const Experiment& e, const RuleSet& rs, Stream stream, int n,
-                          int threads = 1, const std::atomic<bool>* cancel = nullptr);
 
 /// Runs an experiment generation by generation.
 class Learner {
@@ -140,6 +117,14 @@ private:
     bool evaluateParents(int phase, const std::atomic<bool>* cancel);
     // Gives every rule without an identity the next one.
     void assignRuleIds();
+    // The steps of step(), in order; the evaluations return false when cancelled.
+    void applyDueInterventions();
+    bool evaluateGeneration(const std::atomic<bool>* cancel);
+    // The record and the summaries of the evaluated generation; order: members best first.
+    GenerationRecord summarize(std::vector<int>& order);
+    // The Figure-2 point, when due, into rec (and the champion); false when cancelled.
+    bool measurePoint(GenerationRecord& rec, const std::vector<int>& order,
+                      const std::atomic<bool>* cancel);
 
     Experiment experiment_;
     int threads_ = 0;
@@ -152,9 +137,8 @@ private:
     Ledger ledger_;
     int nextRuleId_ = 1;
     std::vector<Intervention> interventions_;
-    int intervenedFor_ = -1;
-    long long episodes_ =
-        0;  // training episodes so far  // the generation whose interventions are in population_
+    int intervenedFor_ = -1;  // the generation whose interventions are in population_
+    long long episodes_ = 0;  // training episodes so far
 };
 
 }  // namespace samuel::core

@@ -341,7 +341,7 @@ std::vector<Member> breed(const std::vector<Member>& pop, const GaSettings& ga,
     for (const Member& m : pop) fitness.push_back(m.fitness);
     const MeanSd ms = meanSd(fitness);
     baseline = nextBaseline(baseline, ms.mean, ms.sd, ga.baselineRate);
-    const std::vector<double> w = ga.selection == "ranking"
+    const std::vector<double> w = ga.selection == Selection::Ranking
                                       ? rankingWeights(fitness, ga.rankingPressure)
                                       : baselineWeights(fitness, baseline);
     std::vector<Member> next;

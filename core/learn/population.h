@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "learn/experiment.h"
+#include "learn/settings.h"
 #include "learn/trials.h"
 #include "rules/rule_set.h"
 

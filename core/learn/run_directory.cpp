@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <charconv>
-
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -11,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "learn/experiment.h"
 #include "resources.h"
 #include "rules/rule_text.h"
 

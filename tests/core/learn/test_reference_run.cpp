@@ -4,6 +4,7 @@
 // intended and documented). Speed work and restructuring are checked against it.
 #include <QtTest>
 
+#include "learn/experiment.h"
 #include "learn/run_directory.h"
 #include "resources.h"
 

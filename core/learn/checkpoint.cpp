@@ -1,0 +1,116 @@
+// The learner's checkpoint: everything a resume needs, as JSON (rule sets in the text format).
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "learn/experiment.h"
+#include "learn/learner.h"
+#include "rules/rule_text.h"
+
+namespace samuel::core {
+
+// One field list serves both directions of the checkpoint's curve rows.
+// With defaults, so checkpoints written before a field existed still read.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(GenerationRecord, generation, bestFitness,
+                                                meanFitness, worstFitness, meanRules, minRules,
+                                                maxRules, baseline, bestSuccesses, checkpoint,
+                                                test50BestSuccesses, test200SuccessRate,
+                                                testedRuleSet, episodes)
+
+nlohmann::json curveToJson(const std::vector<GenerationRecord>& curve) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const auto& r : curve) j.push_back(r);
+    return j;
+}
+
+std::vector<GenerationRecord> curveFromJson(const nlohmann::json& j) {
+    std::vector<GenerationRecord> curve;
+    for (const auto& r : j) curve.push_back(r.get<GenerationRecord>());
+    return curve;
+}
+
+namespace {
+
+RuleSet parseOrThrow(const std::string& text, const std::string& what) {
+    ParseResult r = parseRuleSet(text);
+    if (!r.ok())
+        throw std::runtime_error("checkpoint: " + what + ": " +
+                                 r.diagnostics.front().format("rules"));
+    return std::move(r.ruleSet);
+}
+
+}  // namespace
+
+nlohmann::json Learner::checkpointJson() const {
+    nlohmann::json pop = nlohmann::json::array();
+    for (const Member& m : population_)
+        pop.push_back({{"born", m.born},
+                       {"rules", printRuleSet(m.rules)},
+                       {"past_payoff", m.pastPayoff},
+                       {"past_trials", m.pastTrials},
+                       {"breeding",
+                        {{"parent", m.breeding.parent},
+                         {"mate", m.breeding.mate},
+                         {"ops", m.breeding.ops},
+                         {"deleted", m.breeding.deleted},
+                         {"parent_rules", printRuleSet(m.breeding.parentRules)}}}});
+    return {{"format", "samuel-checkpoint-1"},
+            {"experiment", experimentToJson(experiment_)},
+            {"generation", generation_},
+            {"baseline", baseline_},
+            {"next_rule_id", nextRuleId_},
+            {"ledger", ledger_.toJson()},
+            {"interventions", interventionsToJson(interventions_)},
+            {"population", pop},
+            {"curve", curveToJson(curve_)},
+            {"episodes", episodes_},
+            {"champion",
+             {{"generation", champion_.generation},
+              {"success_rate", champion_.successRate},
+              {"rules", printRuleSet(champion_.rules)}}}};
+}
+
+Learner Learner::fromCheckpoint(const nlohmann::json& j, int threads) {
+    try {
+        if (j.value("format", "") != "samuel-checkpoint-1")
+            throw std::runtime_error("not a Samuel Studio checkpoint");
+        Learner l;
+        ConfigErrors errors;
+        l.experiment_ = experimentFromJson(j.at("experiment"), ".", errors);
+        if (!errors.empty()) throw std::runtime_error(errors.join("experiment"));
+        l.threads_ = threads;
+        l.generation_ = j.at("generation");
+        l.baseline_ = j.at("baseline");
+        l.nextRuleId_ = j.value("next_rule_id", 1);
+        if (j.contains("ledger")) l.ledger_ = Ledger::fromJson(j.at("ledger"));
+        if (j.contains("interventions"))
+            l.interventions_ = interventionsFromJson(j.at("interventions"), "checkpoint");
+        for (const auto& m : j.at("population")) {
+            Member mem;
+            mem.born = m.at("born");
+            mem.rules = parseOrThrow(m.at("rules"), "population");
+            mem.pastPayoff = m.value("past_payoff", 0.0);
+            mem.pastTrials = m.value("past_trials", 0);
+            if (m.contains("breeding")) {
+                const auto& b = m.at("breeding");
+                mem.breeding.parent = b.at("parent");
+                mem.breeding.mate = b.at("mate");
+                mem.breeding.ops = b.at("ops").get<std::vector<std::string>>();
+                mem.breeding.deleted = b.at("deleted");
+                const std::string parent = b.at("parent_rules");
+                if (!parent.empty()) mem.breeding.parentRules = parseOrThrow(parent, "parent");
+            }
+            l.population_.push_back(std::move(mem));
+        }
+        l.curve_ = curveFromJson(j.at("curve"));
+        l.episodes_ = j.value("episodes", l.curve_.empty() ? 0LL : l.curve_.back().episodes);
+        const auto& c = j.at("champion");
+        l.champion_.generation = c.at("generation");
+        l.champion_.successRate = c.at("success_rate");
+        l.champion_.rules = parseOrThrow(c.at("rules"), "champion");
+        return l;
+    } catch (const nlohmann::json::exception& e) {
+        throw std::runtime_error(std::string("checkpoint: ") + e.what());
+    }
+}
+
+}  // namespace samuel::core

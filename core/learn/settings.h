@@ -1,0 +1,105 @@
+#pragma once
+/// The settings of a run as values (task, profiles, GA, protocol, master seed): what the
+/// learner needs, apart from the file format that reads and writes them (experiment.h).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "learn/interpreter.h"
+#include "reference/reference_settings.h"
+#include "sim/profile.h"
+#include "sim/task.h"
+
+namespace samuel::core {
+
+/// How parents are chosen (spec §6): SAMUEL's fitness-proportional stochastic universal
+/// sampling above a moving baseline, or linear ranking.
+enum class Selection { Proportional, Ranking };
+/// The name an experiment file gives it: "proportional" or "ranking".
+inline const char* selectionName(Selection s) {
+    return s == Selection::Ranking ? "ranking" : "proportional";
+}
+
+/// What one generation runs: the paper's single 20-trial evaluation, or SAMUEL-97's four
+/// phases (gather experience, re-evaluate, cluster, fitness with strengths frozen).
+enum class GenerationMode { Single, FourPhase };
+/// The name an experiment file gives it: "single" or "four_phase".
+inline const char* generationModeName(GenerationMode m) {
+    return m == GenerationMode::FourPhase ? "four_phase" : "single";
+}
+
+/// Genetic-algorithm settings (spec §6).
+struct GaSettings {
+    int populationSize = 50;
+    int trialsPerEvaluation = 20;
+    bool commonLayouts = false;  ///< all rule sets of a generation train on the same layouts
+    int generations = 50;
+    Selection selection = Selection::Proportional;
+    double baselineRate = 0.1;     ///< moving baseline's rate
+    double rankingPressure = 1.5;  ///< expected offspring of the best (ranking)
+    int elitism = 0;               ///< rule sets copied unchanged (0 = SAMUEL)
+    bool eliteMemory = false;  ///< an elite's fitness averages all its evaluations, not the last
+    double crossoverRate = 1.0;
+    bool crossoverPairHomologs = true;   ///< a rule both parents hold goes once to each child
+    bool crossoverPairVariants = false;  ///< so do one-gene variants of a rule (needs homologs)
+    int newRulesPerGeneration = 2;       ///< rule-operator applications per rule set
+    double operatorChance = 1.0;         ///< chance that a child gets them at all
+    double shiftChance = 0.0;            ///< chance that a child gets a shift (operators.h)
+    /// Paired screening before fitness: each changed child and its parent play this many
+    /// layouts of their own; a child that scores less becomes its parent again (0: off).
+    int screenTrials = 0;
+    double mutateRate = 1, creepRate = 1, specializeRate = 1, generalizeRate = 1, coverRate = 1,
+           avoidRate = 1, mergeRate = 1;
+    bool specializeAllAttributes = false;  ///< specialize narrows open attributes too (SAMUEL)
+    bool mutateAllAttributes = false;      ///< mutate may bound an open attribute (SAMUEL)
+    double generalizeLevel = 0.1;  ///< SAMUEL-97 gen_level: generalize's window, range fraction×2
+    int incubation = 5;            ///< generations before a rule may be deleted
+    double minActivity = 0.1;      ///< below this activity an old rule is deleted (act_threshold)
+    double minStrength = 0.1;      ///< below this strength an old rule is deleted (str_threshold)
+    double activityUpdate = 0.5;   ///< act += update·(1−act) in a generation the rule was active
+    double activityDecay = 0.8;    ///< act ×= decay every generation (act_decay)
+    double newRulePenalty = 0.0;   ///< subtracted from an operator-made rule's inherited mean
+    double newRuleActivity = 0.5;  ///< activity of a rule made by an operator
+    double deleteTrigger = 0.05;   ///< delete only in rule sets of ≥ trigger·max_rules rules
+    double subsumeFactor = 1.0;    ///< a rule is subsumed by a more general one this much stronger
+    int maxRules = 256;
+    int seedVariantMutations = 3;  ///< mutations/creeps per automatically made seed variant
+    GenerationMode generationMode = GenerationMode::Single;
+    /// Instrument: also run each member's primary parent on the member's fitness trials, so
+    /// the operator ledger and the lineage hold paired gains (costs up to one more
+    /// evaluation per generation; with common layouts one per distinct parent).
+    bool pairedParents = false;
+    CreditOptions credit;
+    InterpreterOptions interpreter;
+};
+
+/// The Figure-2 measurement protocol (spec §7).
+struct ProtocolSettings {
+    int every = 5;          ///< checkpoint period in generations
+    int candidates = 5;     ///< best rule sets tested at a checkpoint
+    int screenTrials = 50;  ///< trials for each candidate
+    int finalTrials = 200;  ///< trials for the best candidate
+};
+
+/// A whole experiment.
+struct Experiment {
+    std::string name = "experiment";
+    std::uint64_t masterSeed = 1;
+    Task task;
+    std::string trainingProfileName = "paper";
+    std::string testProfileName = "paper";
+    Profile trainingProfile;
+    Profile testProfile;
+    GaSettings ga;
+    ProtocolSettings protocol;
+    std::vector<std::string> seedFiles;  ///< resolved paths of the seed rule sets
+    /// How many of generation 0's automatically made variants each seed contributes, as
+    /// shares (`seed_weights`, one per seed); empty: equal shares, in seed order.
+    std::vector<double> seedWeights;
+    /// `learner`: SAMUEL (default) or the reference learner with its `reference` settings.
+    LearnerKind learner = LearnerKind::Samuel;
+    ReferenceSettings reference;
+};
+
+}  // namespace samuel::core
