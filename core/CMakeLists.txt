@@ -11,6 +11,9 @@ add_library(samuel_core STATIC
   learn/operators.cpp
   learn/selection.cpp
   learn/population.cpp
+  learn/evaluation.cpp
+  learn/crossover.cpp
+  learn/variation.cpp
   learn/learner.cpp
   learn/protocol.cpp
   learn/checkpoint.cpp
