@@ -3,38 +3,145 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "config_keys.h"
 #include "resources.h"
 
 namespace samuel::core {
 
 namespace {
 
+// Every key of an experiment, once: these tables read (with their ranges and the reader's
+// messages) and write the file. Checks across keys follow the tables.
+// clang-format off
+const KeyTable<ObstacleSpec> kObstacleKeys = {
+    integerKey<ObstacleSpec>("min_per_region", SAMUEL_FIELD(minPerRegion), 0, 10),
+    integerKey<ObstacleSpec>("max_per_region", SAMUEL_FIELD(maxPerRegion), 0, 10),
+    numberKey<ObstacleSpec>("small_side_in", SAMUEL_FIELD(smallSide), 1, 1000),
+    numberKey<ObstacleSpec>("large_side_in", SAMUEL_FIELD(largeSide), 1, 1000),
+    numberKey<ObstacleSpec>("large_chance", SAMUEL_FIELD(largeChance), 0, 1),
+    numberKey<ObstacleSpec>("clearance_in", SAMUEL_FIELD(clearance), 0, 1000),
+    numberKey<ObstacleSpec>("quarter_overlap", SAMUEL_FIELD(quarterOverlap), 0, 0.5),
+    numberKey<ObstacleSpec>("centre_fraction", SAMUEL_FIELD(centreFraction), 0.05, 1),
+};
+// clang-format on
+
+// clang-format off
+const KeyTable<PayoffSpec> kPayoffKeys = {
+    numberKey<PayoffSpec>("success_base", SAMUEL_FIELD(successBase), 0, 10),
+    numberKey<PayoffSpec>("success_step_weight", SAMUEL_FIELD(successStepWeight), 0, 10),
+    numberKey<PayoffSpec>("timeout_weight", SAMUEL_FIELD(timeoutWeight), 0, 10),
+    numberKey<PayoffSpec>("collision_payoff", SAMUEL_FIELD(collisionPayoff), -10, 10),
+};
+// clang-format on
+
+// clang-format off
+const KeyTable<Task> kTaskKeys = {
+    numberKey<Task>("room_width_in", SAMUEL_FIELD(roomWidth), 60, 10000),
+    numberKey<Task>("room_height_in", SAMUEL_FIELD(roomHeight), 60, 10000),
+    numberKey<Task>("start_x_in", SAMUEL_FIELD(startX), 0, 10000),
+    numberKey<Task>("start_y_in", SAMUEL_FIELD(startY), 0, 10000),
+    numberKey<Task>("start_heading_deg", SAMUEL_FIELD(startHeading), -180, 180),
+    numberKey<Task>("goal_x_in", SAMUEL_FIELD(goalX), 0, 10000),
+    numberKey<Task>("goal_y_in", SAMUEL_FIELD(goalY), 0, 10000),
+    numberKey<Task>("goal_radius_in", SAMUEL_FIELD(goalRadius), 1, 1000),
+    integerKey<Task>("max_steps", SAMUEL_FIELD(maxSteps), 1, 10000),
+    numberKey<Task>("robot_radius_in", SAMUEL_FIELD(robotRadius), 1, 100),
+    objectKey<Task>("obstacles", kObstacleKeys, SAMUEL_FIELD(obstacles)),
+    objectKey<Task>("payoff", kPayoffKeys, SAMUEL_FIELD(payoff)),
+};
+// clang-format on
+
+// clang-format off
+const KeyTable<GaSettings> kOperatorRateKeys = {
+    numberKey<GaSettings>("mutate", SAMUEL_FIELD(mutateRate), 0, 100),
+    numberKey<GaSettings>("creep", SAMUEL_FIELD(creepRate), 0, 100),
+    numberKey<GaSettings>("specialize", SAMUEL_FIELD(specializeRate), 0, 100),
+    numberKey<GaSettings>("generalize", SAMUEL_FIELD(generalizeRate), 0, 100),
+    numberKey<GaSettings>("cover", SAMUEL_FIELD(coverRate), 0, 100),
+    numberKey<GaSettings>("avoid", SAMUEL_FIELD(avoidRate), 0, 100),
+    numberKey<GaSettings>("merge", SAMUEL_FIELD(mergeRate), 0, 100),
+};
+// clang-format on
+
+// clang-format off
+const KeyTable<GaSettings> kGaKeys = {
+    integerKey<GaSettings>("population_size", SAMUEL_FIELD(populationSize), 2, 100000),
+    integerKey<GaSettings>("trials_per_evaluation", SAMUEL_FIELD(trialsPerEvaluation), 1, 100000),
+    booleanKey<GaSettings>("common_layouts", SAMUEL_FIELD(commonLayouts)),
+    integerKey<GaSettings>("generations", SAMUEL_FIELD(generations), 0, 100000),
+    choiceKey<GaSettings>("selection", SAMUEL_FIELD(selection),
+                          std::vector<std::pair<std::string, Selection>>{
+                              {"proportional", Selection::Proportional},
+                              {"ranking", Selection::Ranking}}),
+    numberKey<GaSettings>("baseline_rate", SAMUEL_FIELD(baselineRate), 0, 1),
+    numberKey<GaSettings>("ranking_pressure", SAMUEL_FIELD(rankingPressure), 1, 2),
+    integerKey<GaSettings>("elitism", SAMUEL_FIELD(elitism), 0, 1000),
+    booleanKey<GaSettings>("elite_memory", SAMUEL_FIELD(eliteMemory)),
+    numberKey<GaSettings>("crossover_rate", SAMUEL_FIELD(crossoverRate), 0, 1),
+    booleanKey<GaSettings>("crossover_pair_homologs", SAMUEL_FIELD(crossoverPairHomologs)),
+    booleanKey<GaSettings>("crossover_pair_variants", SAMUEL_FIELD(crossoverPairVariants)),
+    integerKey<GaSettings>("new_rules_per_generation", SAMUEL_FIELD(newRulesPerGeneration), 0, 100),
+    numberKey<GaSettings>("operator_chance", SAMUEL_FIELD(operatorChance), 0, 1),
+    numberKey<GaSettings>("shift_chance", SAMUEL_FIELD(shiftChance), 0, 1),
+    integerKey<GaSettings>("screen_trials", SAMUEL_FIELD(screenTrials), 0, 100000),
+    objectKey<GaSettings>("operator_rates", kOperatorRateKeys, [](GaSettings& g) -> GaSettings& { return g; }),
+    numberKey<GaSettings>("generalize_level", SAMUEL_FIELD(generalizeLevel), 0, 4),
+    integerKey<GaSettings>("incubation", SAMUEL_FIELD(incubation), 0, 1000),
+    numberKey<GaSettings>("min_activity", SAMUEL_FIELD(minActivity), 0, 1),
+    numberKey<GaSettings>("min_strength", SAMUEL_FIELD(minStrength), -10, 10),
+    numberKey<GaSettings>("activity_update", SAMUEL_FIELD(activityUpdate), 0, 1),
+    numberKey<GaSettings>("activity_decay", SAMUEL_FIELD(activityDecay), 0, 1),
+    numberKey<GaSettings>("new_rule_activity", SAMUEL_FIELD(newRuleActivity), 0, 1),
+    numberKey<GaSettings>("new_rule_penalty", SAMUEL_FIELD(newRulePenalty), -1, 1),
+    numberKey<GaSettings>("delete_trigger", SAMUEL_FIELD(deleteTrigger), 0, 1),
+    numberKey<GaSettings>("subsume_factor", SAMUEL_FIELD(subsumeFactor), 0, 100),
+    integerKey<GaSettings>("max_rules", SAMUEL_FIELD(maxRules), 1, 100000),
+    integerKey<GaSettings>("seed_variant_mutations", SAMUEL_FIELD(seedVariantMutations), 0, 100),
+    booleanKey<GaSettings>("specialize_all_attributes", SAMUEL_FIELD(specializeAllAttributes)),
+    booleanKey<GaSettings>("mutate_all_attributes", SAMUEL_FIELD(mutateAllAttributes)),
+    choiceKey<GaSettings>("generation_mode", SAMUEL_FIELD(generationMode),
+                          std::vector<std::pair<std::string, GenerationMode>>{
+                              {"single", GenerationMode::Single},
+                              {"four_phase", GenerationMode::FourPhase}}),
+    booleanKey<GaSettings>("paired_parents", SAMUEL_FIELD(pairedParents)),
+    numberKey<GaSettings>("alpha", SAMUEL_FIELD(credit.alpha), 0, 1),
+    numberKey<GaSettings>("beta", SAMUEL_FIELD(credit.beta), 0, 100),
+    numberKey<GaSettings>("roulette_bias", SAMUEL_FIELD(interpreter.rouletteBias), 0, 100),
+    numberKey<GaSettings>("specificity_bid", SAMUEL_FIELD(interpreter.specificityBid), 0, 100),
+    choiceKey<GaSettings>("tie_break", SAMUEL_FIELD(interpreter.episodeTieBreak),
+                          std::vector<std::pair<std::string, bool>>{{"step", false},
+                                                                    {"episode", true}}),
+};
+// clang-format on
+
+// clang-format off
+const KeyTable<ProtocolSettings> kProtocolKeys = {
+    integerKey<ProtocolSettings>("every", SAMUEL_FIELD(every), 1, 100000),
+    integerKey<ProtocolSettings>("candidates", SAMUEL_FIELD(candidates), 1, 100000),
+    integerKey<ProtocolSettings>("screen_trials", SAMUEL_FIELD(screenTrials), 1, 1000000),
+    integerKey<ProtocolSettings>("final_trials", SAMUEL_FIELD(finalTrials), 1, 1000000),
+};
+// clang-format on
+
+// clang-format off
+const KeyTable<ReferenceSettings> kReferenceKeys = {
+    choiceKey<ReferenceSettings>("inputs", SAMUEL_FIELD(inputs),
+                                 std::vector<std::pair<std::string, PolicyInputs>>{
+                                     {"virtual", PolicyInputs::Virtual},
+                                     {"ring", PolicyInputs::Ring}}),
+    integerKey<ReferenceSettings>("hidden", SAMUEL_FIELD(hidden), 1, 256),
+    integerKey<ReferenceSettings>("population", SAMUEL_FIELD(population), 0, 10000),
+    numberKey<ReferenceSettings>("sigma0", SAMUEL_FIELD(sigma0), 1e-6, 100),
+    integerKey<ReferenceSettings>("trials", SAMUEL_FIELD(trialsPerEvaluation), 1, 100000),
+    integerKey<ReferenceSettings>("redraw_every", SAMUEL_FIELD(redrawEvery), 1, 1000000),
+    integerKey<ReferenceSettings>("generations", SAMUEL_FIELD(generations), 0, 1000000),
+    integerKey<ReferenceSettings>("episodes", SAMUEL_FIELD(episodes), 0, 2000000000),
+};
+// clang-format on
+
 void readTask(ConfigReader& parent, Task& t) {
     ConfigReader r(parent.object("task"), "task", parent.errors());
-    r.number("room_width_in", t.roomWidth, 60, 10000);
-    r.number("room_height_in", t.roomHeight, 60, 10000);
-    r.number("start_x_in", t.startX, 0, 10000);
-    r.number("start_y_in", t.startY, 0, 10000);
-    r.number("start_heading_deg", t.startHeading, -180, 180);
-    r.number("goal_x_in", t.goalX, 0, 10000);
-    r.number("goal_y_in", t.goalY, 0, 10000);
-    r.number("goal_radius_in", t.goalRadius, 1, 1000);
-    r.integer("max_steps", t.maxSteps, 1, 10000);
-    r.number("robot_radius_in", t.robotRadius, 1, 100);
-    ConfigReader o(r.object("obstacles"), "task.obstacles", parent.errors());
-    o.integer("min_per_region", t.obstacles.minPerRegion, 0, 10);
-    o.integer("max_per_region", t.obstacles.maxPerRegion, 0, 10);
-    o.number("small_side_in", t.obstacles.smallSide, 1, 1000);
-    o.number("large_side_in", t.obstacles.largeSide, 1, 1000);
-    o.number("large_chance", t.obstacles.largeChance, 0, 1);
-    o.number("clearance_in", t.obstacles.clearance, 0, 1000);
-    o.number("quarter_overlap", t.obstacles.quarterOverlap, 0, 0.5);
-    o.number("centre_fraction", t.obstacles.centreFraction, 0.05, 1);
-    ConfigReader p(r.object("payoff"), "task.payoff", parent.errors());
-    p.number("success_base", t.payoff.successBase, 0, 10);
-    p.number("success_step_weight", t.payoff.successStepWeight, 0, 10);
-    p.number("timeout_weight", t.payoff.timeoutWeight, 0, 10);
-    p.number("collision_payoff", t.payoff.collisionPayoff, -10, 10);
+    readKeys(r, kTaskKeys, t);
     auto inside = [&](double x, double y, const char* what) {
         if (x < 0 || y < 0 || x > t.roomWidth || y > t.roomHeight)
             parent.errors().messages.push_back(std::string("key 'task.") + what +
@@ -49,84 +156,22 @@ void readTask(ConfigReader& parent, Task& t) {
 
 void readGa(ConfigReader& parent, GaSettings& g) {
     ConfigReader r(parent.object("ga"), "ga", parent.errors());
-    r.integer("population_size", g.populationSize, 2, 100000);
-    r.integer("trials_per_evaluation", g.trialsPerEvaluation, 1, 100000);
-    r.boolean("common_layouts", g.commonLayouts);
-    r.integer("generations", g.generations, 0, 100000);
-    std::string selection = selectionName(g.selection);
-    r.choice("selection", selection, {"proportional", "ranking"});
-    g.selection = selection == "ranking" ? Selection::Ranking : Selection::Proportional;
-    r.number("baseline_rate", g.baselineRate, 0, 1);
-    r.number("ranking_pressure", g.rankingPressure, 1, 2);
-    r.integer("elitism", g.elitism, 0, 1000);
-    r.boolean("elite_memory", g.eliteMemory);
-    r.number("crossover_rate", g.crossoverRate, 0, 1);
-    r.boolean("crossover_pair_homologs", g.crossoverPairHomologs);
-    r.boolean("crossover_pair_variants", g.crossoverPairVariants);
-    r.integer("new_rules_per_generation", g.newRulesPerGeneration, 0, 100);
-    r.number("operator_chance", g.operatorChance, 0, 1);
-    r.number("shift_chance", g.shiftChance, 0, 1);
-    r.integer("screen_trials", g.screenTrials, 0, 100000);
-    ConfigReader o(r.object("operator_rates"), "ga.operator_rates", parent.errors());
-    o.number("mutate", g.mutateRate, 0, 100);
-    o.number("creep", g.creepRate, 0, 100);
-    o.number("specialize", g.specializeRate, 0, 100);
-    o.number("generalize", g.generalizeRate, 0, 100);
-    o.number("cover", g.coverRate, 0, 100);
-    o.number("avoid", g.avoidRate, 0, 100);
-    o.number("merge", g.mergeRate, 0, 100);
-    r.number("generalize_level", g.generalizeLevel, 0, 4);
-    r.integer("incubation", g.incubation, 0, 1000);
-    r.number("min_activity", g.minActivity, 0, 1);
-    r.number("min_strength", g.minStrength, -10, 10);
-    r.number("activity_update", g.activityUpdate, 0, 1);
-    r.number("activity_decay", g.activityDecay, 0, 1);
-    r.number("new_rule_activity", g.newRuleActivity, 0, 1);
-    r.number("new_rule_penalty", g.newRulePenalty, -1, 1);
-    r.number("delete_trigger", g.deleteTrigger, 0, 1);
-    r.number("subsume_factor", g.subsumeFactor, 0, 100);
-    r.integer("max_rules", g.maxRules, 1, 100000);
-    r.integer("seed_variant_mutations", g.seedVariantMutations, 0, 100);
-    r.boolean("specialize_all_attributes", g.specializeAllAttributes);
-    r.boolean("mutate_all_attributes", g.mutateAllAttributes);
-    std::string mode = generationModeName(g.generationMode);
-    r.choice("generation_mode", mode, {"single", "four_phase"});
-    g.generationMode = mode == "four_phase" ? GenerationMode::FourPhase : GenerationMode::Single;
-    r.boolean("paired_parents", g.pairedParents);
-    r.number("alpha", g.credit.alpha, 0, 1);
-    r.number("beta", g.credit.beta, 0, 100);
-    r.number("roulette_bias", g.interpreter.rouletteBias, 0, 100);
-    r.number("specificity_bid", g.interpreter.specificityBid, 0, 100);
-    std::string tieBreak = g.interpreter.episodeTieBreak ? "episode" : "step";
-    r.choice("tie_break", tieBreak, {"step", "episode"});
-    g.interpreter.episodeTieBreak = tieBreak == "episode";
+    readKeys(r, kGaKeys, g);
     if (g.elitism >= g.populationSize)
         parent.errors().messages.push_back("key 'ga.elitism': must be below population_size");
 }
 
 void readProtocol(ConfigReader& parent, ProtocolSettings& p) {
     ConfigReader r(parent.object("protocol"), "protocol", parent.errors());
-    r.integer("every", p.every, 1, 100000);
-    r.integer("candidates", p.candidates, 1, 100000);
-    r.integer("screen_trials", p.screenTrials, 1, 1000000);
-    r.integer("final_trials", p.finalTrials, 1, 1000000);
+    readKeys(r, kProtocolKeys, p);
 }
 
 void readReference(ConfigReader& parent, ReferenceSettings& s) {
     ConfigReader r(parent.object("reference"), "reference", parent.errors());
-    std::string inputs = s.inputs == PolicyInputs::Virtual ? "virtual" : "ring";
-    r.choice("inputs", inputs, {"virtual", "ring"});
-    s.inputs = inputs == "virtual" ? PolicyInputs::Virtual : PolicyInputs::Ring;
-    r.integer("hidden", s.hidden, 1, 256);
-    r.integer("population", s.population, 0, 10000);
+    readKeys(r, kReferenceKeys, s);
     if (s.population == 1 || s.population == 2 || s.population == 3)
         parent.errors().messages.push_back(
             "key 'reference.population': CMA-ES needs at least 4 (or 0 for its default)");
-    r.number("sigma0", s.sigma0, 1e-6, 100);
-    r.integer("trials", s.trialsPerEvaluation, 1, 100000);
-    r.integer("redraw_every", s.redrawEvery, 1, 1000000);
-    r.integer("generations", s.generations, 0, 1000000);
-    r.integer("episodes", s.episodes, 0, 2000000000);
 }
 
 }  // namespace
@@ -205,100 +250,20 @@ Experiment experimentFromJson(const nlohmann::json& j, const std::filesystem::pa
 }
 
 nlohmann::json experimentToJson(const Experiment& e) {
-    const Task& t = e.task;
-    const GaSettings& g = e.ga;
     nlohmann::json j;
     j["name"] = e.name;
     j["master_seed"] = e.masterSeed;
-    j["task"] = {{"room_width_in", t.roomWidth},
-                 {"room_height_in", t.roomHeight},
-                 {"start_x_in", t.startX},
-                 {"start_y_in", t.startY},
-                 {"start_heading_deg", t.startHeading},
-                 {"goal_x_in", t.goalX},
-                 {"goal_y_in", t.goalY},
-                 {"goal_radius_in", t.goalRadius},
-                 {"max_steps", t.maxSteps},
-                 {"robot_radius_in", t.robotRadius},
-                 {"obstacles",
-                  {{"min_per_region", t.obstacles.minPerRegion},
-                   {"max_per_region", t.obstacles.maxPerRegion},
-                   {"small_side_in", t.obstacles.smallSide},
-                   {"large_side_in", t.obstacles.largeSide},
-                   {"large_chance", t.obstacles.largeChance},
-                   {"clearance_in", t.obstacles.clearance},
-                   {"quarter_overlap", t.obstacles.quarterOverlap},
-                   {"centre_fraction", t.obstacles.centreFraction}}},
-                 {"payoff",
-                  {{"success_base", t.payoff.successBase},
-                   {"success_step_weight", t.payoff.successStepWeight},
-                   {"timeout_weight", t.payoff.timeoutWeight},
-                   {"collision_payoff", t.payoff.collisionPayoff}}}};
+    j["task"] = writeKeys(kTaskKeys, e.task);
     j["training_profile"] = profileToJson(e.trainingProfile);
     j["test_profile"] = profileToJson(e.testProfile);
-    j["ga"] = {{"population_size", g.populationSize},
-               {"trials_per_evaluation", g.trialsPerEvaluation},
-               {"common_layouts", g.commonLayouts},
-               {"generations", g.generations},
-               {"selection", selectionName(g.selection)},
-               {"baseline_rate", g.baselineRate},
-               {"ranking_pressure", g.rankingPressure},
-               {"elitism", g.elitism},
-               {"elite_memory", g.eliteMemory},
-               {"crossover_rate", g.crossoverRate},
-               {"crossover_pair_homologs", g.crossoverPairHomologs},
-               {"crossover_pair_variants", g.crossoverPairVariants},
-               {"new_rules_per_generation", g.newRulesPerGeneration},
-               {"operator_chance", g.operatorChance},
-               {"shift_chance", g.shiftChance},
-               {"screen_trials", g.screenTrials},
-               {"operator_rates",
-                {{"mutate", g.mutateRate},
-                 {"creep", g.creepRate},
-                 {"specialize", g.specializeRate},
-                 {"generalize", g.generalizeRate},
-                 {"cover", g.coverRate},
-                 {"avoid", g.avoidRate},
-                 {"merge", g.mergeRate}}},
-               {"generalize_level", g.generalizeLevel},
-               {"incubation", g.incubation},
-               {"min_activity", g.minActivity},
-               {"min_strength", g.minStrength},
-               {"activity_update", g.activityUpdate},
-               {"activity_decay", g.activityDecay},
-               {"new_rule_activity", g.newRuleActivity},
-               {"new_rule_penalty", g.newRulePenalty},
-               {"delete_trigger", g.deleteTrigger},
-               {"subsume_factor", g.subsumeFactor},
-               {"max_rules", g.maxRules},
-               {"seed_variant_mutations", g.seedVariantMutations},
-               {"specialize_all_attributes", g.specializeAllAttributes},
-               {"mutate_all_attributes", g.mutateAllAttributes},
-               {"generation_mode", generationModeName(g.generationMode)},
-               {"paired_parents", g.pairedParents},
-               {"alpha", g.credit.alpha},
-               {"beta", g.credit.beta},
-               {"roulette_bias", g.interpreter.rouletteBias},
-               {"specificity_bid", g.interpreter.specificityBid},
-               {"tie_break", g.interpreter.episodeTieBreak ? "episode" : "step"}};
-    j["protocol"] = {{"every", e.protocol.every},
-                     {"candidates", e.protocol.candidates},
-                     {"screen_trials", e.protocol.screenTrials},
-                     {"final_trials", e.protocol.finalTrials}};
+    j["ga"] = writeKeys(kGaKeys, e.ga);
+    j["protocol"] = writeKeys(kProtocolKeys, e.protocol);
     j["seeds"] = e.seedFiles;
     if (!e.seedWeights.empty()) j["seed_weights"] = e.seedWeights;
     if (e.learner == LearnerKind::CmaesMlp) {
         // Only a reference run carries these, so SAMUEL's resolved experiments read as before.
-        const ReferenceSettings& s = e.reference;
         j["learner"] = "cmaes-mlp";
-        j["reference"] = {{"inputs", s.inputs == PolicyInputs::Virtual ? "virtual" : "ring"},
-                          {"hidden", s.hidden},
-                          {"population", s.population},
-                          {"sigma0", s.sigma0},
-                          {"trials", s.trialsPerEvaluation},
-                          {"redraw_every", s.redrawEvery},
-                          {"generations", s.generations},
-                          {"episodes", s.episodes}};
+        j["reference"] = writeKeys(kReferenceKeys, e.reference);
     }
     return j;
 }
