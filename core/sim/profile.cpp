@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "config_keys.h"
 #include "resources.h"
 
 namespace samuel::core {
@@ -20,34 +21,63 @@ bool Profile::deterministic() const {
 
 namespace {
 
-void readRing(ConfigReader& parent, const char* key, RangeSensorModel& m) {
-    ConfigReader r(parent.object(key), parent.pathOf(key), parent.errors());
-    r.choice("model", m.model, {"ray", "beam"});
-    r.number("beam_width_deg", m.beamWidth, 0.0, 90.0);
-    r.integer("beam_rays", m.beamRays, 1, 64);
-    r.number("specular_cutoff_deg", m.specularCutoff, 0.0, 90.0);
-    r.number("noise_sd_in", m.noiseSd, 0.0, 100.0);
-    r.number("noise_fraction", m.noiseFraction, 0.0, 1.0);
-    r.number("dropout", m.dropout, 0.0, 1.0);
-    r.number("reflectance_min", m.reflectanceMin, 0.05, 4.0);
-    r.number("reflectance_max", m.reflectanceMax, 0.05, 4.0);
-    r.number("wall_reflectance", m.wallReflectance, 0.05, 4.0);
-    if (m.reflectanceMin > m.reflectanceMax)
-        parent.errors().messages.push_back("key '" + parent.pathOf(key) +
-                                           ".reflectance_min': must not exceed reflectance_max");
-}
+// Every key of a profile, once: these tables read (ranges, messages) and write it.
+auto self = [](Profile& p) -> Profile& { return p; };
 
-nlohmann::json ringToJson(const RangeSensorModel& m) {
-    return {{"model", m.model},
-            {"beam_width_deg", m.beamWidth},
-            {"beam_rays", m.beamRays},
-            {"specular_cutoff_deg", m.specularCutoff},
-            {"noise_sd_in", m.noiseSd},
-            {"noise_fraction", m.noiseFraction},
-            {"dropout", m.dropout},
-            {"reflectance_min", m.reflectanceMin},
-            {"reflectance_max", m.reflectanceMax},
-            {"wall_reflectance", m.wallReflectance}};
+// clang-format off
+const KeyTable<RangeSensorModel> kRingKeys = {
+    choiceKey<RangeSensorModel>("model", SAMUEL_FIELD(model),
+                                std::vector<std::pair<std::string, std::string>>{
+                                    {"ray", "ray"}, {"beam", "beam"}}),
+    numberKey<RangeSensorModel>("beam_width_deg", SAMUEL_FIELD(beamWidth), 0.0, 90.0),
+    integerKey<RangeSensorModel>("beam_rays", SAMUEL_FIELD(beamRays), 1, 64),
+    numberKey<RangeSensorModel>("specular_cutoff_deg", SAMUEL_FIELD(specularCutoff), 0.0, 90.0),
+    numberKey<RangeSensorModel>("noise_sd_in", SAMUEL_FIELD(noiseSd), 0.0, 100.0),
+    numberKey<RangeSensorModel>("noise_fraction", SAMUEL_FIELD(noiseFraction), 0.0, 1.0),
+    numberKey<RangeSensorModel>("dropout", SAMUEL_FIELD(dropout), 0.0, 1.0),
+    numberKey<RangeSensorModel>("reflectance_min", SAMUEL_FIELD(reflectanceMin), 0.05, 4.0),
+    numberKey<RangeSensorModel>("reflectance_max", SAMUEL_FIELD(reflectanceMax), 0.05, 4.0),
+    numberKey<RangeSensorModel>("wall_reflectance", SAMUEL_FIELD(wallReflectance), 0.05, 4.0),
+};
+
+const KeyTable<Profile> kTactileKeys = {
+    numberKey<Profile>("force_threshold_n", SAMUEL_FIELD(tactileForceThreshold), 0.0, 1000.0),
+};
+
+const KeyTable<Profile> kDriveKeys = {
+    numberKey<Profile>("mass_kg", SAMUEL_FIELD(robotMass), 1.0, 1000.0),
+    numberKey<Profile>("slip_max", SAMUEL_FIELD(slipMax), 0.0, 0.9),
+    numberKey<Profile>("turn_slip_max", SAMUEL_FIELD(turnSlipMax), 0.0, 0.9),
+    numberKey<Profile>("odometry_drift_sd_deg", SAMUEL_FIELD(odometryDriftSd), 0.0, 45.0),
+    numberKey<Profile>("odometry_scale_sd", SAMUEL_FIELD(odometryScaleSd), 0.0, 0.5),
+    numberKey<Profile>("accel_limit_in_s2", SAMUEL_FIELD(accelLimit), 0.0, 1000.0),
+    numberKey<Profile>("turn_accel_limit_deg_s2", SAMUEL_FIELD(turnAccelLimit), 0.0, 10000.0),
+};
+
+const KeyTable<Profile> kLinkKeys = {
+    numberKey<Profile>("delay_s", SAMUEL_FIELD(delay), 0.0, 0.9),
+    numberKey<Profile>("jitter_s", SAMUEL_FIELD(delayJitter), 0.0, 0.9),
+    numberKey<Profile>("loss", SAMUEL_FIELD(linkLoss), 0.0, 0.5),
+};
+
+const KeyTable<Profile> kPhysicsKeys = {
+    numberKey<Profile>("substep_s", SAMUEL_FIELD(substep), 0.01, 0.5),
+};
+
+const KeyTable<Profile> kProfileKeys = {
+    objectKey<Profile>("sonar", kRingKeys, SAMUEL_FIELD(sonar)),
+    objectKey<Profile>("ir", kRingKeys, SAMUEL_FIELD(ir)),
+    objectKey<Profile>("tactile", kTactileKeys, self),
+    objectKey<Profile>("drive", kDriveKeys, self),
+    objectKey<Profile>("link", kLinkKeys, self),
+    objectKey<Profile>("physics", kPhysicsKeys, self),
+};
+// clang-format on
+
+void checkRing(ConfigErrors& errors, const char* key, const RangeSensorModel& m) {
+    if (m.reflectanceMin > m.reflectanceMax)
+        errors.messages.push_back(std::string("key '") + key +
+                                  ".reflectance_min': must not exceed reflectance_max");
 }
 
 }  // namespace
@@ -56,52 +86,18 @@ Profile profileFromJson(const nlohmann::json& j, ConfigErrors& errors) {
     Profile p;
     ConfigReader r(j, "", errors);
     r.string("name", p.name);
-    readRing(r, "sonar", p.sonar);
-    readRing(r, "ir", p.ir);
-    {
-        ConfigReader t(r.object("tactile"), "tactile", errors);
-        t.number("force_threshold_n", p.tactileForceThreshold, 0.0, 1000.0);
-    }
-    {
-        ConfigReader d(r.object("drive"), "drive", errors);
-        d.number("mass_kg", p.robotMass, 1.0, 1000.0);
-        d.number("slip_max", p.slipMax, 0.0, 0.9);
-        d.number("turn_slip_max", p.turnSlipMax, 0.0, 0.9);
-        d.number("odometry_drift_sd_deg", p.odometryDriftSd, 0.0, 45.0);
-        d.number("odometry_scale_sd", p.odometryScaleSd, 0.0, 0.5);
-        d.number("accel_limit_in_s2", p.accelLimit, 0.0, 1000.0);
-        d.number("turn_accel_limit_deg_s2", p.turnAccelLimit, 0.0, 10000.0);
-    }
-    {
-        ConfigReader l(r.object("link"), "link", errors);
-        l.number("delay_s", p.delay, 0.0, 0.9);
-        l.number("jitter_s", p.delayJitter, 0.0, 0.9);
-        l.number("loss", p.linkLoss, 0.0, 0.5);
-    }
-    {
-        ConfigReader s(r.object("physics"), "physics", errors);
-        s.number("substep_s", p.substep, 0.01, 0.5);
-    }
+    readKeys(r, kProfileKeys, p);
+    checkRing(errors, "sonar", p.sonar);
+    checkRing(errors, "ir", p.ir);
     if (p.delay + p.delayJitter > 0.95)
         errors.messages.push_back("key 'link.delay_s': delay plus jitter must stay below 0.95 s");
     return p;
 }
 
 nlohmann::json profileToJson(const Profile& p) {
-    return {{"name", p.name},
-            {"sonar", ringToJson(p.sonar)},
-            {"ir", ringToJson(p.ir)},
-            {"tactile", {{"force_threshold_n", p.tactileForceThreshold}}},
-            {"drive",
-             {{"mass_kg", p.robotMass},
-              {"slip_max", p.slipMax},
-              {"turn_slip_max", p.turnSlipMax},
-              {"odometry_drift_sd_deg", p.odometryDriftSd},
-              {"odometry_scale_sd", p.odometryScaleSd},
-              {"accel_limit_in_s2", p.accelLimit},
-              {"turn_accel_limit_deg_s2", p.turnAccelLimit}}},
-            {"link", {{"delay_s", p.delay}, {"jitter_s", p.delayJitter}, {"loss", p.linkLoss}}},
-            {"physics", {{"substep_s", p.substep}}}};
+    nlohmann::json j = writeKeys(kProfileKeys, p);
+    j["name"] = p.name;
+    return j;
 }
 
 Profile loadProfile(const std::string& nameOrPath) {
