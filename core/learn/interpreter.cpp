@@ -43,11 +43,10 @@ void Interpreter::beginEpisode(std::uint64_t seed) {
     }
 }
 
-Decision Interpreter::decide(const SensorState& s, const Action& previous) {
+bool Interpreter::match(const SensorState& s) {
     const int n = static_cast<int>(rs_.rules.size());
-    // Match: count satisfied conditions; full matches win, else the best partial matches.
+    // Count satisfied conditions; full matches win, else the best partial matches.
     matchSet_.clear();
-    int best = -1;
     for (int r = 0; r < n; ++r) {
         int ok = 0;
         const std::uint32_t b = begin_[r], e = begin_[r + 1];
@@ -63,6 +62,7 @@ Decision Interpreter::decide(const SensorState& s, const Action& previous) {
     }
     const bool partial = matchSet_.empty() && n > 0;
     if (partial) {
+        int best = -1;
         for (int r = 0; r < n; ++r)
             best = std::max(best, static_cast<int>(begin_[r + 1] - begin_[r]) - count_[r]);
         for (int r = 0; r < n; ++r)
@@ -70,79 +70,98 @@ Decision Interpreter::decide(const SensorState& s, const Action& previous) {
                 matchSet_.push_back(r);
     }
     for (int r : matchSet_) matched_[r] = 1;
+    return partial;
+}
 
+void Interpreter::collectBids(std::size_t a, Bids& b) const {
+    // Each distinct recommended value bids the highest strength among its rules.
+    const bool byEpisode = options_.episodeTieBreak && !priority_.empty();
+    for (int r : matchSet_) {
+        const Rule& rule = rs_.rules[r];
+        if (!rule.sets[a]) continue;
+        const double v = rule.value[a];
+        const double st = scaledBid(rule.stats[a].strength, bidScale_[r]);
+        int k = 0;
+        while (k < b.n && b.vals[k] != v) ++k;
+        const std::uint64_t pr = byEpisode ? priority_[static_cast<std::size_t>(r)] : 0;
+        if (k == b.n) {
+            if (b.n == Bids::kMax) continue;
+            b.vals[b.n] = v, b.bids[b.n] = st, b.prio[b.n] = pr, ++b.n;
+        } else if (st > b.bids[k]) {
+            b.bids[k] = st, b.prio[k] = pr;
+        } else if (st == b.bids[k]) {
+            b.prio[k] = std::max(b.prio[k], pr);
+        }
+    }
+}
+
+int Interpreter::chooseWinner(const Bids& b) {
+    int win = 0;
+    if (options_.rouletteBias > 0) {
+        // Roulette on bid^k.
+        double total = 0;
+        for (int k = 0; k < b.n; ++k)
+            total += std::pow(std::max(b.bids[k], 0.0), options_.rouletteBias);
+        double x = rng_->uniform() * total;
+        win = b.n - 1;
+        for (int k = 0; k < b.n && total > 0; ++k) {
+            x -= std::pow(std::max(b.bids[k], 0.0), options_.rouletteBias);
+            if (x < 0) {
+                win = k;
+                break;
+            }
+        }
+        if (total <= 0) win = static_cast<int>(rng_->below(static_cast<std::uint64_t>(b.n)));
+    } else if (options_.episodeTieBreak && !priority_.empty()) {
+        // Greedy, ties by this episode's rule order.
+        for (int k = 1; k < b.n; ++k)
+            if (b.bids[k] > b.bids[win] || (b.bids[k] == b.bids[win] && b.prio[k] > b.prio[win]))
+                win = k;
+    } else {
+        // Greedy, ties at random (reservoir sampling over the tied values).
+        int ties = 0;
+        for (int k = 0; k < b.n; ++k) {
+            if (b.bids[k] > b.bids[win])
+                win = k, ties = 1;
+            else if (b.bids[k] == b.bids[win] && ++ties > 1 &&
+                     rng_->below(static_cast<std::uint64_t>(ties)) == 0)
+                win = k;
+        }
+    }
+    return win;
+}
+
+int Interpreter::markActive(std::size_t a, double chosen) {
+    // Every match-set rule that recommended the chosen value is active; the strongest fired.
+    int firedRule = -1;
+    double firedStrength = 0;
+    for (int r : matchSet_) {
+        const Rule& rule = rs_.rules[r];
+        if (!rule.sets[a] || rule.value[a] != chosen) continue;
+        active_[r] |= static_cast<std::uint8_t>(1u << a);
+        const double bid = scaledBid(rule.stats[a].strength, bidScale_[r]);
+        if (firedRule < 0 || bid > firedStrength) firedRule = r, firedStrength = bid;
+    }
+    return firedRule;
+}
+
+Decision Interpreter::decide(const SensorState& s, const Action& previous) {
+    const bool partial = match(s);
     Decision d;
     d.action = previous;
     d.match = matchSet_.empty() ? MatchKind::None : partial ? MatchKind::Partial : MatchKind::Full;
     for (std::size_t a = 0; a < kActCount; ++a) {
-        // Each distinct recommended value bids the highest strength among its rules.
-        double vals[64];
-        double bids[64];
-        std::uint64_t prio[64];
-        int nv = 0;
-        const bool byEpisode = options_.episodeTieBreak && !priority_.empty();
-        for (int r : matchSet_) {
-            const Rule& rule = rs_.rules[r];
-            if (!rule.sets[a]) continue;
-            const double v = rule.value[a];
-            const double st = scaledBid(rule.stats[a].strength, bidScale_[r]);
-            int k = 0;
-            while (k < nv && vals[k] != v) ++k;
-            const std::uint64_t pr = byEpisode ? priority_[static_cast<std::size_t>(r)] : 0;
-            if (k == nv) {
-                if (nv == 64) continue;
-                vals[nv] = v, bids[nv] = st, prio[nv] = pr, ++nv;
-            } else if (st > bids[k]) {
-                bids[k] = st, prio[k] = pr;
-            } else if (st == bids[k]) {
-                prio[k] = std::max(prio[k], pr);
-            }
-        }
-        if (nv == 0) continue;  // no rule sets this action: it keeps its previous value
-        int win = 0;
-        if (options_.rouletteBias > 0) {
-            double total = 0;
-            for (int k = 0; k < nv; ++k)
-                total += std::pow(std::max(bids[k], 0.0), options_.rouletteBias);
-            double x = rng_->uniform() * total;
-            win = nv - 1;
-            for (int k = 0; k < nv && total > 0; ++k) {
-                x -= std::pow(std::max(bids[k], 0.0), options_.rouletteBias);
-                if (x < 0) {
-                    win = k;
-                    break;
-                }
-            }
-            if (total <= 0) win = static_cast<int>(rng_->below(static_cast<std::uint64_t>(nv)));
-        } else if (byEpisode) {
-            for (int k = 1; k < nv; ++k)
-                if (bids[k] > bids[win] || (bids[k] == bids[win] && prio[k] > prio[win])) win = k;
-        } else {
-            int ties = 0;
-            for (int k = 0; k < nv; ++k) {
-                if (bids[k] > bids[win])
-                    win = k, ties = 1;
-                else if (bids[k] == bids[win] && ++ties > 1 &&
-                         rng_->below(static_cast<std::uint64_t>(ties)) == 0)
-                    win = k;
-            }
-        }
-        const double chosen = vals[win];
-        int firedRule = -1;
-        double firedStrength = 0;
-        for (int r : matchSet_) {
-            const Rule& rule = rs_.rules[r];
-            if (!rule.sets[a] || rule.value[a] != chosen) continue;
-            active_[r] |= static_cast<std::uint8_t>(1u << a);
-            const double bid = scaledBid(rule.stats[a].strength, bidScale_[r]);
-            if (firedRule < 0 || bid > firedStrength) firedRule = r, firedStrength = bid;
-        }
+        Bids b;
+        collectBids(a, b);
+        if (b.n == 0) continue;  // no rule sets this action: it keeps its previous value
+        const double chosen = b.vals[chooseWinner(b)];
+        const int fired = markActive(a, chosen);
         if (a == static_cast<std::size_t>(Act::Speed)) {
             d.action.speed = chosen;
-            d.speedRule = firedRule;
+            d.speedRule = fired;
         } else {
             d.action.turn = chosen;
-            d.turnRule = firedRule;
+            d.turnRule = fired;
         }
     }
     if (options_.recordFirings) {

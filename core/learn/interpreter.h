@@ -58,6 +58,21 @@ private:
         bool loOpen, hiOpen;
         double lo, hi;
     };
+    // Per action: each distinct recommended value and the highest bid among its rules.
+    struct Bids {
+        static constexpr int kMax = 64;
+        double vals[kMax];
+        double bids[kMax];
+        std::uint64_t prio[kMax];
+        int n = 0;
+    };
+    // The steps of decide(): match (true when the match set is partial), the bids for
+    // action a, the winning value's index, and the rules that recommended it.
+    bool match(const SensorState& s);
+    void collectBids(std::size_t a, Bids& b) const;
+    int chooseWinner(const Bids& b);
+    int markActive(std::size_t a, double chosen);
+
     const RuleSet& rs_;
     InterpreterOptions options_;
     std::vector<Flat> conds_;
