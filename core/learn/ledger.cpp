@@ -48,77 +48,90 @@ std::string joinOps(const std::vector<std::string>& ops) {
 
 }  // namespace
 
+void Ledger::observeFates(int generation, const Member& m) {
+    // Every rule alive now; a rule active in this evaluation has fired.
+    for (std::size_t r = 0; r < m.rules.rules.size(); ++r) {
+        const Rule& rule = m.rules.rules[r];
+        if (rule.id == 0) continue;
+        auto [it, fresh] = fates_.try_emplace(rule.id);
+        if (fresh) it->second = {rule.op, rule.born, generation, false};
+        it->second.lastSeen = generation;
+        if (r < m.log.activeTrials.size() && m.log.activeTrials[r] > 0) it->second.fired = true;
+    }
+}
+
+void Ledger::observeTallies(int generation, const Member& m) {
+    // How this generation's members were made, paired against the parent.
+    const Breeding& b = m.breeding;
+    if (generation == 0 || b.parent.empty()) return;
+    std::vector<std::string> touched(b.ops.begin(), b.ops.end());
+    if (!b.mate.empty()) touched.push_back("crossover");
+    if (b.deleted > 0) touched.push_back("delete");
+    if (touched.empty()) touched.push_back("unchanged");
+    const std::set<std::string> once(touched.begin(), touched.end());
+    for (const std::string& op : once) {
+        Tally& t = tallies_[{generation, op}];
+        ++t.children;
+        if (op == "delete") t.rules += b.deleted;
+        if (!m.paired.measured || m.trials == 0) continue;
+        ++t.paired;
+        t.payoffGain += m.fitness - m.paired.payoff;
+        t.successGain += double(m.successes - m.paired.successes) / m.trials;
+        t.better += m.fitness > m.paired.payoff;
+    }
+}
+
+void Ledger::observeLineage(int generation, const Member& m) {
+    // A rule set is recorded when first evaluated (an elite keeps its entry).
+    if (lineage_.count(m.rules.name)) return;
+    const Breeding& b = m.breeding;
+    LineageEntry e;
+    e.generation = generation;
+    e.name = m.rules.name;
+    e.parent = b.parent == m.rules.name ? "" : b.parent;
+    e.mate = b.mate;
+    e.ops = joinOps(b.ops);
+    e.deleted = b.deleted;
+    e.fitness = m.fitness;
+    e.successes = m.successes;
+    e.trials = m.trials;
+    if (m.paired.measured && m.trials > 0) {
+        e.paired = true;
+        e.payoffGain = m.fitness - m.paired.payoff;
+        e.successGain = double(m.successes - m.paired.successes) / m.trials;
+    }
+    lineage_[m.rules.name] = e;
+}
+
+bool Ledger::observeStrengths(const Member& m, StrengthRow& row) {
+    // Strengths against the payoffs of the episodes each rule was active in.
+    std::vector<double> strength, payoff;
+    for (std::size_t r = 0; r < m.rules.rules.size() && r < m.log.activeTrials.size(); ++r)
+        if (m.log.activeTrials[r] > 0) {
+            strength.push_back(m.rules.rules[r].meanStrength());
+            payoff.push_back(m.log.activePayoff[r] / m.log.activeTrials[r]);
+        }
+    if (strength.size() < 3) return false;
+    const double c = correlation(strength, payoff);
+    row.strengthSpread += sd(strength);
+    row.payoffSpread += sd(payoff);
+    if (!std::isnan(c)) {
+        row.correlation += c;
+        ++row.members;
+    }
+    return true;
+}
+
 void Ledger::observe(int generation, const std::vector<Member>& population) {
     lastGeneration_ = generation;
     StrengthRow srow;
     srow.generation = generation;
     int spreadMembers = 0;  // rule sets with three active rules (some have no correlation)
     for (const Member& m : population) {
-        // Fates: every rule alive now; a rule active in this evaluation has fired.
-        for (std::size_t r = 0; r < m.rules.rules.size(); ++r) {
-            const Rule& rule = m.rules.rules[r];
-            if (rule.id == 0) continue;
-            auto [it, fresh] = fates_.try_emplace(rule.id);
-            if (fresh) it->second = {rule.op, rule.born, generation, false};
-            it->second.lastSeen = generation;
-            if (r < m.log.activeTrials.size() && m.log.activeTrials[r] > 0) it->second.fired = true;
-        }
-        // Tallies of how this generation's members were made, paired against the parent.
-        const Breeding& b = m.breeding;
-        if (generation > 0 && !b.parent.empty()) {
-            std::vector<std::string> touched(b.ops.begin(), b.ops.end());
-            if (!b.mate.empty()) touched.push_back("crossover");
-            if (b.deleted > 0) touched.push_back("delete");
-            if (touched.empty()) touched.push_back("unchanged");
-            std::set<std::string> once(touched.begin(), touched.end());
-            for (const std::string& op : once) {
-                Tally& t = tallies_[{generation, op}];
-                ++t.children;
-                if (op == "delete") t.rules += b.deleted;
-                if (m.paired.measured && m.trials > 0) {
-                    ++t.paired;
-                    t.payoffGain += m.fitness - m.paired.payoff;
-                    t.successGain += double(m.successes - m.paired.successes) / m.trials;
-                    t.better += m.fitness > m.paired.payoff;
-                }
-            }
-        }
-        // Lineage: a rule set is recorded when first evaluated (an elite keeps its entry).
-        if (!lineage_.count(m.rules.name)) {
-            LineageEntry e;
-            e.generation = generation;
-            e.name = m.rules.name;
-            e.parent = b.parent == m.rules.name ? "" : b.parent;
-            e.mate = b.mate;
-            e.ops = joinOps(b.ops);
-            e.deleted = b.deleted;
-            e.fitness = m.fitness;
-            e.successes = m.successes;
-            e.trials = m.trials;
-            if (m.paired.measured && m.trials > 0) {
-                e.paired = true;
-                e.payoffGain = m.fitness - m.paired.payoff;
-                e.successGain = double(m.successes - m.paired.successes) / m.trials;
-            }
-            lineage_[m.rules.name] = e;
-        }
-        // Strengths against the payoffs of the episodes each rule was active in.
-        std::vector<double> strength, payoff;
-        for (std::size_t r = 0; r < m.rules.rules.size() && r < m.log.activeTrials.size(); ++r)
-            if (m.log.activeTrials[r] > 0) {
-                strength.push_back(m.rules.rules[r].meanStrength());
-                payoff.push_back(m.log.activePayoff[r] / m.log.activeTrials[r]);
-            }
-        if (strength.size() >= 3) {
-            const double c = correlation(strength, payoff);
-            srow.strengthSpread += sd(strength);
-            srow.payoffSpread += sd(payoff);
-            ++spreadMembers;
-            if (!std::isnan(c)) {
-                srow.correlation += c;
-                ++srow.members;
-            }
-        }
+        observeFates(generation, m);
+        observeTallies(generation, m);
+        observeLineage(generation, m);
+        spreadMembers += observeStrengths(m, srow);
     }
     if (srow.members > 0) srow.correlation /= srow.members;
     if (spreadMembers > 0) {

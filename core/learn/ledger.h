@@ -86,6 +86,13 @@ private:
         double payoffGain = 0, successGain = 0;
         int better = 0;
     };
+    // The parts of observe(), one member at a time.
+    void observeFates(int generation, const Member& m);
+    void observeTallies(int generation, const Member& m);
+    void observeLineage(int generation, const Member& m);
+    // Adds m's strength-against-payoff figures to row; false when m has too few active rules.
+    static bool observeStrengths(const Member& m, StrengthRow& row);
+
     std::map<int, Fate> fates_;                             // by rule id
     std::map<std::pair<int, std::string>, Tally> tallies_;  // by (generation, op)
     std::map<std::string, LineageEntry> lineage_;           // by rule-set name
