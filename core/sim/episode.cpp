@@ -82,6 +82,33 @@ Action limitAction(const Task& task, const Profile& profile, Action want, const 
 
 }  // namespace
 
+namespace {
+
+// One decision period of driving: the command reaches the wheels after the link's delay
+// (until then the last one holds), both scaled by this period's wheel slip.
+struct Drive {
+    Contact contact;
+    double slip = 0, turnSlip = 0;
+};
+Drive driveOneDecision(RobotWorld& world, const Task& task, const Profile& profile, Rng* noise,
+                       const Action& prev, const Action& next) {
+    double delay = profile.delay;
+    if (noise && profile.delayJitter > 0)
+        delay += noise->uniform(-profile.delayJitter, profile.delayJitter);
+    delay = std::clamp(delay, 0.0, 0.95 * task.decisionPeriod);
+    Drive d;
+    d.slip = noise && profile.slipMax > 0 ? noise->uniform(0, profile.slipMax) : 0;
+    d.turnSlip = noise && profile.turnSlipMax > 0 ? noise->uniform(0, profile.turnSlipMax) : 0;
+    if (delay > 0)
+        d.contact = world.drive(prev.speed * (1 - d.slip), prev.turn * (1 - d.turnSlip), delay);
+    if (!d.contact.segments)
+        d.contact = world.drive(next.speed * (1 - d.slip), next.turn * (1 - d.turnSlip),
+                                task.decisionPeriod - delay);
+    return d;
+}
+
+}  // namespace
+
 EpisodeResult runEpisode(const Task& task, const Profile& profile, const Layout& layout,
                          Controller& controller, std::uint64_t noiseSeed,
                          std::uint64_t controllerSeed, Trace* trace) {
@@ -114,25 +141,13 @@ EpisodeResult runEpisode(const Task& task, const Profile& profile, const Layout&
         d.action = limitAction(task, profile, d.action, prev);
         if (trace) trace->steps.push_back({step, now, odom, raw, vs, d});
 
-        // The command reaches the wheels after the link's delay; until then the last one holds.
-        double delay = profile.delay;
-        if (noise && profile.delayJitter > 0)
-            delay += noise->uniform(-profile.delayJitter, profile.delayJitter);
-        delay = std::clamp(delay, 0.0, 0.95 * task.decisionPeriod);
-        const double slip = noise && profile.slipMax > 0 ? noise->uniform(0, profile.slipMax) : 0;
-        const double tslip =
-            noise && profile.turnSlipMax > 0 ? noise->uniform(0, profile.turnSlipMax) : 0;
-        Contact contact;
-        if (delay > 0)
-            contact = world.drive(prev.speed * (1 - slip), prev.turn * (1 - tslip), delay);
-        if (!contact.segments)
-            contact = world.drive(d.action.speed * (1 - slip), d.action.turn * (1 - tslip),
-                                  task.decisionPeriod - delay);
+        const Drive drive = driveOneDecision(world, task, profile, noise, prev, d.action);
+        const Contact& contact = drive.contact;
         const Pose after = world.pose();
         if (perfectOdometry)
             odom = after;
         else
-            integrateOdometry(odom, now, after, slip, tslip, profile, noise);
+            integrateOdometry(odom, now, after, drive.slip, drive.turnSlip, profile, noise);
         tactile = contact.segments;
         prev = d.action;
         result.steps = step + 1;
