@@ -174,52 +174,39 @@ void readReference(ConfigReader& parent, ReferenceSettings& s) {
             "key 'reference.population': CMA-ES needs at least 4 (or 0 for its default)");
 }
 
-}  // namespace
+// A profile key: a shipped name, a path relative to the experiment, or an inline object.
+void readProfile(ConfigReader& r, const nlohmann::json& j, const char* key,
+                 const std::filesystem::path& baseDir, std::string& name, Profile& out) {
+    ConfigErrors& errors = r.errors();
+    if (r.has(key)) {
+        const nlohmann::json& pj = j.at(key);
+        if (pj.is_object()) {
+            ConfigErrors pe;
+            out = profileFromJson(pj, pe);
+            for (auto& m : pe.messages) errors.messages.push_back(std::string(key) + "." + m);
+            name = out.name;
+            return;
+        }
+        if (!pj.is_string()) {
+            errors.messages.push_back(std::string("key '") + key +
+                                      "': expected a profile name, path or object");
+            return;
+        }
+        name = pj.get<std::string>();
+    }
+    try {
+        // A file name resolves against the experiment's folder; a bare name is shipped.
+        const std::filesystem::path p(name);
+        const bool isFile = p.extension() == ".json" || p.has_parent_path();
+        out = loadProfile(isFile && p.is_relative() ? (baseDir / p).string() : name);
+    } catch (const std::exception& ex) {
+        errors.messages.push_back(std::string("key '") + key + "': " + ex.what());
+    }
+}
 
-Experiment experimentFromJson(const nlohmann::json& j, const std::filesystem::path& baseDir,
-                              ConfigErrors& errors) {
-    Experiment e;
-    ConfigReader r(j, "", errors);
-    r.string("name", e.name);
-    r.seed("master_seed", e.masterSeed);
-    readTask(r, e.task);
-    readGa(r, e.ga);
-    readProtocol(r, e.protocol);
-    std::string learner = e.learner == LearnerKind::Samuel ? "samuel" : "cmaes-mlp";
-    r.choice("learner", learner, {"samuel", "cmaes-mlp"});
-    e.learner = learner == "samuel" ? LearnerKind::Samuel : LearnerKind::CmaesMlp;
-    readReference(r, e.reference);
-    if (e.protocol.candidates > e.ga.populationSize)
-        errors.messages.push_back("key 'protocol.candidates': must not exceed ga.population_size");
-    // Profiles: a shipped name, a path relative to the experiment, or an inline object.
-    auto profile = [&](const char* key, std::string& name, Profile& out) {
-        if (r.has(key)) {
-            const nlohmann::json& pj = j.at(key);
-            if (pj.is_object()) {
-                ConfigErrors pe;
-                out = profileFromJson(pj, pe);
-                for (auto& m : pe.messages) errors.messages.push_back(std::string(key) + "." + m);
-                name = out.name;
-                return;
-            }
-            if (!pj.is_string()) {
-                errors.messages.push_back(std::string("key '") + key +
-                                          "': expected a profile name, path or object");
-                return;
-            }
-            name = pj.get<std::string>();
-        }
-        try {
-            // A file name resolves against the experiment's folder; a bare name is shipped.
-            const std::filesystem::path p(name);
-            const bool isFile = p.extension() == ".json" || p.has_parent_path();
-            out = loadProfile(isFile && p.is_relative() ? (baseDir / p).string() : name);
-        } catch (const std::exception& ex) {
-            errors.messages.push_back(std::string("key '") + key + "': " + ex.what());
-        }
-    };
-    profile("training_profile", e.trainingProfileName, e.trainingProfile);
-    profile("test_profile", e.testProfileName, e.testProfile);
+// The seed files (relative to the experiment's folder, else the resources) and their weights.
+void readSeeds(ConfigReader& r, const std::filesystem::path& baseDir, Experiment& e) {
+    ConfigErrors& errors = r.errors();
     std::vector<std::string> seeds;
     r.strings("seeds", seeds);
     for (const auto& s : seeds) {
@@ -245,6 +232,28 @@ Experiment experimentFromJson(const nlohmann::json& j, const std::filesystem::pa
         else if (!(sum > 0))
             errors.messages.push_back("key 'seed_weights': at least one weight must be above 0");
     }
+}
+
+}  // namespace
+
+Experiment experimentFromJson(const nlohmann::json& j, const std::filesystem::path& baseDir,
+                              ConfigErrors& errors) {
+    Experiment e;
+    ConfigReader r(j, "", errors);
+    r.string("name", e.name);
+    r.seed("master_seed", e.masterSeed);
+    readTask(r, e.task);
+    readGa(r, e.ga);
+    readProtocol(r, e.protocol);
+    std::string learner = e.learner == LearnerKind::Samuel ? "samuel" : "cmaes-mlp";
+    r.choice("learner", learner, {"samuel", "cmaes-mlp"});
+    e.learner = learner == "samuel" ? LearnerKind::Samuel : LearnerKind::CmaesMlp;
+    readReference(r, e.reference);
+    if (e.protocol.candidates > e.ga.populationSize)
+        errors.messages.push_back("key 'protocol.candidates': must not exceed ga.population_size");
+    readProfile(r, j, "training_profile", baseDir, e.trainingProfileName, e.trainingProfile);
+    readProfile(r, j, "test_profile", baseDir, e.testProfileName, e.testProfile);
+    readSeeds(r, baseDir, e);
     r.finish();
     return e;
 }

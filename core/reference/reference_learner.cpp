@@ -184,6 +184,22 @@ TrialSummary ReferenceLearner::test(const MlpPolicy& p, Stream stream, int n,
                                   [&] { return std::make_unique<PolicyController>(p); });
 }
 
+namespace {
+// The fitness columns of a generation's record, from its evaluated samples (best first in order).
+GenerationRecord fitnessRecord(int generation, const std::vector<Evaluated>& evs,
+                               const std::vector<std::size_t>& order) {
+    GenerationRecord rec;
+    rec.generation = generation;
+    rec.bestFitness = evs[order.front()].payoff;
+    rec.worstFitness = evs[order.back()].payoff;
+    double sum = 0;
+    for (const Evaluated& ev : evs) sum += ev.payoff;
+    rec.meanFitness = sum / double(evs.size());
+    rec.bestSuccesses = evs[order.front()].successes;
+    return rec;
+}
+}  // namespace
+
 std::optional<GenerationRecord> ReferenceLearner::step(const std::atomic<bool>* cancel) {
     if (finished()) return std::nullopt;
     const ReferenceSettings& s = experiment_.reference;
@@ -207,25 +223,17 @@ std::optional<GenerationRecord> ReferenceLearner::step(const std::atomic<bool>* 
                                std::to_string(ctx->log.size()) + " of " + std::to_string(lambda) +
                                " candidates");
     // Best first; ties keep sampling order.
-    std::vector<Evaluated>& evs = ctx->log;
+    const std::vector<Evaluated>& evs = ctx->log;
     std::vector<std::size_t> order(evs.size());
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(),
                      [&](std::size_t a, std::size_t b) { return evs[a].payoff > evs[b].payoff; });
     std::vector<double> mean = recombine(evs, order);
-
-    GenerationRecord rec;
-    rec.generation = generation_;
-    rec.bestFitness = evs[order.front()].payoff;
-    rec.worstFitness = evs[order.back()].payoff;
-    double sum = 0;
-    for (const Evaluated& ev : evs) sum += ev.payoff;
-    rec.meanFitness = sum / double(evs.size());
-    rec.bestSuccesses = evs[order.front()].successes;
-
+    GenerationRecord rec = fitnessRecord(generation_, evs, order);
     PolicyChampion champion = champion_;
     const ProtocolSettings& p = experiment_.protocol;
     if (generation_ % p.every == 0 || generation_ == lastGeneration()) {
+        // The new mean and the fittest samples are the candidates.
         std::vector<MlpPolicy> candidates{
             policyOf(mean, "g" + std::to_string(generation_) + "-mean")};
         for (std::size_t c = 0; int(candidates.size()) < p.candidates && c < order.size(); ++c)
