@@ -5,6 +5,7 @@ add_library(samuel_core STATIC
   parallel.cpp
   rules/rule_set.cpp
   rules/rule_text.cpp
+  rules/rule_print.cpp
   learn/interpreter.cpp
   learn/trials.cpp
   learn/experiment.cpp

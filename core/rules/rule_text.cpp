@@ -1,3 +1,4 @@
+// The rule language's parser: tokens to rules, with positioned diagnostics.
 #include "rules/rule_text.h"
 
 #include <algorithm>
@@ -7,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "rules/rule_lexer.h"
 
 namespace samuel::core {
 
@@ -25,146 +28,9 @@ int ParseResult::errorCount() const {
     return static_cast<int>(std::count_if(diagnostics.begin(), diagnostics.end(),
                                           [](const Diagnostic& d) { return !d.warning; }));
 }
-
-std::string formatNumber(double v) {
-    if (v == 0) return "0";  // no "-0"
-    char buf[64];
-    auto r = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, r.ptr);
-}
-
 namespace {
 
-enum class Tok { Ident, Number, String, Punct, End };
-
-struct Token {
-    Tok kind = Tok::End;
-    std::string text;
-    double number = 0;
-    bool bad = false;  ///< a Number token that does not read as a finite number
-    int line = 1;
-    int column = 1;
-    std::size_t begin = 0;  ///< byte offsets of the token in the text, [begin, end)
-    std::size_t end = 0;
-};
-
-class Lexer {
-public:
-    explicit Lexer(std::string_view s, std::vector<Diagnostic>& d) : s_(s), diags_(d) {}
-
-    std::vector<Token> run() {
-        std::vector<Token> out;
-        for (;;) {
-            skipSpace();
-            Token t;
-            t.line = line_, t.column = col_;
-            t.begin = t.end = pos_;
-            if (pos_ >= s_.size()) {
-                out.push_back(t);
-                return out;
-            }
-            const char c = s_[pos_];
-            if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
-                while (pos_ < s_.size() &&
-                       (std::isalnum(static_cast<unsigned char>(s_[pos_])) || s_[pos_] == '_'))
-                    t.text += advance();
-                t.kind = Tok::Ident;
-            } else if (std::isdigit(static_cast<unsigned char>(c)) || c == '.' ||
-                       ((c == '-' || c == '+') && pos_ + 1 < s_.size() &&
-                        (std::isdigit(static_cast<unsigned char>(s_[pos_ + 1])) ||
-                         s_[pos_ + 1] == '.'))) {
-                lexNumber(t);
-            } else if (c == '"') {
-                advance();
-                t.kind = Tok::String;
-                bool closed = false;
-                while (pos_ < s_.size() && s_[pos_] != '\n') {
-                    const char ch = advance();
-                    if (ch == '"') {
-                        closed = true;
-                        break;
-                    }
-                    if (ch == '\\' && pos_ < s_.size() && s_[pos_] != '\n') {
-                        t.text += advance();
-                        continue;
-                    }
-                    t.text += ch;
-                }
-                if (!closed) diags_.push_back({t.line, t.column, "unterminated string", false});
-            } else if (c == '<' || c == '>') {
-                t.text += advance();
-                if (pos_ < s_.size() && s_[pos_] == '=') t.text += advance();
-                t.kind = Tok::Punct;
-            } else if (std::string_view("=[](),").find(c) != std::string_view::npos) {
-                t.text += advance();
-                t.kind = Tok::Punct;
-            } else {
-                std::string shown = std::isprint(static_cast<unsigned char>(c))
-                                        ? std::string("'") + c + "'"
-                                        : "byte " + std::to_string(static_cast<unsigned char>(c));
-                diags_.push_back({t.line, t.column, "unexpected character " + shown, false});
-                advance();
-                continue;
-            }
-            t.end = pos_;
-            out.push_back(std::move(t));
-        }
-    }
-
-private:
-    char advance() {
-        const char c = s_[pos_++];
-        if (c == '\n') {
-            ++line_;
-            col_ = 1;
-        } else {
-            ++col_;
-        }
-        return c;
-    }
-    void skipSpace() {
-        while (pos_ < s_.size()) {
-            const char c = s_[pos_];
-            if (c == '#') {
-                while (pos_ < s_.size() && s_[pos_] != '\n') advance();
-            } else if (std::isspace(static_cast<unsigned char>(c))) {
-                advance();
-            } else {
-                break;
-            }
-        }
-    }
-    void lexNumber(Token& t) {
-        const std::size_t start = pos_;
-        if (s_[pos_] == '-' || s_[pos_] == '+') advance();
-        while (pos_ < s_.size() &&
-               (std::isalnum(static_cast<unsigned char>(s_[pos_])) || s_[pos_] == '.' ||
-                ((s_[pos_] == '-' || s_[pos_] == '+') &&
-                 (s_[pos_ - 1] == 'e' || s_[pos_ - 1] == 'E'))))
-            advance();
-        t.text = std::string(s_.substr(start, pos_ - start));
-        t.kind = Tok::Number;
-        const char* b = t.text.data();
-        const char* e = b + t.text.size();
-        if (*b == '+') ++b;
-        auto r = std::from_chars(b, e, t.number);
-        // The parser reports a malformed number where it expected one.
-        t.bad = r.ec != std::errc() || r.ptr != e || !std::isfinite(t.number);
-    }
-
-    std::string_view s_;
-    std::vector<Diagnostic>& diags_;
-    std::size_t pos_ = 0;
-    int line_ = 1;
-    int col_ = 1;
-};
-
-bool keyword(const Token& t, std::string_view kw) {
-    if (t.kind != Tok::Ident || t.text.size() != kw.size()) return false;
-    for (std::size_t i = 0; i < kw.size(); ++i)
-        if (std::tolower(static_cast<unsigned char>(t.text[i])) != kw[i]) return false;
-    return true;
-}
+using namespace detail;
 
 struct ParseError {};
 
@@ -336,66 +202,73 @@ private:
         r.sets[a] = true;
     }
 
+    // WITH …: the statistics a printed rule carries, until the next rule.
     void stats(Rule& r) {
         for (;;) {
             const Token& t = peek();
             if (t.kind != Tok::Ident || keyword(t, "if") || keyword(t, "ruleset")) return;
-            auto act = table_.findAct(t.text);
-            if (act) {
+            if (auto act = table_.findAct(t.text)) {
                 next();
-                auto& st = r.stats[static_cast<std::size_t>(*act)];
-                expectPunct("(", "after '" + t.text + "' in statistics");
-                for (;;) {
-                    const Token& k = peek();
-                    if (k.kind != Tok::Ident)
-                        error(k, "expected mu, var or strength, found " + describe(k));
-                    next();
-                    expectPunct("=", "after '" + k.text + "'");
-                    const double v = number("for '" + k.text + "'");
-                    if (k.text == "mu")
-                        st.mu = v;
-                    else if (k.text == "var") {
-                        if (v < 0) error(k, "var must not be negative");
-                        st.var = v;
-                    } else if (k.text == "strength")
-                        st.strength = v;
-                    else
-                        error(k,
-                              "unknown statistic '" + k.text + "'; expected mu, var or strength");
-                    if (isPunct(")")) break;
-                    expectPunct(",", "between statistics");
-                }
-                next();
+                actionStats(r.stats[static_cast<std::size_t>(*act)], t.text);
                 continue;
             }
             next();
             expectPunct("=", "after '" + t.text + "'");
-            if (t.text == "op") {
+            if (t.text == "op")
                 r.op = expectString("an operator name in quotes after 'op ='");
-                continue;
-            }
-            const Token& vt = peek();
-            const double v = number("for '" + t.text + "'");
-            auto whole = [&]() {
-                if (v != std::floor(v) || v < 0 || v > 1e9)
-                    error(vt, "'" + t.text + "' must be a whole number >= 0");
-                return static_cast<int>(v);
-            };
-            if (t.text == "matches")
-                r.matches = whole();
-            else if (t.text == "fires")
-                r.fires = whole();
-            else if (t.text == "born")
-                r.born = whole();
-            else if (t.text == "id")
-                r.id = whole();
-            else if (t.text == "activity")
-                r.activity = v;
             else
-                error(t, "unknown statistic '" + t.text +
-                             "'; expected speed(...), turn(...), matches, fires, activity, born, "
-                             "id or op");
+                counter(r, t);
         }
+    }
+
+    // speed(mu=…, var=…, strength=…)
+    void actionStats(ActionStats& st, const std::string& action) {
+        expectPunct("(", "after '" + action + "' in statistics");
+        for (;;) {
+            const Token& k = peek();
+            if (k.kind != Tok::Ident)
+                error(k, "expected mu, var or strength, found " + describe(k));
+            next();
+            expectPunct("=", "after '" + k.text + "'");
+            const double v = number("for '" + k.text + "'");
+            if (k.text == "mu")
+                st.mu = v;
+            else if (k.text == "var") {
+                if (v < 0) error(k, "var must not be negative");
+                st.var = v;
+            } else if (k.text == "strength")
+                st.strength = v;
+            else
+                error(k, "unknown statistic '" + k.text + "'; expected mu, var or strength");
+            if (isPunct(")")) break;
+            expectPunct(",", "between statistics");
+        }
+        next();
+    }
+
+    // matches=…, fires=…, born=…, id=… (whole numbers) and activity=….
+    void counter(Rule& r, const Token& t) {
+        const Token& vt = peek();
+        const double v = number("for '" + t.text + "'");
+        auto whole = [&]() {
+            if (v != std::floor(v) || v < 0 || v > 1e9)
+                error(vt, "'" + t.text + "' must be a whole number >= 0");
+            return static_cast<int>(v);
+        };
+        if (t.text == "matches")
+            r.matches = whole();
+        else if (t.text == "fires")
+            r.fires = whole();
+        else if (t.text == "born")
+            r.born = whole();
+        else if (t.text == "id")
+            r.id = whole();
+        else if (t.text == "activity")
+            r.activity = v;
+        else
+            error(t, "unknown statistic '" + t.text +
+                         "'; expected speed(...), turn(...), matches, fires, activity, born, id "
+                         "or op");
     }
 
     Rule rule() {
@@ -441,15 +314,6 @@ private:
     std::vector<RuleSpan>& spans_;
 };
 
-std::string quote(const std::string& s) {
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') out += '\\';
-        out += c == '\n' ? ' ' : c;
-    }
-    return out + "\"";
-}
-
 }  // namespace
 
 ParseResult parseRuleSet(std::string_view text, const AttributeTable& table) {
@@ -484,61 +348,6 @@ RuleSet loadRuleSet(const std::string& path, const AttributeTable& table) {
         throw std::runtime_error(msg);
     }
     return std::move(r.ruleSet);
-}
-
-std::string printCondition(const Condition& c, const AttributeTable& table) {
-    const auto& info = table[c.attr];
-    std::string n(info.name);
-    const bool loEnd = c.lo <= info.min && !c.loOpen;
-    const bool hiEnd = c.hi >= info.max && !c.hiOpen;
-    if (c.lo <= c.hi) {
-        if (c.lo == c.hi && !c.loOpen && !c.hiOpen) return n + " = " + formatNumber(c.lo);
-        if (loEnd && !hiEnd) return n + (c.hiOpen ? " < " : " <= ") + formatNumber(c.hi);
-        if (hiEnd && !loEnd) return n + (c.loOpen ? " > " : " >= ") + formatNumber(c.lo);
-    }
-    return n + " in " + (c.loOpen ? "(" : "[") + formatNumber(c.lo) + ", " + formatNumber(c.hi) +
-           (c.hiOpen ? ")" : "]");
-}
-
-std::string printRule(const Rule& r, const AttributeTable& table, bool withStats) {
-    std::string out = "IF ";
-    if (r.conditions.empty()) out += "true";
-    for (std::size_t i = 0; i < r.conditions.size(); ++i)
-        out += (i ? " AND " : "") + printCondition(r.conditions[i], table);
-    out += " THEN ";
-    bool first = true;
-    for (std::size_t a = 0; a < kActCount; ++a) {
-        if (!r.sets[a]) continue;
-        out += (first ? "" : " AND ") + std::string(table.acts[a].name) + " = " +
-               formatNumber(r.value[a]);
-        first = false;
-    }
-    if (!withStats) return out;
-    const Rule fresh;
-    std::string st;
-    for (std::size_t a = 0; a < kActCount; ++a) {
-        if (r.stats[a] == fresh.stats[a]) continue;
-        st += " " + std::string(table.acts[a].name) + "(mu=" + formatNumber(r.stats[a].mu) +
-              ", var=" + formatNumber(r.stats[a].var) +
-              ", strength=" + formatNumber(r.stats[a].strength) + ")";
-    }
-    if (r.matches != fresh.matches) st += " matches=" + std::to_string(r.matches);
-    if (r.fires != fresh.fires) st += " fires=" + std::to_string(r.fires);
-    if (r.activity != fresh.activity) st += " activity=" + formatNumber(r.activity);
-    if (r.born != fresh.born) st += " born=" + std::to_string(r.born);
-    if (r.op != fresh.op) st += " op=" + quote(r.op);
-    if (r.id != fresh.id) st += " id=" + std::to_string(r.id);
-    if (!st.empty()) out += "\n    WITH" + st;
-    return out;
-}
-
-std::string printRuleSet(const RuleSet& rs, const AttributeTable& table) {
-    std::string out;
-    if (!rs.name.empty()) out += "ruleset " + quote(rs.name) + "\n";
-    if (!rs.origin.empty()) out += "origin " + quote(rs.origin) + "\n";
-    if (!out.empty()) out += "\n";
-    for (const auto& r : rs.rules) out += printRule(r, table) + "\n";
-    return out;
 }
 
 }  // namespace samuel::core
