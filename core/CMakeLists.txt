@@ -6,6 +6,7 @@ add_library(samuel_core STATIC
   rules/rule_set.cpp
   rules/rule_text.cpp
   rules/rule_print.cpp
+  rules/intervals.cpp
   learn/interpreter.cpp
   learn/trials.cpp
   learn/experiment.cpp

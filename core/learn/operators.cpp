@@ -1,3 +1,4 @@
+// The rule operators of SAMUEL-97 (spec §6.3): each makes a changed copy of a rule.
 #include "learn/operators.h"
 
 #include <algorithm>
@@ -6,65 +7,6 @@
 namespace samuel::core {
 
 namespace {
-
-// A condition in unwrapped coordinates: [lo, hi] with hi >= lo; for cyclic attributes hi may
-// exceed max, and a width of the whole circle means "anything".
-struct Span {
-    double lo, hi;
-};
-
-Span unwrap(const Condition& c, const AttributeInfo& info) {
-    if (c.lo <= c.hi) return {c.lo, c.hi};
-    return {c.lo, c.hi + (info.max - info.min)};
-}
-
-double unwrapValue(double v, double lo, const AttributeInfo& info) {
-    if (!info.cyclic) return v;
-    const double period = info.max - info.min;
-    while (v < lo) v += period;
-    while (v >= lo + period) v -= period;
-    return v;
-}
-
-double wrapValue(double v, const AttributeInfo& info) {
-    const double period = info.max - info.min;
-    while (v > info.max) v -= period;
-    while (v < info.min) v += period;
-    return v;
-}
-
-// Writes span s back into rule r's condition on attribute a; drops it when it covers all.
-void store(Rule& r, Attr a, Span s, const AttributeTable& t) {
-    const AttributeInfo& info = t[a];
-    if (info.cyclic) {
-        if (s.hi - s.lo >= info.max - info.min) return r.removeCondition(a);
-        // Every bound an operator writes lies on the grid (outward, so readings stay inside).
-        Condition c{a, snapOutward(info, wrapValue(s.lo, info), true),
-                    snapOutward(info, wrapValue(s.hi, info), false)};
-        if (c.lo == info.max && c.hi != info.max) c.lo = info.min;  // +180 == -180
-        if (c.hi == info.min && c.lo != info.min) c.hi = info.max;
-        if (c.lo == info.min && c.hi == info.max) return r.removeCondition(a);
-        return r.setCondition(c);
-    }
-    s.lo = std::clamp(s.lo, info.min, info.max);
-    s.hi = std::clamp(s.hi, info.min, info.max);
-    if (s.lo > s.hi) std::swap(s.lo, s.hi);
-    Condition c{a, snapOutward(info, s.lo, true), snapOutward(info, s.hi, false)};
-    if (c.isFull(t)) return r.removeCondition(a);
-    r.setCondition(c);
-}
-
-double randomGrid(const AttributeInfo& info, Rng& rng, double lo, double hi) {
-    // A random grid value in [lo, hi].
-    std::vector<double> v;
-    const int n = AttributeTable::gridCount(info);
-    for (int k = 0; k < n; ++k) {
-        const double g = AttributeTable::gridValue(info, k);
-        if (g >= lo && g <= hi) v.push_back(g);
-    }
-    if (v.empty()) return AttributeTable::snapTo(info, lo);
-    return v[rng.below(v.size())];
-}
 
 // A gene: a bound of a condition (index, lower?) or an action.
 struct Gene {
@@ -94,14 +36,6 @@ Rule offspring(const Rule& parent, const char* op) {
 }
 
 }  // namespace
-
-double snapOutward(const AttributeInfo& info, double v, bool lower) {
-    if (v <= info.min) return info.min;
-    if (v >= info.max) return info.max;
-    const double k = (v - info.min) / info.step;
-    const double g = info.min + (lower ? std::floor(k + 1e-9) : std::ceil(k - 1e-9)) * info.step;
-    return std::clamp(g, info.min, info.max);
-}
 
 std::optional<Rule> mutateRule(const Rule& r, const AttributeTable& t, Rng& rng,
                                bool allAttributes) {
@@ -177,7 +111,7 @@ std::optional<Rule> creepRule(const Rule& r, const AttributeTable& t, Rng& rng) 
             else
                 s.hi = AttributeTable::snapTo(info, s.hi);
         }
-        store(c, cond.attr, s, t);
+        storeSpan(c, cond.attr, s, t);
         // An untouched open bound stays open, unless the interval shrank to one point.
         for (auto& nc : c.conditions)
             if (nc.attr == cond.attr) {
@@ -202,14 +136,14 @@ std::optional<Rule> specializeRule(const Rule& r, const SensorState& x, const At
             if (info.cyclic) {
                 // A cyclic attribute has no ends to move: half its circle, centred on v.
                 const double v = wrapValue(x[i], info), quarter = (info.max - info.min) / 4;
-                store(c, a, {v - quarter, v + quarter}, t);
+                storeSpan(c, a, {v - quarter, v + quarter}, t);
                 continue;
             }
             const double v = std::clamp(x[i], info.min, info.max);
-            store(c, a,
-                  {snapOutward(info, (info.min + v) / 2, true),
-                   snapOutward(info, (info.max + v) / 2, false)},
-                  t);
+            storeSpan(c, a,
+                      {snapOutward(info, (info.min + v) / 2, true),
+                       snapOutward(info, (info.max + v) / 2, false)},
+                      t);
         }
     } else if (r.conditions.empty()) {
         // Nothing to narrow: condition on a random attribute, half the range around the reading.
@@ -217,7 +151,7 @@ std::optional<Rule> specializeRule(const Rule& r, const SensorState& x, const At
         const AttributeInfo& info = t[a];
         const double v = x[static_cast<std::size_t>(a)];
         const double half = (info.max - info.min) / 4;
-        store(c, a, {snapOutward(info, v - half, true), snapOutward(info, v + half, false)}, t);
+        storeSpan(c, a, {snapOutward(info, v - half, true), snapOutward(info, v + half, false)}, t);
     }
     for (const Condition& cond : r.conditions) {
         const AttributeInfo& info = t[cond.attr];
@@ -231,7 +165,7 @@ std::optional<Rule> specializeRule(const Rule& r, const SensorState& x, const At
             s.lo = std::floor((s.lo - info.min) / info.step) * info.step + info.min;
             s.hi = std::ceil((s.hi - info.min) / info.step) * info.step + info.min;
         }
-        store(c, cond.attr, s, t);
+        storeSpan(c, cond.attr, s, t);
     }
     if (c.sameBehaviour(r)) return std::nullopt;
     return c;
@@ -257,7 +191,7 @@ std::optional<Rule> generalizeRule(const Rule& r, const SensorState& x, const At
             s.lo = std::floor((s.lo - info.min) / info.step) * info.step + info.min;
             s.hi = std::ceil((s.hi - info.min) / info.step) * info.step + info.min;
         }
-        store(c, cond.attr, s, t);
+        storeSpan(c, cond.attr, s, t);
     }
     if (c.sameBehaviour(r)) return std::nullopt;
     return c;
@@ -288,7 +222,7 @@ std::optional<Rule> coverRule(const Rule& r, const SensorState& x, const Attribu
             if (s.hi == v && cond.hiOpen && v < info.max)
                 s.hi = snapOutward(info, v + info.step, false);
         }
-        store(c, cond.attr, s, t);
+        storeSpan(c, cond.attr, s, t);
     }
     if (c.sameBehaviour(r)) return std::nullopt;
     return c;
@@ -338,7 +272,7 @@ std::optional<Rule> mergeRules(const Rule& a, const Rule& b, const AttributeTabl
             Span sa = unwrap(ca, info), sb = unwrap(*cb, info);
             sb.lo = unwrapValue(sb.lo, sa.lo, info);
             sb.hi = sb.lo + (unwrap(*cb, info).hi - unwrap(*cb, info).lo);
-            store(c, ca.attr, {std::min(sa.lo, sb.lo), std::max(sa.hi, sb.hi)}, t);
+            storeSpan(c, ca.attr, {std::min(sa.lo, sb.lo), std::max(sa.hi, sb.hi)}, t);
             continue;
         }
         Condition h{ca.attr, std::min(ca.lo, cb->lo), std::max(ca.hi, cb->hi)};

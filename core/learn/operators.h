@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "random.h"
+#include "rules/intervals.h"
 #include "rules/rule_set.h"
 
 namespace samuel::core {
@@ -45,9 +46,5 @@ bool shiftValue(RuleSet& rs, const AttributeTable& t, Rng& rng);
 
 /// True when general's conditions contain specific's on every attribute.
 bool subsumes(const Rule& general, const Rule& specific, const AttributeTable& t);
-
-/// Snaps a bound to the grid in the direction that keeps `inside` inside the interval
-/// (down for a lower bound, up for an upper one).
-double snapOutward(const AttributeInfo& info, double v, bool lower);
 
 }  // namespace samuel::core
