@@ -107,6 +107,12 @@ Drive driveOneDecision(RobotWorld& world, const Task& task, const Profile& profi
     return d;
 }
 
+void beginTrace(Trace& trace, const Layout& layout, const Task& task) {
+    trace.layout = layout;
+    trace.steps.clear();
+    trace.steps.reserve(task.maxSteps);
+}
+
 }  // namespace
 
 EpisodeResult runEpisode(const Task& task, const Profile& profile, const Layout& layout,
@@ -120,11 +126,7 @@ EpisodeResult runEpisode(const Task& task, const Profile& profile, const Layout&
     const bool perfectOdometry = profile.slipMax == 0 && profile.turnSlipMax == 0 &&
                                  profile.odometryDriftSd == 0 && profile.odometryScaleSd == 0;
     controller.beginEpisode(controllerSeed);
-    if (trace) {
-        trace->layout = layout;
-        trace->steps.clear();
-        trace->steps.reserve(task.maxSteps);
-    }
+    if (trace) beginTrace(*trace, layout, task);
 
     Pose odom = world.pose();
     Action prev;
