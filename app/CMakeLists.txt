@@ -12,7 +12,7 @@ add_executable(samuel
 target_include_directories(samuel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(samuel PRIVATE samuel_core CLI11::CLI11 samuel_warnings)
 # The version, from project(), only where it is printed (a global define would rebuild all).
-set_source_files_properties(cli/main.cpp studio/main_window.cpp
+set_source_files_properties(cli/main.cpp studio/main_window_menus.cpp
                             PROPERTIES COMPILE_DEFINITIONS SAMUEL_VERSION="${PROJECT_VERSION}")
 install(TARGETS samuel RUNTIME DESTINATION bin)
 
@@ -34,6 +34,9 @@ if(SAMUEL_WITH_QT)
     studio/episode_player.cpp
     studio/experiment_dialog.cpp
     studio/main_window.cpp
+    studio/main_window_menus.cpp
+    studio/main_window_files.cpp
+    studio/main_window_run.cpp
   )
   target_include_directories(samuel_app PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(samuel_app

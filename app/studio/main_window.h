@@ -89,6 +89,7 @@ protected:
     void closeEvent(QCloseEvent* e) override;
 
 private:
+    static QString paperExperimentPath();
     void buildActions();
     void buildLayout();
     void setExperiment(const core::Experiment& e, const QString& path);

@@ -1,0 +1,272 @@
+// The main window's menus and tool bar, and the recent-experiments list.
+#include "app/studio/main_window.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDateTime>
+#include <QDesktopServices>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QGuiApplication>
+#include <QHeaderView>
+#include <QInputDialog>
+#include <QLabel>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QScreen>
+#include <QSettings>
+#include <QSplitter>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QTableView>
+#include <QThread>
+#include <QToolBar>
+#include <QUrl>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "app/robot/robot_client.h"
+#include "app/studio/compare_learners_window.h"
+#include "app/studio/episode_player.h"
+#include "app/studio/experiment_dialog.h"
+#include "app/studio/export_size_dialog.h"
+#include "app/studio/instruments_panel.h"
+#include "app/studio/learning_curve_chart.h"
+#include "app/studio/population_model.h"
+#include "app/studio/robot_panel.h"
+#include "app/studio/rule_editor_window.h"
+#include "app/studio/rule_reference_dialog.h"
+#include "app/studio/seed_composer.h"
+#include "resources.h"
+#include "rules/rule_text.h"
+#include "simview/room_view.h"
+
+namespace samuel::app {
+
+void MainWindow::buildActions() {
+    QMenu* file = menuBar()->addMenu("&File");
+    newAct_ = file->addAction("&New experiment (paper defaults)", this, [this] {
+        if (!openExperiment(paperExperimentPath())) setExperiment(core::Experiment{}, {});
+    });
+    newAct_->setShortcut(QKeySequence::New);
+    openAct_ = file->addAction("&Open experiment…", this, [this] {
+        const QString p =
+            QFileDialog::getOpenFileName(this, "Open experiment", QFileInfo(experimentPath_).path(),
+                                         "Experiments (*.experiment.json *.json)");
+        if (!p.isEmpty()) openExperiment(p);
+    });
+    openAct_->setShortcut(QKeySequence::Open);
+    recentMenu_ = file->addMenu("Open &recent");
+    settingsAct_ = file->addAction("Experiment se&ttings…", this, &MainWindow::editExperiment);
+    settingsAct_->setObjectName("experimentSettingsAction");
+    settingsAct_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+    saveAct_ = file->addAction("&Save experiment as…", this, &MainWindow::saveExperimentAs);
+    saveAct_->setShortcut(QKeySequence::SaveAs);
+    file->addSeparator();
+    file->addAction("New &rule set", this, [this] { openRuleEditor(); });
+    file->addAction("Open rule set in the &editor…", this, [this] {
+        const QString p = QFileDialog::getOpenFileName(
+            this, "Open rule set", QString::fromStdString(core::resourcePath("seeds")),
+            "Rule sets (*.rules)");
+        if (!p.isEmpty()) openRuleEditor(p);
+    });
+    file->addAction("Open the &champion in the editor", this, [this] {
+        if (!haveUpdate_ || last_.champion.generation < 0) {
+            statusBar()->showMessage("No champion yet: run at least one checkpoint", 4000);
+            return;
+        }
+        editRuleSet(last_.champion.rules, QString("champion-g%1").arg(last_.champion.generation));
+    });
+    file->addAction("Save the c&hampion as…", this, [this] {
+        if (!haveUpdate_ || last_.champion.generation < 0) {
+            statusBar()->showMessage("No champion yet: run at least one checkpoint", 4000);
+            return;
+        }
+        saveRuleSetAs(last_.champion.rules, QString("champion-g%1").arg(last_.champion.generation));
+    });
+    file->addSeparator();
+    seedsAct_ = file->addAction("Add &seed rule sets…", this, &MainWindow::chooseSeeds);
+    resumeDirAct_ = file->addAction("Resume a run &directory…", this, [this] {
+        const QString d = QFileDialog::getExistingDirectory(this, "Resume run", defaultRunDir());
+        if (!d.isEmpty()) resumeRun(d);
+    });
+    file->addSeparator();
+    file->addAction("Watch a reference &policy…", this, [this] {
+        const QString p = QFileDialog::getOpenFileName(
+            this, "Watch a policy", QString::fromStdString(core::resourcePath("policies")),
+            "Policies (*.policy.json);;JSON (*.json)");
+        if (!p.isEmpty()) watchPolicyFile(p);
+    });
+    file->addAction("Compare &learners…", this, [this] { compareLearners(); });
+    file->addSeparator();
+    exportChartAct_ = file->addAction("Export chart (PNG or SVG)…", this, &MainWindow::exportChart);
+    exportCsvAct_ = file->addAction("Export curve data (CSV)…", this, &MainWindow::exportCsv);
+    file->addSeparator();
+    file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
+
+    QMenu* run = menuBar()->addMenu("&Run");
+    startAct_ = run->addAction("&Start", QKeySequence(Qt::Key_F5), this, [this] { startRun(); });
+    QAction* startPaused = run->addAction("Start &paused");
+    startPaused->setObjectName("startPausedAction");
+    startPaused->setCheckable(true);
+    startPaused->setToolTip(
+        "Start and Resume wait before the first generation, so a run can be "
+        "stepped (F8) and watched from generation 0");
+    startPaused->setChecked(QSettings().value("run/startPaused", false).toBool());
+    controller_->setStartPaused(startPaused->isChecked());
+    connect(startPaused, &QAction::toggled, this, [this](bool on) {
+        controller_->setStartPaused(on);
+        QSettings().setValue("run/startPaused", on);
+    });
+    QAction* paced = run->addAction("&Wait for the watched episode");
+    paced->setObjectName("pacedAction");
+    paced->setCheckable(true);
+    paced->setToolTip(
+        "Each generation waits until the episode in the room view has been played to its end, "
+        "so a run goes no faster than it can be watched (set the pace with the player's speed)");
+    paced->setChecked(QSettings().value("run/paced", false).toBool());
+    controller_->setPaced(paced->isChecked());
+    connect(paced, &QAction::toggled, this, [this](bool on) {
+        controller_->setPaced(on);
+        QSettings().setValue("run/paced", on);
+    });
+    QAction* threads = run->addAction("Worker &threads…");
+    threads->setObjectName("threadsAction");
+    controller_->setThreads(QSettings().value("run/threads", 0).toInt());
+    connect(threads, &QAction::triggered, this, [this] {
+        bool ok = false;
+        const int n = QInputDialog::getInt(
+            this, "Worker threads",
+            QString("Threads that evaluate rule sets (0 = all %1 cores). Results are the same "
+                    "for any number; a running experiment changes between generations.")
+                .arg(QThread::idealThreadCount()),
+            controller_->threads(), 0, 256, 1, &ok);
+        if (!ok) return;
+        controller_->setThreads(n);
+        QSettings().setValue("run/threads", n);
+    });
+    run->addSeparator();
+    pauseAct_ =
+        run->addAction("&Pause", QKeySequence(Qt::Key_F6), controller_, &LearnerController::pause);
+    resumeAct_ = run->addAction("&Resume", QKeySequence(Qt::Key_F7), controller_,
+                                &LearnerController::resume);
+    stepAct_ = run->addAction("Step one &generation", QKeySequence(Qt::Key_F8), controller_,
+                              &LearnerController::stepOne);
+    stopAct_ = run->addAction("S&top", QKeySequence(Qt::SHIFT | Qt::Key_F5), controller_,
+                              &LearnerController::stop);
+
+    QMenu* view = menuBar()->addMenu("&View");
+    overlayAct_ = view->addAction("Paper's reference figures on the chart");
+    overlayAct_->setCheckable(true);
+    connect(overlayAct_, &QAction::toggled, this, [this](bool on) {
+        chart_->setPaperOverlay(on);
+        QSettings().setValue("chart/paperOverlay", on);
+    });
+    baselinesAct_ = view->addAction("Hand-coded baselines on the chart");
+    baselinesAct_->setCheckable(true);
+    baselinesAct_->setToolTip(
+        "Success of two reactive controllers on the same test trials as the Figure-2 points");
+    connect(baselinesAct_, &QAction::toggled, this, [this](bool on) {
+        chart_->setBaselinesShown(on);
+        QSettings().setValue("chart/baselines", on);
+    });
+    viewMenu_ = view;
+    QAction* regions = view->addAction("Obstacle regions in the room");
+    regions->setCheckable(true);
+    connect(regions, &QAction::toggled, this,
+            [this](bool on) { player_->roomView()->setShowRegions(on); });
+
+    QMenu* help = menuBar()->addMenu("&Help");
+    help->addAction("&Rule language", QKeySequence::HelpContents, this, [this] {
+        auto* d = new RuleReferenceDialog(this);
+        d->setAttribute(Qt::WA_DeleteOnClose);
+        d->show();
+    });
+    help->addAction("&User guide", this, [this] {
+        // Installed: share/doc/samuel-studio; from a build tree: the repository's docs/.
+        const std::filesystem::path res = core::resourceDir();
+        std::filesystem::path guide = res.parent_path() / "doc" / "samuel-studio" / "user-guide.md";
+        if (!std::filesystem::exists(guide)) guide = res.parent_path() / "docs" / "user-guide.md";
+        if (!std::filesystem::exists(guide) ||
+            !QDesktopServices::openUrl(QUrl::fromLocalFile(QString::fromStdString(guide.string()))))
+            QMessageBox::information(
+                this, "User guide",
+                "The user guide is docs/user-guide.md in the source tree, "
+                "or /usr/share/doc/samuel-studio/user-guide.md when installed" +
+                    QString(std::filesystem::exists(guide)
+                                ? " (no program here opens it)."
+                                : "; it was not found on this machine."));
+    });
+    help->addAction("&Keyboard shortcuts", this, [this] {
+        // Listed from the menus themselves, so the list is never out of date.
+        QString rows;
+        for (QAction* menuAction : menuBar()->actions()) {
+            const QMenu* m = menuAction->menu();
+            if (!m) continue;
+            for (QAction* a : m->actions())
+                if (!a->shortcut().isEmpty())
+                    rows += QString("<tr><td>%1 → %2</td><td>&nbsp;&nbsp;<b>%3</b></td></tr>")
+                                .arg(menuAction->text().remove('&'), a->text().remove('&'),
+                                     a->shortcut().toString(QKeySequence::NativeText));
+        }
+        QMessageBox box(this);
+        box.setWindowTitle("Keyboard shortcuts");
+        box.setTextFormat(Qt::RichText);
+        box.setText("<table>" + rows + "</table>");
+        box.exec();
+    });
+    help->addAction("&About Samuel Studio", this, [this] {
+        QMessageBox::about(
+            this, "About Samuel Studio",
+            QString("<b>Samuel Studio %1</b><br>Learning robot behaviours with SAMUEL's genetic "
+                    "algorithm: a population of stimulus-response rule sets evolves in a "
+                    "simulation of a Nomad 200 crossing a room of random boxes, and the best is "
+                    "deployed to a robot.<p>It re-implements the system of A. C. Schultz and "
+                    "J. J. Grefenstette, <i>Learning Robot Behaviors Using Genetic Algorithms</i> "
+                    "(Naval Research Laboratory), with the operators of Grefenstette's SAMUEL-97."
+                    "<p>Built with Qt %2, Box2D, Eigen, oneTBB, pagmo2, nlohmann-json and CLI11."
+                    "<p>Free software under the MIT licence (see /usr/share/doc/samuel-studio/"
+                    "copyright).")
+                .arg(SAMUEL_VERSION, qVersion()));
+    });
+
+    QToolBar* bar = addToolBar("Run");
+    bar->setObjectName("runToolbar");
+    bar->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    bar->setMovable(false);
+    for (QAction* a : {startAct_, pauseAct_, resumeAct_, stepAct_, stopAct_}) bar->addAction(a);
+    bar->addSeparator();
+    experimentLabel_ = new QLabel;
+    experimentLabel_->setContentsMargins(8, 0, 8, 0);
+    bar->addWidget(experimentLabel_);
+}
+
+void MainWindow::addRecent(const QString& path) {
+    QSettings s;
+    QStringList list = s.value("recentExperiments").toStringList();
+    const QString abs = QFileInfo(path).absoluteFilePath();
+    list.removeAll(abs);
+    list.prepend(abs);
+    while (list.size() > 8) list.removeLast();
+    s.setValue("recentExperiments", list);
+    rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+    recentMenu_->clear();
+    const QStringList list = QSettings().value("recentExperiments").toStringList();
+    for (const QString& p : list)
+        recentMenu_->addAction(QFileInfo(p).fileName(), this, [this, p] { openExperiment(p); })
+            ->setToolTip(p);
+    if (list.isEmpty()) recentMenu_->addAction("(none)")->setEnabled(false);
+}
+
+}  // namespace samuel::app
