@@ -1,5 +1,7 @@
 #include "app/studio/episode_player.h"
 
+#include "app/studio/sensor_panel.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QHBoxLayout>
@@ -80,31 +82,7 @@ EpisodePlayer::EpisodePlayer(QWidget* parent) : QWidget(parent) {
         menu.exec(ruleTable_->viewport()->mapToGlobal(at));
     });
 
-    sensors_ = new QTableWidget(int(core::kAttrCount) + 2, 2);
-    sensors_->setHorizontalHeaderLabels({"Virtual sensor", "Value"});
-    sensors_->verticalHeader()->hide();
-    sensors_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
-    sensors_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
-    sensors_->verticalHeader()->setDefaultSectionSize(20);
-    sensors_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    sensors_->setFocusPolicy(Qt::NoFocus);
-    const auto& attrs = core::defaultAttributes();
-    for (std::size_t a = 0; a < core::kAttrCount; ++a)
-        sensors_->setItem(
-            int(a), 0,
-            new QTableWidgetItem(QString("%1 (%2)").arg(
-                QString::fromUtf8(attrs.attrs[a].name.data(), int(attrs.attrs[a].name.size())),
-                QString::fromUtf8(attrs.attrs[a].unit.data(), int(attrs.attrs[a].unit.size())))));
-    sensors_->setItem(int(core::kAttrCount), 0, new QTableWidgetItem("→ speed (in/s)"));
-    sensors_->setItem(int(core::kAttrCount) + 1, 0, new QTableWidgetItem("→ turn (°/s)"));
-    for (int r = 0; r < sensors_->rowCount(); ++r)
-        sensors_->setItem(r, 1, new QTableWidgetItem("–"));
-    sensors_->setMinimumWidth(230);
-    // Whole when there is room; on a small screen it scrolls instead of pushing the window
-    // taller than the screen.
-    sensors_->setMaximumHeight(sensors_->horizontalHeader()->sizeHint().height() +
-                               20 * sensors_->rowCount() + 4);
-    sensors_->setMinimumHeight(sensors_->horizontalHeader()->sizeHint().height() + 20 * 5);
+    sensors_ = new SensorPanel;
 
     title_ = new QLabel("No rule set");
     QFont tf = title_->font();
@@ -190,7 +168,7 @@ EpisodePlayer::EpisodePlayer(QWidget* parent) : QWidget(parent) {
     rightSplit->addWidget(rulesBox);
     rightSplit->setStretchFactor(0, 0);
     rightSplit->setStretchFactor(1, 1);
-    rightSplit->setSizes({sensors_->maximumHeight(), 10 * sensors_->maximumHeight()});
+    rightSplit->setSizes({sensors_->wholeHeight(), 10 * sensors_->wholeHeight()});
     rightLayout->addWidget(rightSplit, 1);
     right->setMinimumWidth(380);
 
@@ -328,14 +306,7 @@ void EpisodePlayer::showStep(int k) {
     room_->setSnapshot(simview::snapshotAt(experiment_.task, trace_, k));
     if (k < int(trace_.steps.size())) {
         const core::TraceStep& s = trace_.steps[std::size_t(k)];
-        for (std::size_t a = 0; a < core::kAttrCount; ++a)
-            sensors_->item(int(a), 1)->setText(
-                QString::number(s.sensors[a], 'f', a == std::size_t(core::Attr::Time) ? 0 : 1));
-        // One decimal: baselines command continuous rates, rules grid values.
-        sensors_->item(int(core::kAttrCount), 1)
-            ->setText(QString::number(s.decision.action.speed, 'f', 1));
-        sensors_->item(int(core::kAttrCount) + 1, 1)
-            ->setText(QString::number(s.decision.action.turn + 0.0, 'f', 1));
+        sensors_->showStep(s.sensors, s.decision.action);
         const int rule = s.decision.turnRule >= 0 ? s.decision.turnRule : s.decision.speedRule;
         ruleModel_->setHighlight(rule, s.decision.match == core::MatchKind::Partial);
         if (rule >= 0) ruleTable_->scrollTo(ruleModel_->index(rule, 0));

@@ -32,6 +32,8 @@ class RuleSetModel;
 
 namespace samuel::app {
 
+class SensorPanel;
+
 /// Replays episodes on the GUI thread from a timer (an episode is cheap to simulate).
 class EpisodePlayer : public QWidget {
     Q_OBJECT
@@ -88,7 +90,7 @@ private:
     simview::RoomView* room_;
     editor::RuleSetModel* ruleModel_;
     QTableView* ruleTable_;
-    QTableWidget* sensors_;
+    SensorPanel* sensors_;
     QLabel* title_;
     QLabel* outcome_;
     QSlider* timeline_;
