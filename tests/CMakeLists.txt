@@ -37,6 +37,10 @@ if(SAMUEL_WITH_QT)
   set_tests_properties(package PROPERTIES TIMEOUT 300)
 endif()
 add_subdirectory(cli)
+# The structure's checkable facts: file sizes, core function lengths, the learner apart from
+# the file format (scripts/check-structure.sh).
+add_test(NAME structure COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-structure.sh
+                                ${PROJECT_SOURCE_DIR})
 if(SAMUEL_FUZZ)
   add_subdirectory(fuzz)
 endif()

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# The structure's checkable facts (issue #14), as a test: no source file over 15 KB; no function
+# in core/ over 60 lines (universal-ctags measures them); population.h and learner.h do not
+# include experiment.h (the learner does not depend on the file format).
+#   scripts/check-structure.sh [ROOT]
+set -euo pipefail
+root="${1:-$(dirname "$0")/..}"
+cd "$root"
+status=0
+while read -r size file; do
+  echo "too large: $file ($size bytes, at most 15000)"; status=1
+done < <(find app core simview editor tests -name '*.cpp' -o -name '*.h' | xargs stat -c '%s %n' |
+         awk '$1 > 15000')
+command -v ctags >/dev/null || { echo "check-structure: ctags (universal-ctags) is missing"; exit 1; }
+while read -r lines file name; do
+  echo "too long: $name in $file ($lines lines, at most 60)"; status=1
+done < <(ctags --fields=+ne --c++-kinds=f -o - -R core 2>/dev/null |
+         awk -F'\t' '{l=""; e=""; for (i = 4; i <= NF; i++) { if ($i ~ /^line:/) l = substr($i, 6);
+                     if ($i ~ /^end:/) e = substr($i, 5) }
+                     if (l != "" && e != "" && e - l + 1 > 60) print e - l + 1, $2, $1}')
+for h in core/learn/population.h core/learn/learner.h; do
+  if grep -q '#include "learn/experiment.h"' "$h"; then echo "$h includes experiment.h"; status=1; fi
+done
+[[ $status -eq 0 ]] && echo "check-structure: files under 15 KB, core functions under 60 lines, learner apart from the file format"
+exit $status
