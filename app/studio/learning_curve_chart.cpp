@@ -197,6 +197,12 @@ void LearningCurveChart::updateLegendNames() {
         needed += fm.horizontalAdvance(full) + 3 * fm.height();  // marker and spacing
     }
     const bool narrow = needed > width() - 24;
+    // The axis titles run along the chart's height: short ones when the full ones do not fit.
+    const bool low = fm.horizontalAdvance("Fitness (mean payoff)") > height() - 120;
+    if (yPercent_ && yFitness_) {
+        yPercent_->setTitleText(low ? "Success (%)" : "Success rate (%)");
+        yFitness_->setTitleText(low ? "Fitness" : "Fitness (mean payoff)");
+    }
     for (QAbstractSeries* s : chart()->series())
         if (s->property("shortName").isValid())
             s->setName(s->property(narrow ? "shortName" : "fullName").toString());

@@ -78,12 +78,19 @@ private slots:
         // A chart too narrow for the full names in one legend row uses the short ones.
         chart.show();
         QVERIFY(QTest::qWaitForWindowExposed(&chart));
-        chart.resize(420, 300);
+        chart.resize(420, 220);
         QCOMPARE(lines[0]->name(), QString("Gap 89"));
         QCOMPARE(lines[1]->name(), QString("Side 80"));
+        auto axisTitles = [&] {
+            QStringList t;
+            for (QAbstractAxis* a : chart.chart()->axes(Qt::Vertical)) t << a->titleText();
+            return t;
+        };
+        QVERIFY2(axisTitles().contains("Success (%)"), qPrintable(axisTitles().join(", ")));
         chart.resize(1600, 500);
         QCOMPARE(lines[0]->name(), QString("Gap seeker 88.5 %"));
-        chart.resize(420, 300);
+        QVERIFY2(axisTitles().contains("Success rate (%)"), qPrintable(axisTitles().join(", ")));
+        chart.resize(420, 220);
         QCOMPARE(lines[1]->count(), 2);
         QCOMPARE(lines[1]->at(0).y(), 80.0);
         // Setting them again replaces rather than adds.
