@@ -1,3 +1,4 @@
+// Reading a JSON object key by key, with errors that name the key.
 #include "config_reader.h"
 
 #include <algorithm>

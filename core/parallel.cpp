@@ -1,3 +1,4 @@
+// The parallel loop (oneTBB) the learner and tests share.
 #include "parallel.h"
 
 #include <tbb/blocked_range.h>

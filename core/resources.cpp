@@ -1,3 +1,4 @@
+// Finding shipped resources; reading and atomically writing files.
 #include "resources.h"
 
 #include <unistd.h>

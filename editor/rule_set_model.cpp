@@ -1,3 +1,4 @@
+// The rule-set table model: rules as rows, with highlight and edits.
 #include "editor/rule_set_model.h"
 
 #include <QBrush>

@@ -1,3 +1,4 @@
+// Room snapshots: what the room view paints at one step of a trace.
 #include "simview/room_snapshot.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// The room view: walls, boxes, robot, sensors and path, zoom and pan.
 #include "simview/room_view.h"
 
 #include <QMouseEvent>

@@ -1,3 +1,4 @@
+// samuel bench: simulator, interpreter and learner throughput against a reference kernel.
 #include <unistd.h>
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// samuel check: rule files validated, errors as file:line:column.
 #include <iostream>
 
 #include "cli/commands.h"

@@ -1,3 +1,4 @@
+// samuel layout: the obstacle layout of a layout seed.
 #include <iostream>
 #include <nlohmann/json.hpp>
 

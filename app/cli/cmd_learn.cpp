@@ -1,3 +1,4 @@
+// samuel learn: an experiment headless into a run directory (either learner), and resume.
 #include <chrono>
 #include <cstdio>
 #include <iostream>

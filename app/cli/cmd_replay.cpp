@@ -1,3 +1,4 @@
+// samuel replay: one trial, step by step.
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>

@@ -1,3 +1,4 @@
+// samuel test: a rule set, baseline or policy on random trials.
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>

@@ -1,3 +1,4 @@
+// What samuel test and replay run: a rule set, a baseline controller or a policy.
 #include "cli/trial_subject.h"
 
 #include <stdexcept>

@@ -1,3 +1,4 @@
+// The episode player: the room view, playback and the watched rule set.
 #include "app/studio/episode_player.h"
 
 #include "app/studio/sensor_panel.h"

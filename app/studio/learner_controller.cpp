@@ -1,3 +1,4 @@
+// The learner on a worker thread: start, resume, pause, step, pace, stop, interventions.
 #include "app/studio/learner_controller.h"
 
 #include <QFileInfo>

@@ -1,3 +1,4 @@
+// The Figure-2 chart: points, fitness lines, overlays, baselines, export.
 #include "app/studio/learning_curve_chart.h"
 
 #include <QFile>

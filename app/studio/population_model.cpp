@@ -1,3 +1,4 @@
+// The population table model: the last evaluated generation, best first.
 #include "app/studio/population_model.h"
 
 namespace samuel::app {

@@ -1,3 +1,4 @@
+// The experiment file format: one key table per section, read and written.
 #include "learn/experiment.h"
 
 #include <nlohmann/json.hpp>

@@ -1,3 +1,4 @@
+// The interpreter: match, bid, resolve conflicts, and profit sharing.
 #include "learn/interpreter.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// The learner: one generation as evaluation, record, Figure-2 point and breeding.
 #include "learn/learner.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// The run directory: curve, champion, instruments, checkpoint and log files.
 #include "learn/run_directory.h"
 
 #include <algorithm>

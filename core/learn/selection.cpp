@@ -1,3 +1,4 @@
+// Selection: the moving baseline, proportional and ranking weights, SUS.
 #include "learn/selection.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Trials: the one place a trial becomes an episode, and their summaries.
 #include "learn/trials.h"
 
 namespace samuel::core {

@@ -1,3 +1,4 @@
+// The attribute table: every sensor and action with its range, unit and grid.
 #include "rules/attributes.h"
 
 #include <algorithm>

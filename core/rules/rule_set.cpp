@@ -1,3 +1,4 @@
+// Rules and rule sets: conditions, statistics, behaviour equality.
 #include "rules/rule_set.h"
 
 #include <algorithm>

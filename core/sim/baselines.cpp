@@ -1,3 +1,4 @@
+// Hand-coded reactive controllers, the baselines of the chart and the results.
 #include "sim/baselines.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// One episode: sense, decide, drive, until success, collision or timeout.
 #include "sim/episode.h"
 
 #include <algorithm>

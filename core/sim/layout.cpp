@@ -1,3 +1,4 @@
+// Obstacle layouts: boxes in five overlapping regions, drawn from a seed.
 #include "sim/layout.h"
 
 #include <algorithm>

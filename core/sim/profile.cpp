@@ -1,3 +1,4 @@
+// Simulation profiles: read and written through one key table.
 #include "sim/profile.h"
 
 #include <filesystem>

@@ -1,3 +1,4 @@
+// The sonar, infrared and tactile rings: ray and beam models, noise, dropout.
 #include "sim/sensors.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// The robot and the room in Box2D: driving, sub-steps and contacts.
 #include "sim/world.h"
 
 #include <box2d/box2d.h>
