@@ -4,6 +4,7 @@
 
 #include <QMainWindow>
 #include <QString>
+#include <functional>
 
 #include "app/studio/background_thread.h"
 #include "app/studio/learner_controller.h"
@@ -90,6 +91,11 @@ protected:
 
 private:
     static QString paperExperimentPath();
+    // A checkable menu action that is a remembered boolean setting (QSettings key), applied
+    // when made and on every toggle.
+    QAction* addSettingToggle(QMenu* menu, const QString& text, const QString& name,
+                              const QString& key, const QString& tip,
+                              const std::function<void(bool)>& apply);
     void buildActions();
     void buildLayout();
     void setExperiment(const core::Experiment& e, const QString& path);

@@ -51,6 +51,23 @@
 
 namespace samuel::app {
 
+QAction* MainWindow::addSettingToggle(QMenu* menu, const QString& text, const QString& name,
+                                      const QString& key, const QString& tip,
+                                      const std::function<void(bool)>& apply) {
+    // A checkable action that is a remembered setting: applied now, and on every toggle.
+    QAction* a = menu->addAction(text);
+    a->setObjectName(name);
+    a->setCheckable(true);
+    a->setToolTip(tip);
+    a->setChecked(QSettings().value(key, false).toBool());
+    apply(a->isChecked());
+    connect(a, &QAction::toggled, this, [key, apply](bool on) {
+        apply(on);
+        QSettings().setValue(key, on);
+    });
+    return a;
+}
+
 void MainWindow::buildActions() {
     QMenu* file = menuBar()->addMenu("&File");
     newAct_ = file->addAction("&New experiment (paper defaults)", this, [this] {
@@ -114,30 +131,15 @@ void MainWindow::buildActions() {
 
     QMenu* run = menuBar()->addMenu("&Run");
     startAct_ = run->addAction("&Start", QKeySequence(Qt::Key_F5), this, [this] { startRun(); });
-    QAction* startPaused = run->addAction("Start &paused");
-    startPaused->setObjectName("startPausedAction");
-    startPaused->setCheckable(true);
-    startPaused->setToolTip(
-        "Start and Resume wait before the first generation, so a run can be "
-        "stepped (F8) and watched from generation 0");
-    startPaused->setChecked(QSettings().value("run/startPaused", false).toBool());
-    controller_->setStartPaused(startPaused->isChecked());
-    connect(startPaused, &QAction::toggled, this, [this](bool on) {
-        controller_->setStartPaused(on);
-        QSettings().setValue("run/startPaused", on);
-    });
-    QAction* paced = run->addAction("&Wait for the watched episode");
-    paced->setObjectName("pacedAction");
-    paced->setCheckable(true);
-    paced->setToolTip(
-        "Each generation waits until the episode in the room view has been played to its end, "
-        "so a run goes no faster than it can be watched (set the pace with the player's speed)");
-    paced->setChecked(QSettings().value("run/paced", false).toBool());
-    controller_->setPaced(paced->isChecked());
-    connect(paced, &QAction::toggled, this, [this](bool on) {
-        controller_->setPaced(on);
-        QSettings().setValue("run/paced", on);
-    });
+    addSettingToggle(run, "Start &paused", "startPausedAction", "run/startPaused",
+                     "Start and Resume wait before the first generation, so a run can be "
+                     "stepped (F8) and watched from generation 0",
+                     [this](bool on) { controller_->setStartPaused(on); });
+    addSettingToggle(run, "&Wait for the watched episode", "pacedAction", "run/paced",
+                     "Each generation waits until the episode in the room view has been played "
+                     "to its end, so a run goes no faster than it can be watched (set the pace "
+                     "with the player's speed)",
+                     [this](bool on) { controller_->setPaced(on); });
     QAction* threads = run->addAction("Worker &threads…");
     threads->setObjectName("threadsAction");
     controller_->setThreads(QSettings().value("run/threads", 0).toInt());
