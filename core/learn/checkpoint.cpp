@@ -69,14 +69,20 @@ nlohmann::json Learner::checkpointJson() const {
               {"rules", printRuleSet(champion_.rules)}}}};
 }
 
+Experiment checkpointExperiment(const nlohmann::json& checkpoint, const std::string& format,
+                                const std::string& notThis) {
+    if (checkpoint.value("format", "") != format) throw std::runtime_error(notThis);
+    ConfigErrors errors;
+    Experiment e = experimentFromJson(checkpoint.at("experiment"), ".", errors);
+    if (!errors.empty()) throw std::runtime_error(errors.join("experiment"));
+    return e;
+}
+
 Learner Learner::fromCheckpoint(const nlohmann::json& j, int threads) {
     try {
-        if (j.value("format", "") != "samuel-checkpoint-1")
-            throw std::runtime_error("not a Samuel Studio checkpoint");
         Learner l;
-        ConfigErrors errors;
-        l.experiment_ = experimentFromJson(j.at("experiment"), ".", errors);
-        if (!errors.empty()) throw std::runtime_error(errors.join("experiment"));
+        l.experiment_ =
+            checkpointExperiment(j, "samuel-checkpoint-1", "not a Samuel Studio checkpoint");
         l.threads_ = threads;
         l.generation_ = j.at("generation");
         l.baseline_ = j.at("baseline");

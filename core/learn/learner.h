@@ -43,6 +43,10 @@ struct GenerationRecord {
 /// The curve as the checkpoints hold it, and back (rows missing newer fields read as 0).
 nlohmann::json curveToJson(const std::vector<GenerationRecord>& curve);
 std::vector<GenerationRecord> curveFromJson(const nlohmann::json& j);
+/// The experiment a checkpoint of the given format holds; throws std::runtime_error with
+/// `notThis` when the format differs, or with every bad key.
+Experiment checkpointExperiment(const nlohmann::json& checkpoint, const std::string& format,
+                                const std::string& notThis);
 
 /// The best rule set measured so far.
 struct Champion {

@@ -291,12 +291,9 @@ nlohmann::json ReferenceLearner::checkpointJson() const {
 
 ReferenceLearner ReferenceLearner::fromCheckpoint(const nlohmann::json& j, int threads) {
     try {
-        if (j.value("format", "") != "samuel-reference-checkpoint-1")
-            throw std::runtime_error("not a reference learner checkpoint");
         ReferenceLearner l;
-        ConfigErrors errors;
-        l.experiment_ = experimentFromJson(j.at("experiment"), ".", errors);
-        if (!errors.empty()) throw std::runtime_error(errors.join("experiment"));
+        l.experiment_ = checkpointExperiment(j, "samuel-reference-checkpoint-1",
+                                             "not a reference learner checkpoint");
         l.threads_ = threads;
         l.generation_ = j.at("generation");
         l.episodes_ = j.at("episodes");
