@@ -39,6 +39,10 @@ int runLoop(L& learner, core::RunDirectory& dir, const Opts& o, int last, Start 
     using namespace core;
     if (o.resume) {
         dir.log("resumed at generation " + std::to_string(learner.generation()));
+        // A kill between the checkpoint and the files written after it (curve, champion) left
+        // those a generation behind, with nothing left to run when it was the last: write them
+        // again from the checkpoint.
+        if (!learner.curve().empty()) record(learner.curve().back(), 0.0);
     } else {
         const auto baselines = start();
         if (!o.quiet) {
