@@ -3,6 +3,7 @@ add_library(samuel_core STATIC
   config_reader.cpp
   resources.cpp
   parallel.cpp
+  allocator.cpp
   rules/rule_set.cpp
   rules/rule_text.cpp
   rules/rule_print.cpp

@@ -4,10 +4,12 @@
 #include <map>
 #include <string>
 
+#include "allocator.h"
 #include "cli/commands.h"
 #include "resources.h"
 
 int main(int argc, char** argv) {
+    samuel::core::keepFreedMemory();  // before any thread: episodes reuse freed pages
     using namespace samuel::app::cli;
     CLI::App app{"samuel: learn robot behaviours with SAMUEL's genetic algorithm"};
     // The data folder too: it says whether an installed program found its installed data.

@@ -6,10 +6,12 @@
 #include <csignal>
 #include <cstdio>
 
+#include "allocator.h"
 #include "app/robot/robot_server.h"
 #include "sim/profile.h"
 
 int main(int argc, char** argv) {
+    samuel::core::keepFreedMemory();  // before any thread: episodes reuse freed pages
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName("samuel-robotd");
     QCommandLineParser cli;

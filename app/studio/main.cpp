@@ -11,6 +11,7 @@
 #include <QTimer>
 #include <cstdio>
 
+#include "allocator.h"
 #include "app/studio/compare_learners_window.h"
 #include "app/studio/learning_curve_chart.h"
 #include "app/studio/main_window.h"
@@ -18,6 +19,7 @@
 #include "app/studio/test_drive_panel.h"
 
 int main(int argc, char** argv) {
+    samuel::core::keepFreedMemory();  // before any thread: episodes reuse freed pages
     QApplication app(argc, argv);
     QApplication::setApplicationName("samuel-studio");
     QApplication::setOrganizationName("SamuelStudio");

@@ -5,6 +5,10 @@
 #include <cmath>
 #include <limits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "random.h"
 #include "sim/units.h"
 
@@ -26,6 +30,7 @@ SensorArray::SensorArray(const Task& task, const Layout& layout, const Profile& 
     : task_(task), profile_(profile), noise_(noise) {
     const auto n = layout.boxes.size();
     x0_.resize(n), y0_.resize(n), x1_.resize(n), y1_.resize(n), refl_.resize(n);
+    rx0_.resize(n), ry0_.resize(n), rx1_.resize(n), ry1_.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
         const Box& b = layout.boxes[i];
         x0_[i] = b.minX(), y0_[i] = b.minY(), x1_[i] = b.maxX(), y1_[i] = b.maxY();
@@ -38,7 +43,7 @@ SensorArray::SensorArray(const Task& task, const Layout& layout, const Profile& 
     rayOnly_ = !sonarBeam_ && !irBeam_ && profile.deterministic();
 }
 
-double SensorArray::cast(double x, double y, double dx, double dy, double* incidence,
+double SensorArray::cast(double x, double y, double dx, double dy, double* cosIncidence,
                          double* reflectance) const {
     // Walls: the ray starts inside the room and leaves through the nearest wall.
     const double tx = dx > 0 ? (task_.roomWidth - x) / dx : dx < 0 ? -x / dx : kInf;
@@ -64,8 +69,84 @@ double SensorArray::cast(double x, double y, double dx, double dy, double* incid
             hitBox = static_cast<int>(i);
         }
     }
-    if (incidence) *incidence = std::acos(std::min(1.0, std::fabs(hitX ? dx : dy)));
+    if (cosIncidence) *cosIncidence = std::min(1.0, std::fabs(hitX ? dx : dy));
     if (reflectance) *reflectance = hitBox >= 0 ? refl_[hitBox] : profile_.ir.wallReflectance;
+    return best;
+}
+
+// The casts of one read share its pose: the boxes relative to it are computed once. The
+// arithmetic is cast()'s own, operation for operation, so the readings are the same.
+void SensorArray::placeBoxes(const Pose& pose) {
+    for (std::size_t i = 0; i < x0_.size(); ++i) {
+        rx0_[i] = x0_[i] - pose.x, rx1_[i] = x1_[i] - pose.x;
+        ry0_[i] = y0_[i] - pose.y, ry1_[i] = y1_[i] - pose.y;
+    }
+}
+
+// cast() without incidence or reflectance, after placeBoxes(pose): the nearest hit is a
+// minimum, so the slab test needs no branches (and the compiler may vectorise it).
+double SensorArray::range(const Pose& pose, double dx, double dy) const {
+    if (dx == 0 || dy == 0) return cast(pose.x, pose.y, dx, dy);  // slabs of zero width
+    const double tx = dx > 0 ? (task_.roomWidth - pose.x) / dx : -pose.x / dx;
+    const double ty = dy > 0 ? (task_.roomHeight - pose.y) / dy : -pose.y / dy;
+    double best = std::max(0.0, std::min(tx, ty));
+    const double ix = 1.0 / dx, iy = 1.0 / dy;
+    std::size_t i = 0;
+#if defined(__SSE2__)
+    // Two boxes at a time. _mm_min_pd(b, a) is std::min(a, b) and _mm_max_pd(b, a) is
+    // std::max(a, b), lane for lane, so every value is the scalar loop's.
+    const __m128d vix = _mm_set1_pd(ix), viy = _mm_set1_pd(iy);
+    const __m128d zero = _mm_setzero_pd(), inf = _mm_set1_pd(kInf);
+    __m128d nearest = inf;
+    for (; i + 2 <= rx0_.size(); i += 2) {
+        const __m128d ax = _mm_mul_pd(_mm_loadu_pd(&rx0_[i]), vix);
+        const __m128d bx = _mm_mul_pd(_mm_loadu_pd(&rx1_[i]), vix);
+        const __m128d ay = _mm_mul_pd(_mm_loadu_pd(&ry0_[i]), viy);
+        const __m128d by = _mm_mul_pd(_mm_loadu_pd(&ry1_[i]), viy);
+        const __m128d tnear = _mm_max_pd(_mm_min_pd(by, ay), _mm_min_pd(bx, ax));
+        const __m128d tfar = _mm_min_pd(_mm_max_pd(by, ay), _mm_max_pd(bx, ax));
+        const __m128d hit = _mm_and_pd(_mm_cmple_pd(tnear, tfar), _mm_cmpge_pd(tfar, zero));
+        const __m128d t = _mm_max_pd(zero, tnear);
+        nearest = _mm_min_pd(_mm_or_pd(_mm_and_pd(hit, t), _mm_andnot_pd(hit, inf)), nearest);
+    }
+    alignas(16) double lanes[2];
+    _mm_store_pd(lanes, nearest);
+    best = std::min({best, lanes[0], lanes[1]});
+#endif
+    for (; i < rx0_.size(); ++i) {
+        const double ax = rx0_[i] * ix, bx = rx1_[i] * ix;
+        const double ay = ry0_[i] * iy, by = ry1_[i] * iy;
+        const double tnear = std::max(std::min(ax, bx), std::min(ay, by));
+        const double tfar = std::min(std::max(ax, bx), std::max(ay, by));
+        best = std::min(best, tnear <= tfar && tfar >= 0 ? std::max(tnear, 0.0) : kInf);
+    }
+    return best;
+}
+
+// cast() after placeBoxes(pose), with what the beam models need of the surface hit.
+double SensorArray::castPlaced(const Pose& pose, double dx, double dy, double* cosIncidence,
+                               double* reflectance) const {
+    if (dx == 0 || dy == 0) return cast(pose.x, pose.y, dx, dy, cosIncidence, reflectance);
+    const double tx = dx > 0 ? (task_.roomWidth - pose.x) / dx : -pose.x / dx;
+    const double ty = dy > 0 ? (task_.roomHeight - pose.y) / dy : -pose.y / dy;
+    double best = std::max(0.0, std::min(tx, ty));
+    bool hitX = tx <= ty;
+    int hitBox = -1;
+    const double ix = 1.0 / dx, iy = 1.0 / dy;
+    for (std::size_t i = 0; i < rx0_.size(); ++i) {
+        const double ax = rx0_[i] * ix, bx = rx1_[i] * ix;
+        const double ay = ry0_[i] * iy, by = ry1_[i] * iy;
+        const double nx = std::min(ax, bx), ny = std::min(ay, by);
+        const double tnear = std::max(nx, ny);
+        const double tfar = std::min(std::max(ax, bx), std::max(ay, by));
+        if (tnear <= tfar && tfar >= 0 && tnear < best) {
+            best = std::max(tnear, 0.0);
+            hitX = nx >= ny;
+            hitBox = static_cast<int>(i);
+        }
+    }
+    *cosIncidence = std::min(1.0, std::fabs(hitX ? dx : dy));
+    *reflectance = hitBox >= 0 ? refl_[hitBox] : profile_.ir.wallReflectance;
     return best;
 }
 
@@ -84,14 +165,16 @@ double SensorArray::readRing(const RangeSensorModel& m, bool beam, const Pose& p
     const double r = task_.robotRadius;
     const int rays = beam ? m.beamRays : 1;
     const double width = units::degToRad(m.beamWidth);
-    const double cutoff = units::degToRad(m.specularCutoff);
+    // An echo returns while the incidence stays within the cutoff; 90 degrees: always.
+    const double cosCutoff =
+        m.specularCutoff >= 90 ? -1.0 : std::cos(units::degToRad(m.specularCutoff));
     double nearest = kInf;
     for (int k = 0; k < rays; ++k) {
         const double off = rays == 1 ? 0.0 : width * (k / double(rays - 1) - 0.5);
         const double a = dir + off;
-        double inc = 0, refl = 1;
-        const double t = cast(pose.x, pose.y, std::cos(a), std::sin(a), &inc, &refl);
-        if (beam && inc > cutoff) continue;  // specular: the echo misses the transducer
+        double cosInc = 1, refl = 1;
+        const double t = castPlaced(pose, std::cos(a), std::sin(a), &cosInc, &refl);
+        if (beam && cosInc < cosCutoff) continue;  // specular: the echo misses the transducer
         double d = t - r;
         if (ir) d /= std::sqrt(refl);  // intensity ~ reflectance / d^2
         nearest = std::min(nearest, d);
@@ -101,13 +184,14 @@ double SensorArray::readRing(const RangeSensorModel& m, bool beam, const Pose& p
 }
 
 void SensorArray::read(const Pose& pose, RawSensors& out) {
+    placeBoxes(pose);
     if (rayOnly_) {
         // The paper's setting: one ray per bearing serves both rings.
         const double r = task_.robotRadius;
         static const double kc = std::cos(kSpacing), ks = std::sin(kSpacing);
         double c = std::cos(pose.theta), s = std::sin(pose.theta);
         for (int i = 0; i < kRangeSensors; ++i) {
-            const double d = cast(pose.x, pose.y, c, s) - r;
+            const double d = range(pose, c, s) - r;
             const double nc = c * kc - s * ks;  // rotate by one transducer spacing
             s = s * kc + c * ks;
             c = nc;

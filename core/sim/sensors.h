@@ -45,19 +45,24 @@ public:
     void read(const Pose& pose, RawSensors& out);
 
     /// Distance (in) from (x, y) along direction (dx, dy) to the first surface; also the
-    /// incidence angle (rad) and the reflectance of what was hit.
-    double cast(double x, double y, double dx, double dy, double* incidence = nullptr,
+    /// cosine of the incidence angle and the reflectance of what was hit.
+    double cast(double x, double y, double dx, double dy, double* cosIncidence = nullptr,
                 double* reflectance = nullptr) const;
 
 private:
     double readRing(const RangeSensorModel& m, bool beam, const Pose& pose, double dir,
                     double maxRange, double minRange, bool ir);
+    void placeBoxes(const Pose& pose);
+    double range(const Pose& pose, double dx, double dy) const;
+    double castPlaced(const Pose& pose, double dx, double dy, double* cosIncidence,
+                      double* reflectance) const;
     double finish(const RangeSensorModel& m, double reading, double minRange, double maxRange);
 
     const Task& task_;
     const Profile& profile_;
     Rng* noise_;
     std::vector<double> x0_, y0_, x1_, y1_, refl_;
+    std::vector<double> rx0_, ry0_, rx1_, ry1_;  // the boxes less the pose of this read
     bool rayOnly_;
     bool sonarBeam_;  // models decided once, not per ray
     bool irBeam_;

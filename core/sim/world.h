@@ -1,9 +1,12 @@
 #pragma once
 /// The Nomad 200 in a Box2D world: a disc driven in velocity mode among static walls and
-/// boxes. One world per episode; never shared between threads.
+/// boxes. One world per episode; never shared between threads. In open floor, where nothing
+/// can touch the robot during a drive, the motion Box2D would integrate is computed directly
+/// and the engine is not stepped (nor built, until the robot first nears something).
 
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "sim/layout.h"
 #include "sim/profile.h"
@@ -37,9 +40,26 @@ public:
     /// contact that fires the tactile ring. Returns what the ring felt.
     Contact drive(double speed, double turn, double duration);
 
+    /// Whether drives in open floor skip the engine (the default). Off, every sub-step is
+    /// stepped by Box2D: the reference the shortcut is tested and benchmarked against.
+    void setOpenFloorShortcut(bool enabled) { shortcut_ = enabled; }
+
+    /// Sub-steps Box2D has stepped so far, and sub-steps integrated in open floor without it.
+    long engineSteps() const { return engineSteps_; }
+    long openSteps() const { return openSteps_; }
+
 private:
     class Listener;
+    void buildEngine();
+    bool nothingWithin(double reach) const;
+    const Task& task_;
     const Profile& profile_;
+    std::vector<Box> boxes_;
+    // The body's state exactly as Box2D holds it (metres, radians, single precision).
+    float x_ = 0, y_ = 0, angle_ = 0;
+    bool engineStale_ = false;  // the body lags x_, y_, angle_
+    bool shortcut_ = true;
+    long engineSteps_ = 0, openSteps_ = 0;
     std::unique_ptr<b2World> world_;
     std::unique_ptr<Listener> listener_;
     b2Body* robot_ = nullptr;

@@ -5,6 +5,8 @@
 
 #include "random.h"
 #include "sim/episode.h"
+#include "sim/layout.h"
+#include "sim/profile.h"
 #include "sim/units.h"
 #include "sim/world.h"
 
@@ -35,6 +37,45 @@ private slots:
         QVERIFY2(std::fabs(w.pose().x - (task.startX + 50)) < 0.05,
                  qPrintable(QString::number(w.pose().x)));
         QVERIFY(std::fabs(w.pose().y - task.startY) < 1e-3);
+    }
+
+    // In open floor the world skips Box2D and integrates as Box2D would; the poses, contacts
+    // and forces must be the engine's own, bit for bit, in both profiles, on layouts where
+    // the robot wanders among the boxes and into them.
+    void openFloorIsTheEnginesOwnMotion() {
+        const Task task;
+        for (const char* name : {"paper", "reality"}) {
+            const Profile profile = loadProfile(name);
+            long open = 0, engine = 0, contacts = 0;
+            for (std::uint64_t seed = 1; seed <= 150; ++seed) {
+                const Layout layout = generateLayout(task, seed);
+                RobotWorld fast(task, layout, profile), exact(task, layout, profile);
+                exact.setOpenFloorShortcut(false);
+                Rng rng(seed);
+                for (int step = 0; step < 80; ++step) {
+                    const double speed = rng.chance(0.2) ? 0.0 : rng.uniform(-1, 5);
+                    const double turn = rng.chance(0.3) ? 0.0 : rng.uniform(-40, 40);
+                    const double part = rng.chance(0.5) ? 1.0 : 0.25;  // a link delay's split
+                    const Contact a = fast.drive(speed, turn, part);
+                    const Contact b = exact.drive(speed, turn, part);
+                    QCOMPARE(fast.pose(), exact.pose());
+                    QCOMPARE(a.segments, b.segments);
+                    QCOMPARE(a.touched, b.touched);
+                    QVERIFY(a.peakForce == b.peakForce);  // exact, not QCOMPARE's fuzzy doubles
+                    if (a.touched) ++contacts;
+                    if (a.segments) break;
+                }
+                open += fast.openSteps(), engine += fast.engineSteps();
+                QCOMPARE(exact.openSteps(), 0L);
+            }
+            // Both paths were exercised: most sub-steps in open floor, some near boxes.
+            QVERIFY2(open > 2 * engine && engine > 0 && contacts > 20,
+                     qPrintable(QString("%1: %2 open, %3 engine sub-steps, %4 contacts")
+                                    .arg(name)
+                                    .arg(open)
+                                    .arg(engine)
+                                    .arg(contacts)));
+        }
     }
 
     void turningFortyDegreesPerSecondForNineSeconds() {

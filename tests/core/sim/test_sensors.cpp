@@ -3,7 +3,9 @@
 
 #include <cmath>
 
+#include "random.h"
 #include "sim/episode.h"
+#include "sim/layout.h"
 #include "sim/sensors.h"
 #include "sim/units.h"
 #include "sim/world.h"
@@ -39,6 +41,32 @@ private slots:
                      qPrintable(QString("sonar %1: %2 vs %3").arg(k).arg(raw.sonar[k]).arg(want)));
             QVERIFY2(std::fabs(raw.ir[k] - std::min(want, kIrMax)) < 0.5,
                      qPrintable(QString("ir %1: %2 vs %3").arg(k).arg(raw.ir[k]).arg(want)));
+        }
+    }
+
+    // read() casts all sixteen rays at once (boxes placed once per read, two at a time); each
+    // reading must be the one cast() gives for that ray, bit for bit.
+    void readingsAreTheCastsOfTheirRays() {
+        const Task task;
+        Rng rng(5);
+        for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+            const Layout l = generateLayout(task, seed);
+            SensorArray s(task, l, Profile{}, nullptr);
+            const Pose pose{rng.uniform(20, 340), rng.uniform(20, 268), rng.uniform(-4, 4)};
+            RawSensors raw;
+            s.read(pose, raw);
+            // The ring's directions as read() makes them: one rotation per transducer.
+            const double kc = std::cos(2 * units::kPi / kRangeSensors);
+            const double ks = std::sin(2 * units::kPi / kRangeSensors);
+            double c = std::cos(pose.theta), sn = std::sin(pose.theta);
+            for (int k = 0; k < kRangeSensors; ++k) {
+                const double d = s.cast(pose.x, pose.y, c, sn) - task.robotRadius;
+                QVERIFY(raw.sonar[k] == std::clamp(d, kSonarMin, kSonarMax));  // exact, not fuzzy
+                QVERIFY(raw.ir[k] == std::clamp(d, 0.0, kIrMax));
+                const double nc = c * kc - sn * ks;
+                sn = sn * kc + c * ks;
+                c = nc;
+            }
         }
     }
 
