@@ -180,10 +180,14 @@ Action addBench(CLI::App& app) {
             simStepsPerSecond(core::loadProfile("reality"), episodes, reps);
         out["interpreter_ns_per_decision_50_rules"] = interpreterNsPerDecision(reps);
         if (!*quick) {
-            out["paper_run_seconds_1_thread"] = paperRunSeconds(1);
-            out["paper_run_seconds_2_threads"] = paperRunSeconds(2);
-            out["paper_run_speedup_2_threads"] = out["paper_run_seconds_1_thread"].get<double>() /
-                                                 out["paper_run_seconds_2_threads"].get<double>();
+            // Medians of three runs each, one and two threads taking turns (the machine's
+            // noise then falls on both alike).
+            std::vector<double> one, two;
+            for (int r = 0; r < 3; ++r)
+                one.push_back(paperRunSeconds(1)), two.push_back(paperRunSeconds(2));
+            out["paper_run_seconds_1_thread"] = median(one);
+            out["paper_run_seconds_2_threads"] = median(two);
+            out["paper_run_speedup_2_threads"] = median(one) / median(two);
         }
         out["repetitions"] = reps;
         if (*json) {

@@ -1,5 +1,7 @@
 // samuel learn: an experiment headless into a run directory (either learner), and resume.
+#include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 
@@ -11,6 +13,14 @@
 namespace samuel::app::cli {
 
 namespace {
+// Ctrl-C (or SIGTERM) stops the run between or within generations; what is done is saved.
+// A second Ctrl-C kills at once.
+std::atomic<bool> interrupted{false};
+extern "C" void onInterrupt(int sig) {
+    interrupted = true;
+    std::signal(sig, SIG_DFL);
+}
+
 std::string clock(double s) {
     char buf[32];
     const int t = static_cast<int>(s + 0.5);
@@ -30,13 +40,18 @@ struct Opts {
     bool resume = false;
     bool quiet = false;
     std::string interventions;
+    double saveEvery = 1.0;
 };
 
-// The generation loop both learners share: start (or log the resume), step, record, finish.
-template <class L, class Start, class Record, class Finish>
+// The generation loop both learners share: start (or log the resume), step, record, finish;
+// on Ctrl-C, save and say how to go on.
+template <class L, class Start, class Record, class Finish, class Flush>
 int runLoop(L& learner, core::RunDirectory& dir, const Opts& o, int last, Start start,
-            Record record, Finish finish) {
+            Record record, Finish finish, Flush flush) {
     using namespace core;
+    interrupted = false;
+    std::signal(SIGINT, onInterrupt);
+    std::signal(SIGTERM, onInterrupt);
     if (o.resume) {
         dir.log("resumed at generation " + std::to_string(learner.generation()));
         // A kill between the checkpoint and the files written after it (curve, champion) left
@@ -58,7 +73,14 @@ int runLoop(L& learner, core::RunDirectory& dir, const Opts& o, int last, Start 
     for (const auto& r : learner.curve())
         if (r.checkpoint) lastPoint = r.test200SuccessRate;
     while (!learner.finished()) {
-        const auto rec = learner.step();
+        const auto rec = learner.step(&interrupted);
+        if (!rec) {
+            flush();
+            dir.log("interrupted before generation " + std::to_string(learner.generation()));
+            std::cerr << "interrupted: generations up to " << learner.generation() - 1
+                      << " are saved; go on with samuel learn --out " << o.out << " --resume\n";
+            return 130;
+        }
         const double elapsed =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         record(*rec, elapsed);
@@ -97,9 +119,14 @@ Action addLearn(CLI::App& app) {
                     "Replay the edited rule sets of a run (its interventions.json) at their "
                     "generations");
     cmd->add_flag("-q,--quiet", o->quiet, "No progress lines");
+    cmd->add_option("--save-every", o->saveEvery,
+                    "Seconds between writes of the checkpoint and the run's files (0 = every "
+                    "generation); the last generation, Ctrl-C and the end always write them")
+        ->check(CLI::NonNegativeNumber);
     return [=]() {
         using namespace core;
         RunDirectory dir(o->out, o->resume);
+        dir.setSaveInterval(o->saveEvery);
         if (o->resume && !o->interventions.empty())
             throw std::runtime_error(
                 "--interventions replays into a new run; a resumed run keeps its own");
@@ -134,7 +161,8 @@ Action addLearn(CLI::App& app) {
                     const TrialSummary fresh = finishReferenceRun(dir, learner);
                     return referenceChampionLine(learner, fresh) + " -> " +
                            (dir.path() / "champion.policy.json").string();
-                });
+                },
+                [] {});  // a reference run writes every generation
         }
         std::optional<Learner> learner;
         if (o->resume) {
@@ -153,7 +181,8 @@ Action addLearn(CLI::App& app) {
                 const TrialSummary fresh = dir.finish(*learner);
                 return RunDirectory::championLine(*learner, fresh) + " -> " +
                        (dir.path() / "champion.rules").string();
-            });
+            },
+            [&] { dir.flush(*learner); });
     };
 }
 

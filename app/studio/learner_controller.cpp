@@ -96,17 +96,20 @@ protected:
                 {
                     // Between generations: apply queued requests, honour pause and stop.
                     QMutexLocker lock(&mutex_);
-                    if (paused_) emit pausedChanged(true);
+                    if (paused_) {
+                        dir_->flush(*learner_);  // a paused run is saved as it stands
+                        emit pausedChanged(true);
+                    }
                     const auto pauseStart = std::chrono::steady_clock::now();
                     while (paused_ && !stop_) wake_.wait(&mutex_);
                     pausedFor += std::chrono::steady_clock::now() - pauseStart;
-                    if (stop_) return;
+                    if (stop_) return dir_->flush(*learner_);
                     for (const Request& r : requests_) plan(r);
                     requests_.clear();
                     if (threads_) learner_->setThreads(*threads_), threads_.reset();
                 }
                 const auto rec = learner_->step(&cancel_);
-                if (!rec) return;  // stopped mid-generation: the learner is unchanged
+                if (!rec) return dir_->flush(*learner_);  // stopped mid-generation: unchanged
                 const double elapsed =
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0 - pausedFor)
                         .count();

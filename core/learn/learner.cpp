@@ -66,7 +66,8 @@ bool Learner::evaluate(int phase, bool learn, bool record, const std::atomic<boo
     });
     if (cancelled) return false;
     episodes_ += static_cast<long long>(records.size());
-    for (int i = 0; i < n; ++i) {
+    // Credit is each member's own affair (its own stream), so members absorb in parallel.
+    parallelFor(population_.size(), threads_, [&](std::size_t i) {
         Rng rng(
             deriveSeed(experiment_.masterSeed, Stream::Breeding,
                        {std::uint64_t(generation_), std::uint64_t(phase), std::uint64_t(i), 7}));
@@ -76,7 +77,7 @@ bool Learner::evaluate(int phase, bool learn, bool record, const std::atomic<boo
         EvaluationLog kept = population_[i].log;
         absorbTrials(population_[i], mine, experiment_.ga, learn, rng);
         if (!record) population_[i].log = std::move(kept);
-    }
+    });
     return true;
 }
 

@@ -156,6 +156,7 @@ std::vector<BaselineScore> RunDirectory::begin(const Experiment& e,
     }
     writeFileAtomic(dir_ / "baselines.json", j.dump(2) + "\n");
     log(line);
+    lastSave_ = std::chrono::steady_clock::now();
     return scores;
 }
 
@@ -184,6 +185,14 @@ void RunDirectory::logGeneration(const GenerationRecord& rec, double elapsed) {
 }
 
 void RunDirectory::record(const Learner& learner, const GenerationRecord& rec, double elapsed) {
+    unsaved_ = true;
+    const std::chrono::duration<double> since = std::chrono::steady_clock::now() - lastSave_;
+    if (learner.finished() || since.count() >= saveInterval_) flush(learner);
+    logGeneration(rec, elapsed);
+}
+
+void RunDirectory::flush(const Learner& learner) {
+    if (!unsaved_) return;
     progress(learner.checkpointJson(), learner.curve());
     writeInstruments(learner);
     writeInterventions(learner);
@@ -195,7 +204,8 @@ void RunDirectory::record(const Learner& learner, const GenerationRecord& rec, d
                              formatNumber(100 * c.successRate) + " % success on the final trials\n";
         writeFileAtomic(dir_ / "champion.rules", header + printRuleSet(rs));
     }
-    logGeneration(rec, elapsed);
+    unsaved_ = false;
+    lastSave_ = std::chrono::steady_clock::now();
 }
 
 void RunDirectory::writeInstruments(const Learner& learner) {
@@ -228,6 +238,7 @@ void RunDirectory::summarize(int generation, int testTrials, double testRate,
 }
 
 TrialSummary RunDirectory::finish(const Learner& learner, int freshTrials) {
+    flush(learner);
     const Champion& c = learner.champion();
     TrialSummary fresh;
     if (c.generation >= 0) fresh = learner.test(c.rules, Stream::FreshTest, freshTrials);

@@ -1,12 +1,14 @@
 #pragma once
 /// The run directory of a learning run: experiment.json (resolved), curve.csv,
-/// champion.rules, checkpoint.json (rewritten atomically every generation), baselines.json
+/// champion.rules, checkpoint.json (rewritten atomically, at most once a second by default and
+/// always after the last generation), baselines.json
 /// (hand-coded reference behaviours on the same test trials), summary.json (the champion
 /// re-tested on fresh trials, at the end), run.log, and the instruments (docs/instruments.md):
 /// operators.csv (the operator ledger), lineage.csv (the champion's ancestry) and
 /// strengths.csv (do strengths sort rules by the payoffs they see?), and interventions.json
 /// when a person put edited rule sets into the run.
 
+#include <chrono>
 #include <filesystem>
 #include <nlohmann/json_fwd.hpp>
 #include <string>
@@ -39,8 +41,17 @@ public:
     /// The champion line from its parts.
     static std::string championLine(int generation, int testTrials, double testRate,
                                     const TrialSummary& fresh);
-    /// Records one generation: checkpoint first, then curve and champion, then the log line.
+    /// Records one generation: its log line always; the files (checkpoint first, then curve,
+    /// champion and instruments) when the save interval has passed since they were last
+    /// written, or the run is finished. A crash loses at most that interval's generations,
+    /// which a resume computes again to the same results.
     void record(const Learner& learner, const GenerationRecord& rec, double elapsedSeconds);
+    /// Writes the files of every recorded generation not yet written (on pause, stop, exit).
+    void flush(const Learner& learner);
+    /// Seconds between two writes of the files by record(); 0 writes every generation. A
+    /// paper run's checkpoint is about 1 MB, and writing it every generation was a fifth of
+    /// the run's time on two threads.
+    void setSaveInterval(double seconds) { saveInterval_ = seconds; }
     /// Ends a finished run: tests the champion on `freshTrials` layouts no checkpoint has
     /// seen (its 200-trial score is the best of many on the same layouts, so biased upward),
     /// writes summary.json and logs the result. Returns the fresh test.
@@ -68,6 +79,9 @@ public:
 
 private:
     std::filesystem::path dir_;
+    double saveInterval_ = 1.0;
+    std::chrono::steady_clock::time_point lastSave_ = std::chrono::steady_clock::now();
+    bool unsaved_ = false;
 };
 
 }  // namespace samuel::core

@@ -38,9 +38,9 @@ SensorArray::SensorArray(const Task& task, const Layout& layout, const Profile& 
         if (noise && profile.ir.reflectanceMax > profile.ir.reflectanceMin)
             refl_[i] = noise->uniform(profile.ir.reflectanceMin, profile.ir.reflectanceMax);
     }
-    sonarBeam_ = profile.sonar.model == "beam";
-    irBeam_ = profile.ir.model == "beam";
-    rayOnly_ = !sonarBeam_ && !irBeam_ && profile.deterministic();
+    sonar_ = makeBeam(profile.sonar);
+    ir_ = makeBeam(profile.ir);
+    rayOnly_ = !sonar_.beam && !ir_.beam && profile.deterministic();
 }
 
 double SensorArray::cast(double x, double y, double dx, double dy, double* cosIncidence,
@@ -160,21 +160,33 @@ double SensorArray::finish(const RangeSensorModel& m, double reading, double min
     return std::clamp(reading, minRange, maxRange);
 }
 
-double SensorArray::readRing(const RangeSensorModel& m, bool beam, const Pose& pose, double dir,
-                             double maxRange, double minRange, bool ir) {
-    const double r = task_.robotRadius;
-    const int rays = beam ? m.beamRays : 1;
+SensorArray::Beam SensorArray::makeBeam(const RangeSensorModel& m) {
+    Beam b;
+    b.beam = m.model == "beam";
+    const int rays = b.beam ? m.beamRays : 1;
     const double width = units::degToRad(m.beamWidth);
-    // An echo returns while the incidence stays within the cutoff; 90 degrees: always.
-    const double cosCutoff =
-        m.specularCutoff >= 90 ? -1.0 : std::cos(units::degToRad(m.specularCutoff));
-    double nearest = kInf;
     for (int k = 0; k < rays; ++k) {
         const double off = rays == 1 ? 0.0 : width * (k / double(rays - 1) - 0.5);
-        const double a = dir + off;
+        b.cos.push_back(std::cos(off));
+        b.sin.push_back(std::sin(off));
+    }
+    // An echo returns while the incidence stays within the cutoff; 90 degrees: always.
+    if (b.beam && m.specularCutoff < 90) b.cosCutoff = std::cos(units::degToRad(m.specularCutoff));
+    return b;
+}
+
+// The nearest echo of one transducer whose axis points along (c, s).
+double SensorArray::readRing(const RangeSensorModel& m, const Beam& beam, const Pose& pose,
+                             double c, double s, double maxRange, double minRange, bool ir) {
+    const double r = task_.robotRadius;
+    double nearest = kInf;
+    for (std::size_t k = 0; k < beam.cos.size(); ++k) {
+        // The axis turned by the ray's offset (exactly the axis for a single ray).
+        const double dx = c * beam.cos[k] - s * beam.sin[k];
+        const double dy = s * beam.cos[k] + c * beam.sin[k];
         double cosInc = 1, refl = 1;
-        const double t = castPlaced(pose, std::cos(a), std::sin(a), &cosInc, &refl);
-        if (beam && cosInc < cosCutoff) continue;  // specular: the echo misses the transducer
+        const double t = castPlaced(pose, dx, dy, &cosInc, &refl);
+        if (cosInc < beam.cosCutoff) continue;  // specular: the echo misses the transducer
         double d = t - r;
         if (ir) d /= std::sqrt(refl);  // intensity ~ reflectance / d^2
         nearest = std::min(nearest, d);
@@ -202,8 +214,9 @@ void SensorArray::read(const Pose& pose, RawSensors& out) {
     }
     for (int i = 0; i < kRangeSensors; ++i) {
         const double a = pose.theta + i * kSpacing;
-        out.sonar[i] = readRing(profile_.sonar, sonarBeam_, pose, a, kSonarMax, kSonarMin, false);
-        out.ir[i] = readRing(profile_.ir, irBeam_, pose, a, kIrMax, 0.0, true);
+        const double c = std::cos(a), s = std::sin(a);  // one axis for both rings
+        out.sonar[i] = readRing(profile_.sonar, sonar_, pose, c, s, kSonarMax, kSonarMin, false);
+        out.ir[i] = readRing(profile_.ir, ir_, pose, c, s, kIrMax, 0.0, true);
     }
 }
 

@@ -50,8 +50,16 @@ public:
                 double* reflectance = nullptr) const;
 
 private:
-    double readRing(const RangeSensorModel& m, bool beam, const Pose& pose, double dir,
-                    double maxRange, double minRange, bool ir);
+    // A ring's beam: the rays' offsets from the transducer's axis as rotations, and the
+    // cosine of the specular cutoff; fixed by the profile, so computed once.
+    struct Beam {
+        std::vector<double> cos, sin;
+        double cosCutoff = -1;
+        bool beam = false;
+    };
+    static Beam makeBeam(const RangeSensorModel& m);
+    double readRing(const RangeSensorModel& m, const Beam& beam, const Pose& pose, double c,
+                    double s, double maxRange, double minRange, bool ir);
     void placeBoxes(const Pose& pose);
     double range(const Pose& pose, double dx, double dy) const;
     double castPlaced(const Pose& pose, double dx, double dy, double* cosIncidence,
@@ -64,8 +72,7 @@ private:
     std::vector<double> x0_, y0_, x1_, y1_, refl_;
     std::vector<double> rx0_, ry0_, rx1_, ry1_;  // the boxes less the pose of this read
     bool rayOnly_;
-    bool sonarBeam_;  // models decided once, not per ray
-    bool irBeam_;
+    Beam sonar_, ir_;
 };
 
 /// The virtual sensors of spec §3 from raw readings and the odometry pose.
