@@ -17,15 +17,18 @@ small() {
 JSON
 }
 
-# kill_and_resume EXPERIMENT "DELAYS" FILES...: runs EXPERIMENT into $tmp/cut, kills it with
-# SIGKILL after each delay, resumes, and compares FILES with the uninterrupted run in $tmp/whole.
+# kill_and_resume EXPERIMENT "DELAYS" FILES...: runs EXPERIMENT into $tmp/cut (with the extra
+# options in $LEARN_ARGS), kills it with SIGKILL after each delay, resumes, and compares FILES
+# with the uninterrupted run in $tmp/whole. At least one kill must land before the run ends.
 kill_and_resume() {
-  local experiment=$1 delays=$2; shift 2
+  local experiment=$1 delays=$2 landed=0; shift 2
   for delay in $delays; do
     rm -rf "$tmp/cut"
-    "$samuel" learn --experiment "$experiment" --out "$tmp/cut" -q > /dev/null 2>&1 &
+    # shellcheck disable=SC2086
+    "$samuel" learn --experiment "$experiment" --out "$tmp/cut" -q ${LEARN_ARGS:-} > /dev/null 2>&1 &
     local pid=$!
     sleep "$delay"; kill -9 "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
+    [[ -f "$tmp/cut/summary.json" ]] || landed=$((landed + 1))
     if [[ -f "$tmp/cut/checkpoint.json" ]]; then
       "$samuel" learn --out "$tmp/cut" --resume -q > /dev/null || fail "resume failed after $delay s"
     else
@@ -35,6 +38,7 @@ kill_and_resume() {
       cmp -s "$tmp/whole/$f" "$tmp/cut/$f" || fail "$f differs after kill at $delay s"
     done
   done
+  [[ $landed -gt 0 ]] || fail "every kill came after the run had finished: make the run longer"
 }
 
 case "$test" in
@@ -126,9 +130,31 @@ case "$test" in
     has "$tmp/e" "already holds a run"
     exit 0 ;;
   learn_kill_resume)
-    small 5 10
+    small 5 300
     "$samuel" learn --experiment "$tmp/small.experiment.json" --out "$tmp/whole" -q > /dev/null || fail "reference run failed"
     kill_and_resume "$tmp/small.experiment.json" "0.3 0.7 1.1" curve.csv champion.rules summary.json
+    LEARN_ARGS="--save-every 0" kill_and_resume "$tmp/small.experiment.json" "0.5 0.9" curve.csv champion.rules summary.json
+    exit 0 ;;
+  learn_interrupt)
+    # Ctrl-C: the run stops, saves the generations it has done, says how to go on (exit 130);
+    # the resumed run ends exactly as an uninterrupted one.
+    small 5 300
+    "$samuel" learn --experiment "$tmp/small.experiment.json" --out "$tmp/whole" -q > /dev/null || fail "reference run failed"
+    "$samuel" learn --experiment "$tmp/small.experiment.json" --out "$tmp/cut" -q --save-every 60 > /dev/null 2> "$tmp/err" &
+    pid=$!
+    sleep 0.8; kill -INT "$pid"; wait "$pid"; rc=$?
+    [[ $rc -eq 130 ]] || fail "exit code $rc after SIGINT, not 130: $(cat "$tmp/err")"
+    has "$tmp/err" "interrupted: generations up to"
+    has "$tmp/err" "--resume"
+    stopped=$(grep -o 'interrupted before generation [0-9]*' "$tmp/cut/run.log" | grep -o '[0-9]*$')
+    [[ -n "$stopped" && "$stopped" -gt 0 ]] || fail "run.log does not say where it stopped: $(cat "$tmp/cut/run.log")"
+    # Saved although the save interval (60 s) had not passed: the curve reaches the stop.
+    [[ $(wc -l < "$tmp/cut/curve.csv") -eq $((stopped + 1)) ]] || fail "curve.csv has $(wc -l < "$tmp/cut/curve.csv") lines, stopped before generation $stopped"
+    [[ -f "$tmp/cut/summary.json" ]] && fail "an interrupted run wrote its summary"
+    "$samuel" learn --out "$tmp/cut" --resume -q > /dev/null || fail "resume after SIGINT failed"
+    for f in curve.csv champion.rules summary.json; do
+      cmp -s "$tmp/whole/$f" "$tmp/cut/$f" || fail "$f differs after SIGINT and resume"
+    done
     exit 0 ;;
   reference_learn)
     cat > "$tmp/ref.experiment.json" <<JSON
