@@ -32,6 +32,7 @@ if(SAMUEL_WITH_QT)
     studio/seed_composer.cpp
     studio/rule_reference_dialog.cpp
     studio/episode_player.cpp
+    studio/watch_target.cpp
     studio/sensor_panel.cpp
     studio/experiment_dialog.cpp
     studio/main_window.cpp

@@ -26,12 +26,6 @@
 
 namespace samuel::app {
 
-const QStringList& EpisodePlayer::watchChoices() {
-    static const QStringList choices = {"champion", "best", "selected", "baseline:gap",
-                                        "baseline:side-aware"};
-    return choices;
-}
-
 namespace {
 
 // Playback rates in decisions per second; the last is "as fast as it draws".
@@ -94,8 +88,7 @@ EpisodePlayer::EpisodePlayer(QWidget* parent) : QWidget(parent) {
     outcome_->setTextInteractionFlags(Qt::TextSelectableByMouse);
 
     watchBox_ = new QComboBox;
-    watchBox_->addItems({"Champion", "Best of last generation", "Selected in population",
-                         "Baseline: gap seeker (whole ring)", "Baseline: side-aware"});
+    for (const WatchTarget::Choice& c : WatchTarget::choices()) watchBox_->addItem(c.label);
     seedBox_ = new QSpinBox;
     seedBox_->setRange(0, 999999);
     seedBox_->setPrefix("trial ");
@@ -196,10 +189,11 @@ EpisodePlayer::EpisodePlayer(QWidget* parent) : QWidget(parent) {
     connect(newTrial, &QToolButton::clicked, this,
             [this] { seedBox_->setValue(seedBox_->value() + 1); });
     connect(watchBox_, &QComboBox::activated, this, [this](int i) {
-        if (i >= int(watchChoices().size()) && policyChoice_)  // the policy item, once there
+        const auto& choices = WatchTarget::choices();
+        if (i >= int(choices.size()) && policyChoice_)  // the policy item, once there
             watchPolicy(policyChoice_->first, policyChoice_->second);
-        else
-            emit watchRequested(watchChoices().value(i));
+        else if (i >= 0 && i < int(choices.size()))
+            emit watchRequested(choices[std::size_t(i)].target);
     });
     connect(sonar, &QCheckBox::toggled, room_, &simview::RoomView::setShowSonar);
     connect(ir, &QCheckBox::toggled, room_, &simview::RoomView::setShowIr);
@@ -227,10 +221,9 @@ void EpisodePlayer::watch(const core::RuleSet& rs, const QString& who) {
     rerun();
 }
 
-void EpisodePlayer::setWatchChoice(const QString& what) {
+void EpisodePlayer::setWatchChoice(const WatchTarget& what) {
     QSignalBlocker block(watchBox_);
-    if (watchChoices().contains(what))
-        watchBox_->setCurrentIndex(int(watchChoices().indexOf(what)));
+    if (const int i = what.choiceIndex(); i >= 0) watchBox_->setCurrentIndex(i);
 }
 
 void EpisodePlayer::watchBaseline(const std::string& name, const QString& who) {
@@ -252,7 +245,7 @@ void EpisodePlayer::watchPolicy(const core::MlpPolicy& policy, const QString& wh
         // The Watch box says what is on show: an item of its own after the fixed choices.
         QSignalBlocker block(watchBox_);
         const QString item = "Policy: " + QString::fromStdString(policy.name);
-        if (watchBox_->count() == int(watchChoices().size()))
+        if (watchBox_->count() == int(WatchTarget::choices().size()))
             watchBox_->addItem(item);
         else
             watchBox_->setItemText(watchBox_->count() - 1, item);

@@ -9,6 +9,7 @@
 #include <optional>
 #include <utility>
 
+#include "app/studio/watch_target.h"
 #include "learn/experiment.h"
 #include "reference/mlp_policy.h"
 #include "sim/episode.h"
@@ -46,10 +47,8 @@ public:
     void watch(const core::RuleSet& rs, const QString& who, std::uint64_t layoutSeed);
     /// Watches rs on the current trial seed.
     void watch(const core::RuleSet& rs, const QString& who);
-    /// What the Watch box offers, in its order, as watchRequested names them.
-    static const QStringList& watchChoices();
-    /// Shows `what` (as in watchRequested) in the Watch box without emitting anything.
-    void setWatchChoice(const QString& what);
+    /// Shows `what` in the Watch box without emitting anything.
+    void setWatchChoice(const WatchTarget& what);
     /// Watches a hand-coded baseline (core::makeBaseline name) on the current trial seed.
     void watchBaseline(const std::string& name, const QString& who);
     /// Watches a reference learner's policy on the current trial seed.
@@ -66,9 +65,8 @@ public:
     simview::RoomView* roomView() const { return room_; }
 
 signals:
-    /// The user asked for a different thing to watch ("champion", "best", "selected",
-    /// "baseline:gap", "baseline:side-aware").
-    void watchRequested(const QString& what);
+    /// The user chose a different thing to watch in the Watch box.
+    void watchRequested(const samuel::app::WatchTarget& what);
     /// Playback reached the last step of the watched episode.
     void episodeEnded();
     /// Double-click, Enter/F2 or the context menu on a rule: edit the watched rule set there.

@@ -74,7 +74,8 @@ MainWindow::MainWindow(QWidget* parent)
         statusBar()->showMessage(
             "Run finished — " + line + " — results in " + controller_->runDirectory(), 0);
     });
-    connect(player_, &EpisodePlayer::watchRequested, this, &MainWindow::watch);
+    connect(player_, &EpisodePlayer::watchRequested, this,
+            qOverload<const WatchTarget&>(&MainWindow::watch));
     connect(player_, &EpisodePlayer::editRequested, this,
             [this](const core::RuleSet& rs, const QString& who, int rule) {
                 RuleEditorWindow* w = editRuleSet(rs, who);
@@ -131,7 +132,7 @@ void MainWindow::buildLayout() {
     connect(populationView_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
             [this](const QModelIndex& i) {
                 selectedRow_ = i.row();
-                watch("selected");
+                watch(WatchTarget{WatchTarget::Kind::Selected, {}});
             });
     // Double-click a member: its rules in the editor, to study, change and save as a seed.
     connect(populationView_, &QAbstractItemView::doubleClicked, this, [this](const QModelIndex& i) {
@@ -147,7 +148,9 @@ void MainWindow::buildLayout() {
         const core::RuleSet rs = m->ruleSet;
         const QString name = QString::fromStdString(m->name);
         QMenu menu;
-        menu.addAction("Watch " + name, this, [this] { watch("selected"); });
+        menu.addAction("Watch " + name, this, [this] {
+            watch(WatchTarget{WatchTarget::Kind::Selected, {}});
+        });
         menu.addAction("Open in the editor", this, [this, rs, name] { editRuleSet(rs, name); });
         menu.addAction("Save as…", this, [this, rs, name] { saveRuleSetAs(rs, name); });
         menu.exec(populationView_->viewport()->mapToGlobal(at));

@@ -8,6 +8,7 @@
 
 #include "app/studio/background_thread.h"
 #include "app/studio/learner_controller.h"
+#include "app/studio/watch_target.h"
 #include "learn/experiment.h"
 
 class QAction;
@@ -41,9 +42,10 @@ public:
     bool startRun(const QString& outDir = {});
     /// Continues the run in dir.
     bool resumeRun(const QString& dir);
-    /// Shows "champion", "best", "selected" (the population row chosen) or a baseline
-    /// ("baseline:gap", "baseline:side-aware") in the room view.
-    /// False (and nothing changes) for an unknown name.
+    /// Shows the champion, the best of the last generation, the population row chosen or a
+    /// baseline in the room view.
+    void watch(const WatchTarget& what);
+    /// watch() of a `--watch` text (WatchTarget::parse); false, changing nothing, when unknown.
     bool watch(const QString& what);
     /// Watches a reference learner's policy file (*.policy.json) in the room view, until
     /// something else is chosen. False, with a message unless quiet, when it cannot be read.

@@ -208,7 +208,7 @@ void MainWindow::setExperiment(const core::Experiment& e, const QString& path) {
     instruments_->clear();
     haveUpdate_ = false;
     watchingBaseline_ = false;
-    player_->setWatchChoice("champion");  // the seed on show until the champion exists
+    player_->setWatchChoice(WatchTarget{});  // the seed on show until the champion exists
     player_->setExperiment(e);
     // Show the best seed straight away, so the room is never empty.
     if (!e.seedFiles.empty()) {

@@ -132,33 +132,39 @@ void MainWindow::onGeneration(const GenerationUpdate& u) {
     // an unchanged champion keeps playing where it is.
     if (!watchingBaseline_ &&
         (first || (selectedRow_ < 0 && u.champion.generation != watchedChampion_)))
-        watch("champion");
+        watch(WatchTarget{});
 }
 
 bool MainWindow::watch(const QString& what) {
-    if (!EpisodePlayer::watchChoices().contains(what)) return false;
-    if (what.startsWith("baseline:")) {
-        const QString name = what.mid(9);
+    const std::optional<WatchTarget> target = WatchTarget::parse(what);
+    if (target) watch(*target);
+    return target.has_value();
+}
+
+void MainWindow::watch(const WatchTarget& what) {
+    using Kind = WatchTarget::Kind;
+    if (what.kind == Kind::Baseline) {
+        const QString name = QString::fromStdString(what.baseline);
         // A fixed reference: it stays on show until the user picks something else.
         watchingBaseline_ = true;
         player_->setWatchChoice(what);
         player_->watchBaseline(
-            name.toStdString(),
+            what.baseline,
             QString("Baseline '%1': a hand-coded reactive controller, no rules").arg(name));
-        return true;
+        return;
     }
     watchingBaseline_ = false;
     player_->setWatchChoice(what);
-    if (!haveUpdate_) return true;  // the seed stays on show; the first generation follows
-    if (what == "selected") {
+    if (!haveUpdate_) return;  // the seed stays on show; the first generation follows
+    if (what.kind == Kind::Selected) {
         if (const core::MemberSummary* m = population_->member(selectedRow_))
             player_->watch(m->ruleSet, QString("%1 (fitness %2)")
                                            .arg(QString::fromStdString(m->name))
                                            .arg(m->fitness, 0, 'f', 3));
-        return true;
+        return;
     }
-    selectedRow_ = what == "champion" ? -1 : selectedRow_;
-    if (what == "champion" && last_.champion.generation >= 0) {
+    selectedRow_ = what.kind == Kind::Champion ? -1 : selectedRow_;
+    if (what.kind == Kind::Champion && last_.champion.generation >= 0) {
         watchedChampion_ = last_.champion.generation;
         player_->watch(last_.champion.rules,
                        QString("Champion from generation %1 (%2 % on test trials)")
@@ -170,7 +176,6 @@ bool MainWindow::watch(const QString& what) {
                                       .arg(last_.record.generation)
                                       .arg(QString::fromStdString(m.name)));
     }
-    return true;
 }
 
 bool MainWindow::watchPolicyFile(const QString& path, bool quiet) {

@@ -117,10 +117,26 @@ private slots:
         QCOMPARE(w.statusBar()->currentMessage(), QString());
     }
 
+    // The Watch box's choices and the --watch texts are one table: every choice's text reads
+    // back as that choice; other baselines parse but are not in the box; unknown names fail.
+    void watchTargetsReadBackTheirText() {
+        using app::WatchTarget;
+        for (const WatchTarget::Choice& c : WatchTarget::choices()) {
+            QCOMPARE(WatchTarget::parse(c.target.id()), std::optional<WatchTarget>(c.target));
+            QVERIFY(!c.label.isEmpty());
+        }
+        const auto heading = WatchTarget::parse("baseline:heading");
+        QVERIFY(heading && heading->kind == WatchTarget::Kind::Baseline);
+        QCOMPARE(heading->choiceIndex(), -1);
+        QCOMPARE(WatchTarget::parse("champion")->choiceIndex(), 0);
+        QVERIFY(!WatchTarget::parse("baseline:nosuch"));
+        QVERIFY(!WatchTarget::parse("Champion"));
+    }
+
     void watchingABaselinePlaysItsEpisode() {
         app::MainWindow w;
         const core::Trace seedTrace = w.player()->trace();
-        emit w.player()->watchRequested("baseline:gap");
+        emit w.player()->watchRequested(app::WatchTarget{app::WatchTarget::Kind::Baseline, "gap"});
         const core::Trace& t = w.player()->trace();
         QVERIFY(!t.steps.empty());
         QVERIFY(!(t == seedTrace));

@@ -1,0 +1,161 @@
+#!/usr/bin/env python3
+"""Which settings of SAMUEL's own keys learn best at the paper's budget? A search over them.
+
+The cross-entropy method over 17 of the learner's experiment keys (credit rate, elitism,
+crossover, how many rules the operators make and which operators, selection, the moving
+baseline, conflict resolution's specificity bid, common layouts, the rule-set size limit). Each
+candidate is `paper.experiment.json` with those keys set — population 50, fitness on 20 trials,
+50 generations, no screening or paired-parent runs, so exactly the paper's 51,000 training
+episodes — run by `samuel learn` for the search's master seeds; its score is the mean of its
+Figure-2 points at generations 40, 45 and 50 over those seeds. The best mean found is then run
+on ten other master seeds (101-110) beside the paper's defaults, and written to
+resources/experiments/tuned.experiment.json.
+
+  python3 scripts/tune-learner.py [ITERATIONS [CANDIDATES [SEEDS]]]   (defaults 12, 16, 4)
+
+TUNE_WORKERS (default 2) parallel runs of one thread each; TUNE_WORK a scratch folder.
+"""
+import concurrent.futures as cf, csv, json, math, os, random, shutil, statistics, subprocess, sys
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SAM = os.environ.get("SAMUEL", os.path.join(ROOT, "build/dev/app/samuel"))
+WORK = os.environ.get("TUNE_WORK", "/tmp/tune-learner")
+WORKERS = int(os.environ.get("TUNE_WORKERS", "2"))
+PAPER = os.path.join(ROOT, "resources/experiments/paper.experiment.json")
+OUT = os.path.join(ROOT, "resources/experiments/tuned.experiment.json")
+
+# key, kind, lo, hi: "log" and "lin" are numbers, "int" rounds, "bool" is x > 0.5.
+P = [("alpha", "log", 0.002, 0.3), ("elitism", "int", 0, 10), ("crossover_rate", "lin", 0, 1),
+     ("new_rules_per_generation", "int", 0, 6), ("operator_chance", "lin", 0.05, 1),
+     ("mutate", "log", 0.02, 5), ("creep", "log", 0.02, 5), ("specialize", "log", 0.02, 5),
+     ("generalize", "log", 0.02, 5), ("cover", "log", 0.02, 5), ("avoid", "log", 0.02, 5),
+     ("merge", "log", 0.02, 5), ("baseline_rate", "log", 0.01, 0.5),
+     ("ranking_pressure", "lin", 1.0, 2.0), ("specificity_bid", "lin", 0, 8),
+     ("common_layouts", "bool", 0, 1), ("max_rules", "int", 16, 256)]
+OPS = {"mutate", "creep", "specialize", "generalize", "cover", "avoid", "merge"}
+
+
+def value(p, x):
+    key, kind, lo, hi = p
+    x = min(max(x, 0.0), 1.0)
+    if kind == "log":
+        return lo * (hi / lo) ** x
+    if kind == "int":
+        return int(round(lo + (hi - lo) * x))
+    if kind == "bool":
+        return x > 0.5
+    return lo + (hi - lo) * x
+
+
+def experiment(xs, name):
+    e = json.load(open(PAPER))
+    e["name"] = name
+    e["seeds"] = [os.path.normpath(os.path.join(os.path.dirname(PAPER), s)) for s in e["seeds"]]
+    ga = e.setdefault("ga", {})
+    rates = {}
+    for p, x in zip(P, xs):
+        v = value(p, x)
+        if p[0] in OPS:
+            rates[p[0]] = round(v, 4)
+        elif p[0] == "ranking_pressure":
+            if v > 1.05:  # 1.0 would be no pressure: proportional selection instead
+                ga["selection"] = "ranking"
+                ga["ranking_pressure"] = round(v, 3)
+        else:
+            ga[p[0]] = round(v, 5) if isinstance(v, float) else v
+    ga["operator_rates"] = rates
+    return e
+
+
+def run(args):
+    e, seed, tag = args
+    d = os.path.join(WORK, tag)
+    shutil.rmtree(d, ignore_errors=True)
+    os.makedirs(d)
+    path = os.path.join(d, "e.experiment.json")
+    json.dump(e, open(path, "w"))
+    subprocess.run([SAM, "learn", "--experiment", path, "--seed", str(seed), "--out",
+                    os.path.join(d, "run"), "--threads", "1", "-q", "--save-every", "1000"],
+                   check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    pts = {}
+    for r in csv.DictReader(open(os.path.join(d, "run", "curve.csv"))):
+        if r["test200_success_rate"]:
+            pts[int(r["generation"])] = float(r["test200_success_rate"])
+    fresh = json.load(open(os.path.join(d, "run", "summary.json")))["champion"]["fresh_success_rate"]
+    shutil.rmtree(d, ignore_errors=True)
+    return pts, fresh
+
+
+def score(pool, e, seeds, tag):
+    res = list(pool.map(run, [(e, s, f"{tag}-s{s}") for s in seeds]))
+    late = [statistics.mean(p[g] for g in (40, 45, 50)) for p, _ in res]
+    return statistics.mean(late), res
+
+
+def main():
+    iters = int(sys.argv[1]) if len(sys.argv) > 1 else 12
+    cands = int(sys.argv[2]) if len(sys.argv) > 2 else 16
+    nseeds = int(sys.argv[3]) if len(sys.argv) > 3 else 4
+    seeds = list(range(1, nseeds + 1))
+    rng = random.Random(1)
+    os.makedirs(WORK, exist_ok=True)
+    # Start around the paper's defaults (SAMUEL-97), wide.
+    defaults = {"alpha": 0.01, "elitism": 0, "crossover_rate": 1, "new_rules_per_generation": 2,
+                "operator_chance": 1, "baseline_rate": 0.1, "ranking_pressure": 1.0,
+                "specificity_bid": 0, "common_layouts": 0, "max_rules": 256}
+    mu = []
+    for key, kind, lo, hi in P:
+        v = defaults.get(key, 1.0)
+        if kind == "log":
+            mu.append(math.log(v / lo) / math.log(hi / lo))
+        elif kind == "bool":
+            mu.append(0.25 + 0.5 * float(v))
+        else:
+            mu.append((v - lo) / (hi - lo))
+    sd = [0.3] * len(P)
+    best = (-1, None)
+    with cf.ThreadPoolExecutor(WORKERS) as pool:
+        for it in range(iters):
+            xs = [[min(max(rng.gauss(m, s), 0), 1) for m, s in zip(mu, sd)] for _ in range(cands)]
+            if it == 0:
+                xs[0] = list(mu)
+            scored = []
+            for k, x in enumerate(xs):
+                sc, _ = score(pool, experiment(x, f"tune-{it}-{k}"), seeds, f"i{it}c{k}")
+                scored.append((sc, x))
+                if sc > best[0]:
+                    best = (sc, x)
+            scored.sort(key=lambda t: -t[0])
+            elite = [x for _, x in scored[:max(2, cands // 4)]]
+            mu = [statistics.mean(x[j] for x in elite) for j in range(len(P))]
+            sd = [max(0.05, statistics.pstdev(x[j] for x in elite)) for j in range(len(P))]
+            print(f"iteration {it}: best {100 * scored[0][0]:.1f} %, elite mean "
+                  f"{100 * statistics.mean(s for s, _ in scored[:len(elite)]):.1f} %, "
+                  f"so far {100 * best[0]:.1f} %", flush=True)
+        # The search mean and the best single candidate, against the defaults, on new seeds.
+        held = list(range(101, 111))
+        report = {}
+        for name, x in (("paper defaults", None), ("search mean", mu), ("best candidate", best[1])):
+            e = json.load(open(PAPER)) if x is None else experiment(x, "tuned")
+            if x is None:
+                e["seeds"] = [os.path.normpath(os.path.join(os.path.dirname(PAPER), s))
+                              for s in e["seeds"]]
+            _, res = score(pool, e, held, "held-" + name.replace(" ", "-"))
+            g0 = statistics.median(p[0] for p, _ in res)
+            g25 = statistics.median(p[25] for p, _ in res)
+            g50 = statistics.median(p[50] for p, _ in res)
+            fr = statistics.median(f for _, f in res)
+            report[name] = (e, g0, g25, g50, fr)
+            print(f"{name:15s} master seeds 101-110: median Figure-2 point gen 0 {100 * g0:.1f} %, "
+                  f"gen 25 {100 * g25:.1f} %, gen 50 {100 * g50:.1f} %, champions fresh "
+                  f"{100 * fr:.1f} %", flush=True)
+    name = max(("search mean", "best candidate"), key=lambda n: report[n][3])
+    e = report[name][0]
+    e["name"] = "tuned"
+    e["seeds"] = [os.path.relpath(s, os.path.dirname(OUT)) for s in e["seeds"]]
+    json.dump(e, open(OUT, "w"), indent=2)
+    open(OUT, "a").write("\n")
+    print(f"wrote {OUT} ({name})")
+
+
+if __name__ == "__main__":
+    main()
