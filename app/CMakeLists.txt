@@ -34,6 +34,7 @@ if(SAMUEL_WITH_QT)
     studio/episode_player.cpp
     studio/watch_target.cpp
     studio/sensor_panel.cpp
+    studio/playback_bar.cpp
     studio/experiment_dialog.cpp
     studio/main_window.cpp
     studio/main_window_menus.cpp

@@ -1,6 +1,7 @@
 // The episode player: the room view, playback and the watched rule set.
 #include "app/studio/episode_player.h"
 
+#include "app/studio/playback_bar.h"
 #include "app/studio/sensor_panel.h"
 
 #include <QCheckBox>
@@ -10,7 +11,6 @@
 #include <QLabel>
 #include <QMenu>
 #include <QShortcut>
-#include <QSlider>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QTableView>
@@ -19,19 +19,13 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include "app/studio/playback_bar.h"
 #include "editor/rule_set_model.h"
 #include "learn/trials.h"
 #include "sim/baselines.h"
 #include "simview/room_view.h"
 
 namespace samuel::app {
-
-namespace {
-
-// Playback rates in decisions per second; the last is "as fast as it draws".
-constexpr int kRates[] = {1, 2, 5, 10, 20, 50, 0};
-constexpr int kRateCount = int(sizeof kRates / sizeof kRates[0]);
-}  // namespace
 
 EpisodePlayer::EpisodePlayer(QWidget* parent) : QWidget(parent) {
     room_ = new simview::RoomView;
@@ -96,21 +90,7 @@ EpisodePlayer::EpisodePlayer(QWidget* parent) : QWidget(parent) {
     auto* newTrial = new QToolButton;
     newTrial->setText("Next trial");
 
-    playButton_ = new QToolButton;
-    playButton_->setText("Play");
-    playButton_->setCheckable(true);
-    auto* back = new QToolButton;
-    back->setText("◀ Step");
-    auto* fwd = new QToolButton;
-    fwd->setText("Step ▶");
-    timeline_ = new QSlider(Qt::Horizontal);
-    timeline_->setRange(0, 0);
-    speed_ = new QSlider(Qt::Horizontal);
-    speed_->setRange(0, kRateCount - 1);
-    speed_->setValue(3);
-    speed_->setFixedWidth(110);
-    speedLabel_ = new QLabel;
-    speedLabel_->setMinimumWidth(70);
+    bar_ = new PlaybackBar;
     auto* sonar = new QCheckBox("Sonar");
     auto* ir = new QCheckBox("IR");
     auto* path = new QCheckBox("Path");
@@ -126,21 +106,12 @@ EpisodePlayer::EpisodePlayer(QWidget* parent) : QWidget(parent) {
     top->addWidget(ir);
     top->addWidget(path);
 
-    auto* controls = new QHBoxLayout;
-    controls->addWidget(playButton_);
-    controls->addWidget(back);
-    controls->addWidget(fwd);
-    controls->addWidget(timeline_, 1);
-    controls->addWidget(new QLabel("Speed"));
-    controls->addWidget(speed_);
-    controls->addWidget(speedLabel_);
-
     auto* left = new QWidget;
     auto* leftLayout = new QVBoxLayout(left);
     leftLayout->setContentsMargins(0, 0, 0, 0);
     leftLayout->addLayout(top);
     leftLayout->addWidget(room_, 1);
-    leftLayout->addLayout(controls);
+    leftLayout->addWidget(bar_);
 
     auto* right = new QWidget;
     auto* rightLayout = new QVBoxLayout(right);
@@ -176,15 +147,11 @@ EpisodePlayer::EpisodePlayer(QWidget* parent) : QWidget(parent) {
     layout->setContentsMargins(4, 4, 4, 4);
     layout->addWidget(split);
 
-    timer_ = new QTimer(this);
-    connect(timer_, &QTimer::timeout, this, &EpisodePlayer::tick);
-    connect(playButton_, &QToolButton::toggled, this, [this](bool on) { on ? play() : pause(); });
-    connect(back, &QToolButton::clicked, this, [this] { pause(), showStep(step_ - 1); });
-    connect(fwd, &QToolButton::clicked, this, [this] { pause(), showStep(step_ + 1); });
-    connect(timeline_, &QSlider::valueChanged, this, [this](int v) {
-        if (v != step_) showStep(v);
+    connect(bar_, &PlaybackBar::ticked, this, &EpisodePlayer::tick);
+    connect(bar_, &PlaybackBar::playRequested, this, &EpisodePlayer::play);
+    connect(bar_, &PlaybackBar::stepRequested, this, [this](int k) {
+        if (k != step_) showStep(k);
     });
-    connect(speed_, &QSlider::valueChanged, this, &EpisodePlayer::updateSpeed);
     connect(seedBox_, &QSpinBox::valueChanged, this, [this] { rerun(); });
     connect(newTrial, &QToolButton::clicked, this,
             [this] { seedBox_->setValue(seedBox_->value() + 1); });
@@ -198,7 +165,6 @@ EpisodePlayer::EpisodePlayer(QWidget* parent) : QWidget(parent) {
     connect(sonar, &QCheckBox::toggled, room_, &simview::RoomView::setShowSonar);
     connect(ir, &QCheckBox::toggled, room_, &simview::RoomView::setShowIr);
     connect(path, &QCheckBox::toggled, room_, &simview::RoomView::setShowPath);
-    updateSpeed();
 }
 
 void EpisodePlayer::setExperiment(const core::Experiment& e) {
@@ -257,7 +223,7 @@ void EpisodePlayer::watchPolicy(const core::MlpPolicy& policy, const QString& wh
 }
 
 void EpisodePlayer::rerun() {
-    const bool playing = timer_->isActive();
+    const bool playing = bar_->running();
     const core::TrialSeeds seeds = core::trialSeeds(experiment_.masterSeed, core::Stream::User,
                                                     {std::uint64_t(seedBox_->value())});
     trace_ = core::Trace{};
@@ -277,26 +243,20 @@ void EpisodePlayer::rerun() {
             .arg(r.payoff, 0, 'f', 3)
             .arg(QString::fromStdString(experiment_.testProfile.name))
             .arg(seeds.layout));
-    {
-        QSignalBlocker block(timeline_);
-        timeline_->setRange(0, int(trace_.steps.size()));
-    }
+    { bar_->setLength(int(trace_.steps.size())); }
     showStep(0);
     if (playing || autoPlay_) play();
 }
 
 void EpisodePlayer::setAutoPlay(bool on) {
     autoPlay_ = on;
-    if (on && !timer_->isActive()) play();
+    if (on && !bar_->running()) play();
 }
 
 void EpisodePlayer::showStep(int k) {
     k = std::clamp(k, 0, int(trace_.steps.size()));
     step_ = k;
-    {
-        QSignalBlocker block(timeline_);
-        timeline_->setValue(k);
-    }
+    bar_->setPosition(k);
     room_->setSnapshot(simview::snapshotAt(experiment_.task, trace_, k));
     if (k < int(trace_.steps.size())) {
         const core::TraceStep& s = trace_.steps[std::size_t(k)];
@@ -311,17 +271,11 @@ void EpisodePlayer::showStep(int k) {
 
 void EpisodePlayer::play() {
     if (step_ >= int(trace_.steps.size())) showStep(0);
-    playButton_->setChecked(true);
-    playButton_->setText("Pause");
-    updateSpeed();
-    timer_->start();
+    bar_->play();
 }
 
 void EpisodePlayer::pause() {
-    timer_->stop();
-    QSignalBlocker block(playButton_);
-    playButton_->setChecked(false);
-    playButton_->setText("Play");
+    bar_->pause();
 }
 
 void EpisodePlayer::tick() {
@@ -329,19 +283,13 @@ void EpisodePlayer::tick() {
         emit episodeEnded();
         if (!autoPlay_) return pause();
         // Loop, holding the last frame for a moment so the outcome can be seen.
-        timer_->stop();
+        bar_->hold();
         QTimer::singleShot(1200, this, [this] {
-            if (autoPlay_) showStep(0), timer_->start();
+            if (autoPlay_) showStep(0), bar_->play();
         });
         return;
     }
     showStep(step_ + 1);
-}
-
-void EpisodePlayer::updateSpeed() {
-    const int rate = kRates[speed_->value()];
-    timer_->setInterval(rate == 0 ? 0 : 1000 / rate);
-    speedLabel_->setText(rate == 0 ? "max" : rate == 1 ? "real time" : QString("%1×").arg(rate));
 }
 
 }  // namespace samuel::app

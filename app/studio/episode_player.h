@@ -15,12 +15,9 @@
 #include "sim/episode.h"
 
 class QLabel;
-class QSlider;
 class QSpinBox;
 class QTableView;
 class QTableWidget;
-class QTimer;
-class QToolButton;
 class QComboBox;
 class QCheckBox;
 
@@ -33,6 +30,7 @@ class RuleSetModel;
 
 namespace samuel::app {
 
+class PlaybackBar;
 class SensorPanel;
 
 /// Replays episodes on the GUI thread from a timer (an episode is cheap to simulate).
@@ -75,7 +73,6 @@ signals:
 private:
     void rerun();
     void tick();
-    void updateSpeed();
 
     core::Experiment experiment_;
     core::RuleSet rules_;
@@ -91,13 +88,9 @@ private:
     SensorPanel* sensors_;
     QLabel* title_;
     QLabel* outcome_;
-    QSlider* timeline_;
-    QSlider* speed_;
-    QLabel* speedLabel_;
-    QToolButton* playButton_;
+    PlaybackBar* bar_;
     QSpinBox* seedBox_;
     QComboBox* watchBox_;
-    QTimer* timer_;
 };
 
 }  // namespace samuel::app
