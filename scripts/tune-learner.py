@@ -13,7 +13,9 @@ resources/experiments/tuned.experiment.json.
 
   python3 scripts/tune-learner.py [ITERATIONS [CANDIDATES [SEEDS]]]   (defaults 12, 16, 4)
 
-TUNE_WORKERS (default 2) parallel runs of one thread each; TUNE_WORK a scratch folder.
+TUNE_WORKERS (default 2) parallel runs of one thread each; TUNE_WORK a scratch folder, where
+state.json keeps the search's state after every iteration (a rerun continues from it). SAMUEL
+names the program (default build/dev/app/samuel; point it at a copy while rebuilding).
 """
 import concurrent.futures as cf, csv, json, math, os, random, shutil, statistics, subprocess, sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -113,8 +115,14 @@ def main():
             mu.append((v - lo) / (hi - lo))
     sd = [0.3] * len(P)
     best = (-1, None)
+    first = 0
+    state = os.path.join(WORK, "state.json")
+    if os.path.exists(state):
+        st = json.load(open(state))
+        mu, sd, best, first = st["mu"], st["sd"], tuple(st["best"]), st["iteration"] + 1
+        rng.seed(first)
     with cf.ThreadPoolExecutor(WORKERS) as pool:
-        for it in range(iters):
+        for it in range(first, iters):
             xs = [[min(max(rng.gauss(m, s), 0), 1) for m, s in zip(mu, sd)] for _ in range(cands)]
             if it == 0:
                 xs[0] = list(mu)
@@ -128,6 +136,7 @@ def main():
             elite = [x for _, x in scored[:max(2, cands // 4)]]
             mu = [statistics.mean(x[j] for x in elite) for j in range(len(P))]
             sd = [max(0.05, statistics.pstdev(x[j] for x in elite)) for j in range(len(P))]
+            json.dump({"mu": mu, "sd": sd, "best": list(best), "iteration": it}, open(state, "w"))
             print(f"iteration {it}: best {100 * scored[0][0]:.1f} %, elite mean "
                   f"{100 * statistics.mean(s for s, _ in scored[:len(elite)]):.1f} %, "
                   f"so far {100 * best[0]:.1f} %", flush=True)
@@ -145,6 +154,7 @@ def main():
             g50 = statistics.median(p[50] for p, _ in res)
             fr = statistics.median(f for _, f in res)
             report[name] = (e, g0, g25, g50, fr)
+            print(json.dumps(e["ga"]), flush=True)
             print(f"{name:15s} master seeds 101-110: median Figure-2 point gen 0 {100 * g0:.1f} %, "
                   f"gen 25 {100 * g25:.1f} %, gen 50 {100 * g50:.1f} %, champions fresh "
                   f"{100 * fr:.1f} %", flush=True)

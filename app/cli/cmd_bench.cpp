@@ -151,7 +151,7 @@ double paperRunSeconds(int threads) {
     const auto t0 = Clock::now();
     core::Learner learner(e, {}, threads);
     core::RunDirectory rd(dir, false);
-    rd.start(learner);
+    core::startRun(rd, learner);
     while (!learner.finished()) rd.record(learner, *learner.step(), 0.0);
     rd.finish(learner);  // the champion's fresh re-test, as samuel learn ends
     const double s = std::chrono::duration<double>(Clock::now() - t0).count();

@@ -175,7 +175,7 @@ Action addLearn(CLI::App& app) {
         }
         return runLoop(
             *learner, dir, *o, learner->experiment().ga.generations,
-            [&] { return dir.start(*learner); },
+            [&] { return startRun(dir, *learner); },
             [&](const GenerationRecord& r, double t) { dir.record(*learner, r, t); },
             [&] {
                 const TrialSummary fresh = dir.finish(*learner);

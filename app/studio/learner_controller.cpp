@@ -89,7 +89,7 @@ protected:
                 t0 = std::chrono::steady_clock::now();
             }
             if (fresh_) {
-                dir_->start(*learner_);
+                core::startRun(*dir_, *learner_);
                 t0 = std::chrono::steady_clock::now();  // run time, as samuel learn counts it
             }
             while (!learner_->finished()) {

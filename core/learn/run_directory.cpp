@@ -135,15 +135,16 @@ void RunDirectory::log(const std::string& line) {
     f << stamp << "  " << line << "\n";
 }
 
-std::vector<BaselineScore> RunDirectory::begin(const Experiment& e,
-                                               const nlohmann::json& checkpoint,
-                                               const std::vector<GenerationRecord>& curve,
-                                               int threads) {
+void RunDirectory::begin(const Experiment& e, const nlohmann::json& checkpoint,
+                         const std::vector<GenerationRecord>& curve) {
     writeFileAtomic(dir_ / "experiment.json", experimentToJson(e).dump(2) + "\n");
     writeFileAtomic(dir_ / "checkpoint.json", checkpoint.dump() + "\n");
     writeFileAtomic(dir_ / "curve.csv", curveCsv(curve));
     log("run started: experiment '" + e.name + "', master seed " + std::to_string(e.masterSeed));
-    const std::vector<BaselineScore> scores = measureBaselines(e, threads);
+    lastSave_ = std::chrono::steady_clock::now();
+}
+
+void RunDirectory::writeBaselines(const Experiment& e, const std::vector<BaselineScore>& scores) {
     nlohmann::json j = {{"trials", e.protocol.finalTrials}, {"baselines", nlohmann::json::array()}};
     std::string line =
         "baselines on the " + std::to_string(e.protocol.finalTrials) + " test trials:";
@@ -156,13 +157,20 @@ std::vector<BaselineScore> RunDirectory::begin(const Experiment& e,
     }
     writeFileAtomic(dir_ / "baselines.json", j.dump(2) + "\n");
     log(line);
-    lastSave_ = std::chrono::steady_clock::now();
+}
+
+std::vector<BaselineScore> startRun(RunDirectory& dir, const Experiment& e,
+                                    const nlohmann::json& checkpoint,
+                                    const std::vector<GenerationRecord>& curve, int threads) {
+    dir.begin(e, checkpoint, curve);
+    std::vector<BaselineScore> scores = measureBaselines(e, threads);
+    dir.writeBaselines(e, scores);
     return scores;
 }
 
-std::vector<BaselineScore> RunDirectory::start(const Learner& learner) {
-    return begin(learner.experiment(), learner.checkpointJson(), learner.curve(),
-                 learner.threads());
+std::vector<BaselineScore> startRun(RunDirectory& dir, const Learner& learner) {
+    return startRun(dir, learner.experiment(), learner.checkpointJson(), learner.curve(),
+                    learner.threads());
 }
 
 void RunDirectory::progress(const nlohmann::json& checkpoint,

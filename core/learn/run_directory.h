@@ -20,18 +20,20 @@ namespace samuel::core {
 /// A success rate as a percentage with one decimal, e.g. "67.8 %".
 std::string percent(double rate);
 
-/// Writes a learner's progress to a folder. Used by `samuel learn` and the GUI alike.
+/// Writes a learner's progress to a folder; it only writes files (what to write is measured
+/// elsewhere). Used by `samuel learn` and the GUI alike.
 class RunDirectory {
 public:
     /// Opens dir (creating it). A folder that already holds a checkpoint is refused unless
     /// resuming, so a finished run is never overwritten by accident.
     RunDirectory(std::filesystem::path dir, bool resuming);
 
-    /// Writes everything a new run starts with; returns the baselines it measured.
-    std::vector<BaselineScore> start(const Learner& learner);
-    /// start() for any learner: experiment.json, checkpoint.json, curve.csv, baselines.json.
-    std::vector<BaselineScore> begin(const Experiment& e, const nlohmann::json& checkpoint,
-                                     const std::vector<GenerationRecord>& curve, int threads);
+    /// Writes what a new run of any learner starts with: experiment.json, checkpoint.json,
+    /// curve.csv, and the log's first line.
+    void begin(const Experiment& e, const nlohmann::json& checkpoint,
+               const std::vector<GenerationRecord>& curve);
+    /// Writes baselines.json (the baselines measured on the run's test trials) and logs them.
+    void writeBaselines(const Experiment& e, const std::vector<BaselineScore>& scores);
     /// Rewrites checkpoint.json (first) and curve.csv.
     void progress(const nlohmann::json& checkpoint, const std::vector<GenerationRecord>& curve);
     /// Appends a generation's line to run.log.
@@ -83,5 +85,14 @@ private:
     std::chrono::steady_clock::time_point lastSave_ = std::chrono::steady_clock::now();
     bool unsaved_ = false;
 };
+
+/// Starts a new run in dir, as `samuel learn` and the Studio both do: writes the run's first
+/// files, measures the baselines on its test trials (hundreds of episodes: call it off the
+/// GUI thread), writes them and returns them.
+std::vector<BaselineScore> startRun(RunDirectory& dir, const Experiment& e,
+                                    const nlohmann::json& checkpoint,
+                                    const std::vector<GenerationRecord>& curve, int threads);
+/// startRun() for a SAMUEL learner.
+std::vector<BaselineScore> startRun(RunDirectory& dir, const Learner& learner);
 
 }  // namespace samuel::core

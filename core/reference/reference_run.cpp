@@ -8,7 +8,7 @@
 namespace samuel::core {
 
 std::vector<BaselineScore> startReferenceRun(RunDirectory& dir, const ReferenceLearner& l) {
-    return dir.begin(l.experiment(), l.checkpointJson(), l.curve(), l.threads());
+    return startRun(dir, l.experiment(), l.checkpointJson(), l.curve(), l.threads());
 }
 
 void recordReferenceRun(RunDirectory& dir, const ReferenceLearner& l, const GenerationRecord& rec,

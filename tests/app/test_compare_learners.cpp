@@ -20,7 +20,7 @@ namespace {
 void samuelRun(const QString& dir) {
     core::Learner l(test::smallExperiment(6, 3, 4), {}, 2);
     core::RunDirectory d(dir.toStdString(), false);
-    d.start(l);
+    core::startRun(d, l);
     while (!l.finished()) d.record(l, *l.step(), 0);
     d.finish(l, 20);
 }

@@ -92,7 +92,7 @@ private slots:
             if (withEdits)
                 for (const auto& iv : record) l.planIntervention(iv);
             core::RunDirectory dir(out.toStdString(), false);
-            dir.start(l);
+            core::startRun(dir, l);
             while (!l.finished()) dir.record(l, *l.step(), 0);
             QFile f(out + "/curve.csv");
             f.open(QIODevice::ReadOnly);

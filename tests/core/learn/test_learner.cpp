@@ -84,7 +84,7 @@ private slots:
         const std::filesystem::path dir = tmp.filePath("run").toStdString();
         Learner l(small(), {});
         RunDirectory rd(dir, false);
-        rd.start(l);
+        startRun(rd, l);
         while (!l.finished()) rd.record(l, *l.step(), 0.0);
         for (const char* f :
              {"experiment.json", "curve.csv", "champion.rules", "checkpoint.json", "run.log"})
