@@ -174,8 +174,11 @@ JSON
     "$samuel" replay --policy "$tmp/whole/champion.policy.json" --layout-seed 4544504273300784341 > "$tmp/r" || fail "replay --policy failed"
     tail -1 "$tmp/r" | grep -Eq "^(success|collision|timeout) after [0-9]+ steps" || fail "no outcome line"
     ! grep -q " rules " "$tmp/r" || fail "a policy has no rules to show"
-    # Killed and resumed: the same files.
-    kill_and_resume "$tmp/ref.experiment.json" "0.4 0.9" curve.csv champion.policy.json summary.json
+    # Killed and resumed: the same files (a longer run, so that the kills land mid-run).
+    sed 's/"generations": 6/"generations": 150/' "$tmp/ref.experiment.json" > "$tmp/ref-long.experiment.json"
+    rm -rf "$tmp/whole"
+    "$samuel" learn --experiment "$tmp/ref-long.experiment.json" --out "$tmp/whole" -q > /dev/null || fail "long reference run failed"
+    kill_and_resume "$tmp/ref-long.experiment.json" "0.4 0.9" curve.csv champion.policy.json summary.json
     # Malformed policies: the file and the problem are named.
     echo '{"format": "samuel-policy", "version": 1, "inputs": "virtual", "hidden": 2, "layers": []}' > "$tmp/bad.policy.json"
     "$samuel" test --policy "$tmp/bad.policy.json" --trials 5 2> "$tmp/e"; [[ $? -eq 1 ]] || fail "bad policy accepted"
