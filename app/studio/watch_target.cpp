@@ -6,14 +6,23 @@
 namespace samuel::app {
 
 const std::vector<WatchTarget::Choice>& WatchTarget::choices() {
-    using K = Kind;
-    static const std::vector<Choice> table = {
-        {{K::Champion, {}}, "Champion"},
-        {{K::Best, {}}, "Best of last generation"},
-        {{K::Selected, {}}, "Selected in population"},
-        {{K::Baseline, "gap"}, "Baseline: gap seeker (whole ring)"},
-        {{K::Baseline, "side-aware"}, "Baseline: side-aware"},
-    };
+    // Built by calls, not a braced list: GCC 12 at -O3 warns (falsely) that a braced list's
+    // strings may be used uninitialised.
+    static const std::vector<Choice> table = [] {
+        std::vector<Choice> t;
+        auto add = [&t](Kind kind, const char* baseline, const char* label) {
+            WatchTarget w;
+            w.kind = kind;
+            w.baseline = baseline;
+            t.push_back({w, label});
+        };
+        add(Kind::Champion, "", "Champion");
+        add(Kind::Best, "", "Best of last generation");
+        add(Kind::Selected, "", "Selected in population");
+        add(Kind::Baseline, "gap", "Baseline: gap seeker (whole ring)");
+        add(Kind::Baseline, "side-aware", "Baseline: side-aware");
+        return t;
+    }();
     return table;
 }
 
