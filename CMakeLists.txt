@@ -18,6 +18,11 @@ if(SAMUEL_SANITIZE)
   add_compile_options(-fsanitize=${SAMUEL_SANITIZE} -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${SAMUEL_SANITIZE})
+  # Under ASan, Eigen stops trusting malloc's alignment and pads its allocations by hand, while
+  # Debian's libpagmo (not instrumented) frees them as plain malloc blocks: "bad-free" inside
+  # pagmo::cmaes::evolve. glibc's and ASan's malloc both align to 16 bytes, so keep Eigen's
+  # normal setting and the library's ABI.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 find_program(CCACHE_PROGRAM ccache)
