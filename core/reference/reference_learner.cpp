@@ -128,6 +128,11 @@ pagmo::algorithm loadAlgorithm(std::string text) {
         throw std::runtime_error("checkpoint: cmaes: not base64");
     std::string bytes(FromBase64(text.cbegin()), FromBase64(text.cend()));
     (void)pad;  // the decoder drops the partial byte the padding stood for
+    // Boost trusts the archive's own lengths: bytes that do not open with its signature (an
+    // 8-byte length, then "serialization::archive") make it ask for absurd amounts of memory.
+    static const std::string kSignature = "serialization::archive";
+    if (bytes.size() < 8 + kSignature.size() || bytes.compare(8, kSignature.size(), kSignature))
+        throw std::runtime_error("checkpoint: cmaes: not a Boost binary archive");
     std::istringstream ss(bytes);
     pagmo::algorithm a;
     boost::archive::binary_iarchive ia(ss);
