@@ -43,13 +43,19 @@ SensorArray::SensorArray(const Task& task, const Layout& layout, const Profile& 
     rayOnly_ = !sonar_.beam && !ir_.beam && profile.deterministic();
 }
 
-double SensorArray::cast(double x, double y, double dx, double dy, double* cosIncidence,
-                         double* reflectance) const {
-    // Walls: the ray starts inside the room and leaves through the nearest wall.
+// Walls: the ray starts inside the room and leaves through the nearest wall; hitX says
+// whether that wall's normal is along x. The one wall test of every cast.
+double SensorArray::wallExit(double x, double y, double dx, double dy, bool& hitX) const {
     const double tx = dx > 0 ? (task_.roomWidth - x) / dx : dx < 0 ? -x / dx : kInf;
     const double ty = dy > 0 ? (task_.roomHeight - y) / dy : dy < 0 ? -y / dy : kInf;
-    double best = std::max(0.0, std::min(tx, ty));
-    bool hitX = tx <= ty;  // normal along x
+    hitX = tx <= ty;
+    return std::max(0.0, std::min(tx, ty));
+}
+
+double SensorArray::cast(double x, double y, double dx, double dy, double* cosIncidence,
+                         double* reflectance) const {
+    bool hitX = false;  // normal along x
+    double best = wallExit(x, y, dx, dy, hitX);
     int hitBox = -1;
     const double ix = dx != 0 ? 1.0 / dx : kInf;
     const double iy = dy != 0 ? 1.0 / dy : kInf;
@@ -87,9 +93,8 @@ void SensorArray::placeBoxes(const Pose& pose) {
 // minimum, so the slab test needs no branches (and the compiler may vectorise it).
 double SensorArray::range(const Pose& pose, double dx, double dy) const {
     if (dx == 0 || dy == 0) return cast(pose.x, pose.y, dx, dy);  // slabs of zero width
-    const double tx = dx > 0 ? (task_.roomWidth - pose.x) / dx : -pose.x / dx;
-    const double ty = dy > 0 ? (task_.roomHeight - pose.y) / dy : -pose.y / dy;
-    double best = std::max(0.0, std::min(tx, ty));
+    bool hitX = false;
+    double best = wallExit(pose.x, pose.y, dx, dy, hitX);
     const double ix = 1.0 / dx, iy = 1.0 / dy;
     std::size_t i = 0;
 #if defined(__SSE2__)
@@ -127,10 +132,8 @@ double SensorArray::range(const Pose& pose, double dx, double dy) const {
 double SensorArray::castPlaced(const Pose& pose, double dx, double dy, double* cosIncidence,
                                double* reflectance) const {
     if (dx == 0 || dy == 0) return cast(pose.x, pose.y, dx, dy, cosIncidence, reflectance);
-    const double tx = dx > 0 ? (task_.roomWidth - pose.x) / dx : -pose.x / dx;
-    const double ty = dy > 0 ? (task_.roomHeight - pose.y) / dy : -pose.y / dy;
-    double best = std::max(0.0, std::min(tx, ty));
-    bool hitX = tx <= ty;
+    bool hitX = false;
+    double best = wallExit(pose.x, pose.y, dx, dy, hitX);
     int hitBox = -1;
     const double ix = 1.0 / dx, iy = 1.0 / dy;
     for (std::size_t i = 0; i < rx0_.size(); ++i) {

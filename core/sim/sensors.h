@@ -61,6 +61,7 @@ private:
     double readRing(const RangeSensorModel& m, const Beam& beam, const Pose& pose, double c,
                     double s, double maxRange, double minRange, bool ir);
     void placeBoxes(const Pose& pose);
+    double wallExit(double x, double y, double dx, double dy, bool& hitX) const;
     double range(const Pose& pose, double dx, double dy) const;
     double castPlaced(const Pose& pose, double dx, double dy, double* cosIncidence,
                       double* reflectance) const;
