@@ -9,7 +9,7 @@ add_executable(samuel
   cli/cmd_replay.cpp
   cli/trial_subject.cpp
 )
-target_include_directories(samuel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(samuel PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(samuel PRIVATE samuel_core CLI11::CLI11 samuel_warnings)
 # The version, from project(), only where it is printed (a global define would rebuild all).
 set_source_files_properties(cli/main.cpp studio/main_window_menus.cpp

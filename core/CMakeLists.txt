@@ -36,7 +36,8 @@ add_library(samuel_core STATIC
   reference/reference_learner.cpp
   reference/reference_run.cpp
 )
-target_include_directories(samuel_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# One include root: every include names its layer (core/…, app/…, editor/…, simview/…).
+target_include_directories(samuel_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(samuel_core PRIVATE SAMUEL_SOURCE_RESOURCES="${SAMUEL_RESOURCE_DIR}")
 target_link_libraries(samuel_core
   PUBLIC nlohmann_json::nlohmann_json

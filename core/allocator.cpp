@@ -1,5 +1,5 @@
 // Allocator settings: glibc's heap trimming off for simulation-heavy programs.
-#include "allocator.h"
+#include "core/allocator.h"
 
 #if __has_include(<malloc.h>)
 #include <malloc.h>

@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "config_reader.h"
+#include "core/config_reader.h"
 
 namespace samuel::core {
 

@@ -1,5 +1,5 @@
 // Reading a JSON object key by key, with errors that name the key.
-#include "config_reader.h"
+#include "core/config_reader.h"
 
 #include <algorithm>
 #include <cmath>

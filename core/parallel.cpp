@@ -1,5 +1,5 @@
 // The parallel loop (oneTBB) the learner and tests share.
-#include "parallel.h"
+#include "core/parallel.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/global_control.h>

@@ -1,5 +1,5 @@
 // Finding shipped resources; reading and atomically writing files.
-#include "resources.h"
+#include "core/resources.h"
 
 #include <unistd.h>
 

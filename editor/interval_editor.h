@@ -6,7 +6,7 @@
 #include <QVariantMap>
 #include <QWidget>
 
-#include "rules/attributes.h"
+#include "core/rules/attributes.h"
 
 class QCheckBox;
 class QDoubleSpinBox;

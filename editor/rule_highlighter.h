@@ -6,7 +6,7 @@
 #include <QTextCharFormat>
 #include <vector>
 
-#include "rules/rule_text.h"
+#include "core/rules/rule_text.h"
 
 namespace samuel::editor {
 

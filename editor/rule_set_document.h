@@ -8,7 +8,7 @@
 #include <QString>
 #include <vector>
 
-#include "rules/rule_text.h"
+#include "core/rules/rule_text.h"
 
 class QTextDocument;
 class QUndoStack;

@@ -5,7 +5,7 @@
 #include <QColor>
 #include <QFont>
 
-#include "rules/rule_text.h"
+#include "core/rules/rule_text.h"
 
 namespace samuel::editor {
 

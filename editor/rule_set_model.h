@@ -4,7 +4,7 @@
 
 #include <QAbstractTableModel>
 
-#include "rules/rule_set.h"
+#include "core/rules/rule_set.h"
 
 namespace samuel::editor {
 

@@ -6,8 +6,8 @@
 #include <QMimeData>
 #include <cmath>
 
+#include "core/rules/rule_text.h"
 #include "editor/rule_set_document.h"
-#include "rules/rule_text.h"
 
 namespace samuel::editor {
 

@@ -5,7 +5,7 @@
 
 #include <QAbstractTableModel>
 
-#include "rules/attributes.h"
+#include "core/rules/attributes.h"
 
 namespace samuel::core {
 struct Condition;

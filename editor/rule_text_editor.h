@@ -6,7 +6,7 @@
 #include <QWidget>
 #include <vector>
 
-#include "rules/rule_text.h"
+#include "core/rules/rule_text.h"
 
 class QListWidget;
 class QPlainTextEdit;

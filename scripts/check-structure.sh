@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The structure's checkable facts (issue #14), as a test: no source file over 15 KB; no function
 # in core/ over 60 lines (universal-ctags measures them); population.h and learner.h do not
-# include experiment.h (the learner does not depend on the file format).
+# include experiment.h (the learner does not depend on the file format); one include root, so
+# every project include names its layer (core/, app/, editor/, simview/, tests/).
 #   scripts/check-structure.sh [ROOT]
 set -euo pipefail
 root="${1:-$(dirname "$0")/..}"
@@ -19,7 +20,11 @@ done < <(ctags --fields=+ne --c++-kinds=f -o - -R core 2>/dev/null |
                      if ($i ~ /^end:/) e = substr($i, 5) }
                      if (l != "" && e != "" && e - l + 1 > 60) print e - l + 1, $2, $1}')
 for h in core/learn/population.h core/learn/learner.h; do
-  if grep -q '#include "learn/experiment.h"' "$h"; then echo "$h includes experiment.h"; status=1; fi
+  if grep -q '#include "core/learn/experiment.h"' "$h"; then echo "$h includes experiment.h"; status=1; fi
 done
-[[ $status -eq 0 ]] && echo "check-structure: files under 15 KB, core functions under 60 lines, learner apart from the file format"
+while read -r hit; do
+  echo "include without its layer: $hit"; status=1
+done < <(grep -rnE '^#include "' app core simview editor tests --include='*.cpp' --include='*.h' |
+         grep -vE '#include "(core|app|editor|simview|tests)/|#include "[^"/]+\.moc"')
+[[ $status -eq 0 ]] && echo "check-structure: files under 15 KB, core functions under 60 lines, learner apart from the file format, one include root"
 exit $status

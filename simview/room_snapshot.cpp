@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-#include "sim/units.h"
+#include "core/sim/units.h"
 
 namespace samuel::simview {
 

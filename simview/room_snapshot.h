@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim/episode.h"
-#include "sim/task.h"
+#include "core/sim/episode.h"
+#include "core/sim/task.h"
 
 namespace samuel::simview {
 

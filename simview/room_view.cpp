@@ -7,9 +7,9 @@
 #include <QWheelEvent>
 #include <cmath>
 
-#include "sim/layout.h"
-#include "sim/sensors.h"
-#include "sim/units.h"
+#include "core/sim/layout.h"
+#include "core/sim/sensors.h"
+#include "core/sim/units.h"
 
 namespace samuel::simview {
 

@@ -6,7 +6,7 @@ set(SAMUEL_TEST_ENV "SAMUEL_RESOURCES=${SAMUEL_RESOURCE_DIR}" "QT_QPA_PLATFORM=o
 function(samuel_add_test name source)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE ${ARGN} Qt6::Test samuel_warnings)
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "${SAMUEL_TEST_ENV}")
 endfunction()

@@ -11,18 +11,18 @@
 
 #include <filesystem>
 
-#include "cli/commands.h"
-#include "learn/experiment.h"
-#include "learn/learner.h"
-#include "learn/run_directory.h"
-#include "learn/trials.h"
-#include "random.h"
-#include "resources.h"
-#include "rules/rule_text.h"
-#include "sim/episode.h"
-#include "sim/layout.h"
-#include "sim/sensors.h"
-#include "sim/units.h"
+#include "app/cli/commands.h"
+#include "core/learn/experiment.h"
+#include "core/learn/learner.h"
+#include "core/learn/run_directory.h"
+#include "core/learn/trials.h"
+#include "core/random.h"
+#include "core/resources.h"
+#include "core/rules/rule_text.h"
+#include "core/sim/episode.h"
+#include "core/sim/layout.h"
+#include "core/sim/sensors.h"
+#include "core/sim/units.h"
 
 namespace samuel::app::cli {
 

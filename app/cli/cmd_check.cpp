@@ -1,8 +1,8 @@
 // samuel check: rule files validated, errors as file:line:column.
 #include <iostream>
 
-#include "cli/commands.h"
-#include "rules/rule_text.h"
+#include "app/cli/commands.h"
+#include "core/rules/rule_text.h"
 
 namespace samuel::app::cli {
 

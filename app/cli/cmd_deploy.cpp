@@ -5,11 +5,11 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "app/cli/commands.h"
 #include "app/robot/robot_client.h"
-#include "cli/commands.h"
-#include "learn/trials.h"
-#include "rules/rule_text.h"
-#include "sim/profile.h"
+#include "core/learn/trials.h"
+#include "core/rules/rule_text.h"
+#include "core/sim/profile.h"
 
 namespace samuel::app::cli {
 

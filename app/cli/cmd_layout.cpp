@@ -2,8 +2,8 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "cli/commands.h"
-#include "sim/layout.h"
+#include "app/cli/commands.h"
+#include "core/sim/layout.h"
 
 namespace samuel::app::cli {
 

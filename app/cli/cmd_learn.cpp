@@ -5,10 +5,10 @@
 #include <cstdio>
 #include <iostream>
 
-#include "cli/commands.h"
-#include "learn/run_directory.h"
-#include "reference/reference_run.h"
-#include "rules/rule_text.h"
+#include "app/cli/commands.h"
+#include "core/learn/run_directory.h"
+#include "core/reference/reference_run.h"
+#include "core/rules/rule_text.h"
 
 namespace samuel::app::cli {
 

@@ -3,11 +3,11 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "cli/commands.h"
-#include "cli/trial_subject.h"
-#include "learn/trials.h"
-#include "rules/rule_text.h"
-#include "sim/units.h"
+#include "app/cli/commands.h"
+#include "app/cli/trial_subject.h"
+#include "core/learn/trials.h"
+#include "core/rules/rule_text.h"
+#include "core/sim/units.h"
 
 namespace samuel::app::cli {
 

@@ -3,10 +3,10 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "cli/commands.h"
-#include "cli/trial_subject.h"
-#include "learn/trials.h"
-#include "parallel.h"
+#include "app/cli/commands.h"
+#include "app/cli/trial_subject.h"
+#include "core/learn/trials.h"
+#include "core/parallel.h"
 
 namespace samuel::app::cli {
 

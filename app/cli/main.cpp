@@ -4,9 +4,9 @@
 #include <map>
 #include <string>
 
-#include "allocator.h"
-#include "cli/commands.h"
-#include "resources.h"
+#include "app/cli/commands.h"
+#include "core/allocator.h"
+#include "core/resources.h"
 
 int main(int argc, char** argv) {
     samuel::core::keepFreedMemory();  // before any thread: episodes reuse freed pages

@@ -1,11 +1,11 @@
 // What samuel test and replay run: a rule set, a baseline controller or a policy.
-#include "cli/trial_subject.h"
+#include "app/cli/trial_subject.h"
 
 #include <stdexcept>
 
-#include "learn/experiment.h"
-#include "rules/rule_text.h"
-#include "sim/baselines.h"
+#include "core/learn/experiment.h"
+#include "core/rules/rule_text.h"
+#include "core/sim/baselines.h"
 
 namespace samuel::app::cli {
 

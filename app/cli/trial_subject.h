@@ -6,11 +6,11 @@
 #include <optional>
 #include <string>
 
-#include "learn/interpreter.h"
-#include "learn/trials.h"
-#include "reference/mlp_policy.h"
-#include "sim/profile.h"
-#include "sim/task.h"
+#include "core/learn/interpreter.h"
+#include "core/learn/trials.h"
+#include "core/reference/mlp_policy.h"
+#include "core/sim/profile.h"
+#include "core/sim/task.h"
 
 namespace samuel::app::cli {
 

@@ -11,8 +11,8 @@
 #include <memory>
 #include <optional>
 
-#include "learn/interpreter.h"
-#include "robot/messages.h"
+#include "core/learn/interpreter.h"
+#include "core/robot/messages.h"
 
 class QWebSocket;
 

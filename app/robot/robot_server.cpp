@@ -8,7 +8,7 @@
 #include <cstdlib>
 
 #include "app/robot/rosauth.h"
-#include "sim/sensors.h"
+#include "core/sim/sensors.h"
 
 namespace samuel::app {
 

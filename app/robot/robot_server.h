@@ -13,7 +13,7 @@
 #include <memory>
 #include <string>
 
-#include "robot/stand_in.h"
+#include "core/robot/stand_in.h"
 
 class QWebSocket;
 class QWebSocketServer;

@@ -6,9 +6,9 @@
 #include <csignal>
 #include <cstdio>
 
-#include "allocator.h"
 #include "app/robot/robot_server.h"
-#include "sim/profile.h"
+#include "core/allocator.h"
+#include "core/sim/profile.h"
 
 int main(int argc, char** argv) {
     samuel::core::keepFreedMemory();  // before any thread: episodes reuse freed pages

@@ -22,8 +22,8 @@
 #include <nlohmann/json.hpp>
 
 #include "app/studio/chart_export.h"
-#include "learn/run_directory.h"
-#include "resources.h"
+#include "core/learn/run_directory.h"
+#include "core/resources.h"
 
 namespace samuel::app {
 

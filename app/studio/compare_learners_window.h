@@ -6,7 +6,7 @@
 #include <QWidget>
 #include <vector>
 
-#include "learn/learner.h"
+#include "core/learn/learner.h"
 
 class QChartView;
 class QComboBox;

@@ -20,9 +20,9 @@
 #include <QVBoxLayout>
 
 #include "app/studio/playback_bar.h"
+#include "core/learn/trials.h"
+#include "core/sim/baselines.h"
 #include "editor/rule_set_model.h"
-#include "learn/trials.h"
-#include "sim/baselines.h"
 #include "simview/room_view.h"
 
 namespace samuel::app {

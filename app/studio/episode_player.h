@@ -10,9 +10,9 @@
 #include <utility>
 
 #include "app/studio/watch_target.h"
-#include "learn/experiment.h"
-#include "reference/mlp_policy.h"
-#include "sim/episode.h"
+#include "core/learn/experiment.h"
+#include "core/reference/mlp_policy.h"
+#include "core/sim/episode.h"
 
 class QLabel;
 class QSpinBox;

@@ -14,7 +14,7 @@
 #include <QVBoxLayout>
 #include <nlohmann/json.hpp>
 
-#include "resources.h"
+#include "core/resources.h"
 
 namespace samuel::app {
 namespace {

@@ -5,7 +5,7 @@
 #include <QDialog>
 #include <filesystem>
 
-#include "learn/experiment.h"
+#include "core/learn/experiment.h"
 
 class QCheckBox;
 class QComboBox;

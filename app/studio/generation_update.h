@@ -5,7 +5,7 @@
 #include <QMetaType>
 #include <vector>
 
-#include "learn/learner.h"
+#include "core/learn/learner.h"
 
 namespace samuel::app {
 

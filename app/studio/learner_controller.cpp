@@ -9,8 +9,8 @@
 #include <chrono>
 #include <optional>
 
-#include "learn/run_directory.h"
-#include "reference/reference_run.h"
+#include "core/learn/run_directory.h"
+#include "core/reference/reference_run.h"
 
 namespace samuel::app {
 

@@ -9,7 +9,7 @@
 #include <memory>
 
 #include "app/studio/generation_update.h"
-#include "learn/experiment.h"
+#include "core/learn/experiment.h"
 
 namespace samuel::app {
 

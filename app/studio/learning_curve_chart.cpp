@@ -11,7 +11,7 @@
 #include <QValueAxis>
 
 #include "app/studio/chart_export.h"
-#include "learn/run_directory.h"
+#include "core/learn/run_directory.h"
 
 namespace samuel::app {
 

@@ -7,7 +7,7 @@
 #include <QTimer>
 #include <vector>
 
-#include "learn/learner.h"
+#include "core/learn/learner.h"
 
 class QLineSeries;
 class QScatterSeries;

@@ -11,12 +11,12 @@
 #include <QTimer>
 #include <cstdio>
 
-#include "allocator.h"
 #include "app/studio/compare_learners_window.h"
 #include "app/studio/learning_curve_chart.h"
 #include "app/studio/main_window.h"
 #include "app/studio/rule_editor_window.h"
 #include "app/studio/test_drive_panel.h"
+#include "core/allocator.h"
 
 int main(int argc, char** argv) {
     samuel::core::keepFreedMemory();  // before any thread: episodes reuse freed pages

@@ -9,7 +9,7 @@
 #include "app/studio/background_thread.h"
 #include "app/studio/learner_controller.h"
 #include "app/studio/watch_target.h"
-#include "learn/experiment.h"
+#include "core/learn/experiment.h"
 
 class QAction;
 class QLabel;

@@ -45,8 +45,8 @@
 #include "app/studio/rule_editor_window.h"
 #include "app/studio/rule_reference_dialog.h"
 #include "app/studio/seed_composer.h"
-#include "resources.h"
-#include "rules/rule_text.h"
+#include "core/resources.h"
+#include "core/rules/rule_text.h"
 #include "simview/room_view.h"
 
 namespace samuel::app {

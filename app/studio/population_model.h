@@ -4,7 +4,7 @@
 #include <QAbstractTableModel>
 #include <vector>
 
-#include "learn/learner.h"
+#include "core/learn/learner.h"
 
 namespace samuel::app {
 

@@ -17,9 +17,9 @@
 #include <cmath>
 
 #include "app/robot/robot_client.h"
-#include "learn/trials.h"
-#include "robot/messages.h"
-#include "sim/layout.h"
+#include "core/learn/trials.h"
+#include "core/robot/messages.h"
+#include "core/sim/layout.h"
 #include "simview/room_view.h"
 
 namespace samuel::app {

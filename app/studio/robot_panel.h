@@ -5,9 +5,9 @@
 #include <QWidget>
 #include <functional>
 
-#include "rules/rule_set.h"
-#include "sim/episode.h"
-#include "sim/task.h"
+#include "core/rules/rule_set.h"
+#include "core/sim/episode.h"
+#include "core/sim/task.h"
 
 class QCheckBox;
 class QLabel;

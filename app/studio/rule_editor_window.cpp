@@ -17,10 +17,10 @@
 
 #include "app/studio/rule_reference_dialog.h"
 #include "app/studio/test_drive_panel.h"
+#include "core/resources.h"
 #include "editor/rule_set_document.h"
 #include "editor/rule_table_view.h"
 #include "editor/rule_text_editor.h"
-#include "resources.h"
 
 namespace samuel::app {
 

@@ -6,8 +6,8 @@
 #include <QMainWindow>
 #include <functional>
 
-#include "learn/experiment.h"
-#include "rules/rule_set.h"
+#include "core/learn/experiment.h"
+#include "core/rules/rule_set.h"
 
 class QTabWidget;
 

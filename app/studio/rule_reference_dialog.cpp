@@ -4,7 +4,7 @@
 #include <QTextBrowser>
 #include <QVBoxLayout>
 
-#include "rules/attributes.h"
+#include "core/rules/attributes.h"
 
 namespace samuel::app {
 

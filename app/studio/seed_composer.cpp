@@ -11,10 +11,10 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
-#include "learn/learner.h"
-#include "learn/population.h"
-#include "resources.h"
-#include "rules/rule_text.h"
+#include "core/learn/learner.h"
+#include "core/learn/population.h"
+#include "core/resources.h"
+#include "core/rules/rule_text.h"
 
 namespace samuel::app {
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "app/studio/background_thread.h"
-#include "learn/experiment.h"
+#include "core/learn/experiment.h"
 
 class QLabel;
 class QListWidget;

@@ -3,7 +3,7 @@
 
 #include <QHeaderView>
 
-#include "rules/attributes.h"
+#include "core/rules/attributes.h"
 
 namespace samuel::app {
 

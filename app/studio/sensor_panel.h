@@ -3,7 +3,7 @@
 
 #include <QTableWidget>
 
-#include "sim/episode.h"
+#include "core/sim/episode.h"
 
 namespace samuel::app {
 

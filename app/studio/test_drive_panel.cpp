@@ -13,8 +13,8 @@
 #include <QTimer>
 #include <QVBoxLayout>
 
-#include "learn/interpreter.h"
-#include "learn/trials.h"
+#include "core/learn/interpreter.h"
+#include "core/learn/trials.h"
 #include "simview/room_snapshot.h"
 #include "simview/room_view.h"
 

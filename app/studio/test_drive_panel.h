@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "app/studio/background_thread.h"
-#include "learn/experiment.h"
-#include "rules/rule_set.h"
-#include "sim/episode.h"
+#include "core/learn/experiment.h"
+#include "core/rules/rule_set.h"
+#include "core/sim/episode.h"
 
 class QLabel;
 class QProgressBar;

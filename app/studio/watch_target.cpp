@@ -1,7 +1,7 @@
 // What the room view shows: the Watch box's choices, their labels and the --watch syntax.
 #include "app/studio/watch_target.h"
 
-#include "sim/baselines.h"
+#include "core/sim/baselines.h"
 
 namespace samuel::app {
 

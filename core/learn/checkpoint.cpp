@@ -2,9 +2,9 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "learn/experiment.h"
-#include "learn/learner.h"
-#include "rules/rule_text.h"
+#include "core/learn/experiment.h"
+#include "core/learn/learner.h"
+#include "core/rules/rule_text.h"
 
 namespace samuel::core {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
-#include "learn/population.h"
+#include "core/learn/population.h"
 
 namespace samuel::core {
 

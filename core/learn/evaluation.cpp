@@ -1,6 +1,6 @@
 // Evaluation: folding a rule set's trials into its member (fitness, profit sharing, rule
 // counters, activity, and the evidence the operators read).
-#include "learn/population.h"
+#include "core/learn/population.h"
 
 namespace samuel::core {
 

@@ -1,11 +1,11 @@
 // The experiment file format: one key table per section, read and written.
-#include "learn/experiment.h"
+#include "core/learn/experiment.h"
 
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "config_keys.h"
-#include "resources.h"
+#include "core/config_keys.h"
+#include "core/resources.h"
 
 namespace samuel::core {
 

@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <nlohmann/json_fwd.hpp>
 
-#include "config_reader.h"
-#include "learn/settings.h"
+#include "core/config_reader.h"
+#include "core/learn/settings.h"
 
 namespace samuel::core {
 

@@ -1,5 +1,5 @@
 // The interpreter: match, bid, resolve conflicts, and profit sharing.
-#include "learn/interpreter.h"
+#include "core/learn/interpreter.h"
 
 #include <algorithm>
 #include <cmath>

@@ -6,9 +6,9 @@
 #include <optional>
 #include <vector>
 
-#include "random.h"
-#include "rules/rule_set.h"
-#include "sim/episode.h"
+#include "core/random.h"
+#include "core/rules/rule_set.h"
+#include "core/sim/episode.h"
 
 namespace samuel::core {
 

@@ -1,13 +1,13 @@
 // Interventions: their JSON form, checked entry by entry.
-#include "learn/intervention.h"
+#include "core/learn/intervention.h"
 
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 
-#include "learn/population.h"
-#include "rules/rule_text.h"
+#include "core/learn/population.h"
+#include "core/rules/rule_text.h"
 
 namespace samuel::core {
 

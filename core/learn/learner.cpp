@@ -1,14 +1,14 @@
 // The learner: one generation as evaluation, record, Figure-2 point and breeding.
-#include "learn/learner.h"
+#include "core/learn/learner.h"
 
 #include <algorithm>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <stdexcept>
 
-#include "parallel.h"
-#include "rules/rule_text.h"
-#include "sim/baselines.h"
+#include "core/parallel.h"
+#include "core/rules/rule_text.h"
+#include "core/sim/baselines.h"
 
 namespace samuel::core {
 

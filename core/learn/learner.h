@@ -13,11 +13,11 @@
 #include <string>
 #include <vector>
 
-#include "learn/intervention.h"
-#include "learn/ledger.h"
-#include "learn/population.h"
-#include "learn/protocol.h"
-#include "learn/settings.h"
+#include "core/learn/intervention.h"
+#include "core/learn/ledger.h"
+#include "core/learn/population.h"
+#include "core/learn/protocol.h"
+#include "core/learn/settings.h"
 
 namespace samuel::core {
 

@@ -1,12 +1,12 @@
 // The learner's instruments: operator ledger, lineage and the strength check.
-#include "learn/ledger.h"
+#include "core/learn/ledger.h"
 
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "rules/rule_text.h"
+#include "core/rules/rule_text.h"
 
 namespace samuel::core {
 

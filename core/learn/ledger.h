@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "learn/population.h"
+#include "core/learn/population.h"
 
 namespace samuel::core {
 

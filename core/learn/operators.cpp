@@ -1,5 +1,5 @@
 // The rule operators of SAMUEL-97 (spec §6.3): each makes a changed copy of a rule.
-#include "learn/operators.h"
+#include "core/learn/operators.h"
 
 #include <algorithm>
 #include <cmath>

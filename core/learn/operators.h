@@ -6,9 +6,9 @@
 #include <optional>
 #include <vector>
 
-#include "random.h"
-#include "rules/intervals.h"
-#include "rules/rule_set.h"
+#include "core/random.h"
+#include "core/rules/intervals.h"
+#include "core/rules/rule_set.h"
 
 namespace samuel::core {
 

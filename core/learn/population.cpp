@@ -1,13 +1,13 @@
 // Breeding a generation (selection, elitism, crossover, rule operators, deletion) and the
 // heterogeneous initial population (spec §6).
-#include "learn/population.h"
+#include "core/learn/population.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 
-#include "learn/operators.h"
-#include "learn/selection.h"
+#include "core/learn/operators.h"
+#include "core/learn/selection.h"
 
 namespace samuel::core {
 

@@ -4,9 +4,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "learn/settings.h"
-#include "learn/trials.h"
-#include "rules/rule_set.h"
+#include "core/learn/settings.h"
+#include "core/learn/trials.h"
+#include "core/rules/rule_set.h"
 
 namespace samuel::core {
 

@@ -1,9 +1,9 @@
 // The measurement protocol: test trials, baselines and the Figure-2 point (spec §7).
-#include "learn/protocol.h"
+#include "core/learn/protocol.h"
 
-#include "learn/interpreter.h"
-#include "parallel.h"
-#include "sim/baselines.h"
+#include "core/learn/interpreter.h"
+#include "core/parallel.h"
+#include "core/sim/baselines.h"
 
 namespace samuel::core {
 

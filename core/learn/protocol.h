@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "learn/settings.h"
-#include "learn/trials.h"
-#include "random.h"
-#include "rules/rule_set.h"
+#include "core/learn/settings.h"
+#include "core/learn/trials.h"
+#include "core/random.h"
+#include "core/rules/rule_set.h"
 
 namespace samuel::core {
 

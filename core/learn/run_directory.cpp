@@ -1,5 +1,5 @@
 // The run directory: curve, champion, instruments, checkpoint and log files.
-#include "learn/run_directory.h"
+#include "core/learn/run_directory.h"
 
 #include <algorithm>
 #include <charconv>
@@ -11,9 +11,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "learn/experiment.h"
-#include "resources.h"
-#include "rules/rule_text.h"
+#include "core/learn/experiment.h"
+#include "core/resources.h"
+#include "core/rules/rule_text.h"
 
 namespace samuel::core {
 

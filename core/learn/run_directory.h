@@ -13,7 +13,7 @@
 #include <nlohmann/json_fwd.hpp>
 #include <string>
 
-#include "learn/learner.h"
+#include "core/learn/learner.h"
 
 namespace samuel::core {
 

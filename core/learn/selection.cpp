@@ -1,5 +1,5 @@
 // Selection: the moving baseline, proportional and ranking weights, SUS.
-#include "learn/selection.h"
+#include "core/learn/selection.h"
 
 #include <algorithm>
 #include <cmath>

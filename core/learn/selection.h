@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "random.h"
+#include "core/random.h"
 
 namespace samuel::core {
 

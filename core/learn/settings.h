@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "learn/interpreter.h"
-#include "reference/reference_settings.h"
-#include "sim/profile.h"
-#include "sim/task.h"
+#include "core/learn/interpreter.h"
+#include "core/reference/reference_settings.h"
+#include "core/sim/profile.h"
+#include "core/sim/task.h"
 
 namespace samuel::core {
 

@@ -1,5 +1,5 @@
 // Trials: the one place a trial becomes an episode, and their summaries.
-#include "learn/trials.h"
+#include "core/learn/trials.h"
 
 namespace samuel::core {
 

@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "learn/interpreter.h"
-#include "random.h"
-#include "sim/episode.h"
+#include "core/learn/interpreter.h"
+#include "core/random.h"
+#include "core/sim/episode.h"
 
 namespace samuel::core {
 

@@ -5,8 +5,8 @@
 #include <numeric>
 #include <optional>
 
-#include "learn/operators.h"
-#include "learn/population.h"
+#include "core/learn/operators.h"
+#include "core/learn/population.h"
 
 namespace samuel::core {
 

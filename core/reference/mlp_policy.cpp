@@ -1,5 +1,5 @@
 /// The reference learner's policy: network evaluation and the policy file format.
-#include "reference/mlp_policy.h"
+#include "core/reference/mlp_policy.h"
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "resources.h"
+#include "core/resources.h"
 
 namespace samuel::core {
 

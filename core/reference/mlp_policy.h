@@ -10,8 +10,8 @@
 #include <string_view>
 #include <vector>
 
-#include "reference/reference_settings.h"
-#include "sim/episode.h"
+#include "core/reference/reference_settings.h"
+#include "core/sim/episode.h"
 
 namespace samuel::core {
 

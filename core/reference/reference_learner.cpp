@@ -1,5 +1,5 @@
 /// The reference learner: pagmo2's CMA-ES over MLP weights, one iteration per generation.
-#include "reference/reference_learner.h"
+#include "core/reference/reference_learner.h"
 
 #include <algorithm>
 #include <boost/archive/binary_iarchive.hpp>
@@ -18,7 +18,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "parallel.h"
+#include "core/parallel.h"
 
 namespace samuel::core {
 

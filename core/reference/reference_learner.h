@@ -10,9 +10,9 @@
 #include <optional>
 #include <vector>
 
-#include "learn/experiment.h"
-#include "learn/learner.h"
-#include "reference/mlp_policy.h"
+#include "core/learn/experiment.h"
+#include "core/learn/learner.h"
+#include "core/reference/mlp_policy.h"
 
 namespace samuel::core {
 

@@ -1,9 +1,9 @@
 /// The reference learner's run directory, on RunDirectory's shared writers.
-#include "reference/reference_run.h"
+#include "core/reference/reference_run.h"
 
 #include <nlohmann/json.hpp>
 
-#include "resources.h"
+#include "core/resources.h"
 
 namespace samuel::core {
 

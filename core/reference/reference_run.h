@@ -5,8 +5,8 @@
 
 #include <filesystem>
 
-#include "learn/run_directory.h"
-#include "reference/reference_learner.h"
+#include "core/learn/run_directory.h"
+#include "core/reference/reference_learner.h"
 
 namespace samuel::core {
 

@@ -1,11 +1,11 @@
 // rosbridge v2 frames and ROS messages of the robot link: decoding with reasons, encoding.
-#include "robot/messages.h"
+#include "core/robot/messages.h"
 
 #include <algorithm>
 #include <cmath>
 #include <utility>
 
-#include "sim/units.h"
+#include "core/sim/units.h"
 
 namespace samuel::core::robot {
 

@@ -15,9 +15,9 @@
 #include <string>
 #include <string_view>
 
-#include "sim/episode.h"
-#include "sim/sensors.h"
-#include "sim/task.h"
+#include "core/sim/episode.h"
+#include "core/sim/sensors.h"
+#include "core/sim/task.h"
 
 namespace samuel::core::robot {
 

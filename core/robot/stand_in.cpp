@@ -1,5 +1,5 @@
 // The robot stand-in: a simulated Nomad 200 with a base's safety (clamp, watchdog, e-stop).
-#include "robot/stand_in.h"
+#include "core/robot/stand_in.h"
 
 #include <algorithm>
 #include <cmath>

@@ -8,11 +8,11 @@
 #include <memory>
 #include <optional>
 
-#include "random.h"
-#include "robot/messages.h"
-#include "sim/layout.h"
-#include "sim/profile.h"
-#include "sim/world.h"
+#include "core/random.h"
+#include "core/robot/messages.h"
+#include "core/sim/layout.h"
+#include "core/sim/profile.h"
+#include "core/sim/world.h"
 
 namespace samuel::core::robot {
 

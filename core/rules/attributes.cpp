@@ -1,5 +1,5 @@
 // The attribute table: every sensor and action with its range, unit and grid.
-#include "rules/attributes.h"
+#include "core/rules/attributes.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 // Interval geometry on the attribute grid: cyclic spans unwrapped and back, snapping to the
 // grid, random grid values.
-#include "rules/intervals.h"
+#include "core/rules/intervals.h"
 
 #include <algorithm>
 #include <cmath>

@@ -2,9 +2,9 @@
 /// Interval geometry on the attribute grid (spec §5): the operators widen, narrow and move
 /// conditions with these, so cyclic attributes (bearing) and grid snapping are handled once.
 
-#include "random.h"
-#include "rules/attributes.h"
-#include "rules/rule_set.h"
+#include "core/random.h"
+#include "core/rules/attributes.h"
+#include "core/rules/rule_set.h"
 
 namespace samuel::core {
 

@@ -5,7 +5,7 @@
 #include <string_view>
 #include <vector>
 
-#include "rules/rule_text.h"
+#include "core/rules/rule_text.h"
 
 namespace samuel::core::detail {
 

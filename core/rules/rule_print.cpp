@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "rules/rule_text.h"
+#include "core/rules/rule_text.h"
 
 namespace samuel::core {
 

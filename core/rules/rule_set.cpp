@@ -1,5 +1,5 @@
 // Rules and rule sets: conditions, statistics, behaviour equality.
-#include "rules/rule_set.h"
+#include "core/rules/rule_set.h"
 
 #include <algorithm>
 

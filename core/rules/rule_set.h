@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "rules/attributes.h"
+#include "core/rules/attributes.h"
 
 namespace samuel::core {
 

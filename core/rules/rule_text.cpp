@@ -1,5 +1,5 @@
 // The rule language's parser: tokens to rules, with positioned diagnostics.
-#include "rules/rule_text.h"
+#include "core/rules/rule_text.h"
 
 #include <algorithm>
 #include <cctype>
@@ -9,7 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "rules/rule_lexer.h"
+#include "core/rules/rule_lexer.h"
 
 namespace samuel::core {
 

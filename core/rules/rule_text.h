@@ -12,8 +12,8 @@
 #include <string_view>
 #include <vector>
 
-#include "rules/attributes.h"
-#include "rules/rule_set.h"
+#include "core/rules/attributes.h"
+#include "core/rules/rule_set.h"
 
 namespace samuel::core {
 

@@ -1,5 +1,5 @@
 // Hand-coded reactive controllers, the baselines of the chart and the results.
-#include "sim/baselines.h"
+#include "core/sim/baselines.h"
 
 #include <algorithm>
 #include <cmath>

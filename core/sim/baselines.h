@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "sim/episode.h"
+#include "core/sim/episode.h"
 
 namespace samuel::core {
 

@@ -1,13 +1,13 @@
 // One episode: sense, decide, drive, until success, collision or timeout.
-#include "sim/episode.h"
+#include "core/sim/episode.h"
 
 #include <algorithm>
 #include <cmath>
 #include <optional>
 
-#include "random.h"
-#include "sim/units.h"
-#include "sim/world.h"
+#include "core/random.h"
+#include "core/sim/units.h"
+#include "core/sim/world.h"
 
 namespace samuel::core {
 

@@ -5,11 +5,11 @@
 #include <string_view>
 #include <vector>
 
-#include "rules/attributes.h"
-#include "sim/layout.h"
-#include "sim/profile.h"
-#include "sim/sensors.h"
-#include "sim/task.h"
+#include "core/rules/attributes.h"
+#include "core/sim/layout.h"
+#include "core/sim/profile.h"
+#include "core/sim/sensors.h"
+#include "core/sim/task.h"
 
 namespace samuel::core {
 

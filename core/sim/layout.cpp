@@ -1,10 +1,10 @@
 // Obstacle layouts: boxes in five overlapping regions, drawn from a seed.
-#include "sim/layout.h"
+#include "core/sim/layout.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "random.h"
+#include "core/random.h"
 
 namespace samuel::core {
 

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim/task.h"
+#include "core/sim/task.h"
 
 namespace samuel::core {
 

@@ -1,13 +1,13 @@
 // Simulation profiles: read and written through one key table.
-#include "sim/profile.h"
+#include "core/sim/profile.h"
 
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "config_keys.h"
-#include "resources.h"
+#include "core/config_keys.h"
+#include "core/resources.h"
 
 namespace samuel::core {
 

@@ -4,7 +4,7 @@
 #include <nlohmann/json_fwd.hpp>
 #include <string>
 
-#include "config_reader.h"
+#include "core/config_reader.h"
 
 namespace samuel::core {
 

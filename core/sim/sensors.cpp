@@ -1,5 +1,5 @@
 // The sonar, infrared and tactile rings: ray and beam models, noise, dropout.
-#include "sim/sensors.h"
+#include "core/sim/sensors.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,8 +9,8 @@
 #include <emmintrin.h>
 #endif
 
-#include "random.h"
-#include "sim/units.h"
+#include "core/random.h"
+#include "core/sim/units.h"
 
 namespace samuel::core {
 

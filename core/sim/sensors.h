@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "rules/attributes.h"
-#include "sim/layout.h"
-#include "sim/profile.h"
+#include "core/rules/attributes.h"
+#include "core/sim/layout.h"
+#include "core/sim/profile.h"
 
 namespace samuel::core {
 

@@ -1,12 +1,12 @@
 // The robot and the room in Box2D: driving, sub-steps, contacts, and open floor without it.
-#include "sim/world.h"
+#include "core/sim/world.h"
 
 #include <box2d/box2d.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "sim/units.h"
+#include "core/sim/units.h"
 
 namespace samuel::core {
 

@@ -8,9 +8,9 @@
 #include <memory>
 #include <vector>
 
-#include "sim/layout.h"
-#include "sim/profile.h"
-#include "sim/sensors.h"
+#include "core/sim/layout.h"
+#include "core/sim/profile.h"
+#include "core/sim/sensors.h"
 
 class b2World;
 class b2Body;

@@ -9,9 +9,9 @@
 
 #include "app/studio/compare_learners_window.h"
 #include "app/studio/main_window.h"
-#include "learn/run_directory.h"
-#include "reference/reference_run.h"
-#include "small_experiment.h"
+#include "core/learn/run_directory.h"
+#include "core/reference/reference_run.h"
+#include "tests/support/small_experiment.h"
 
 using namespace samuel;
 

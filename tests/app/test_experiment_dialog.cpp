@@ -6,7 +6,7 @@
 #include <QtTest>
 
 #include "app/studio/experiment_dialog.h"
-#include "small_experiment.h"
+#include "tests/support/small_experiment.h"
 
 using namespace samuel;
 

@@ -23,13 +23,13 @@
 #include "app/studio/population_model.h"
 #include "app/studio/rule_editor_window.h"
 #include "app/studio/seed_composer.h"
+#include "core/learn/run_directory.h"
+#include "core/resources.h"
+#include "core/rules/rule_text.h"
+#include "core/sim/baselines.h"
 #include "editor/rule_set_document.h"
 #include "editor/rule_table_view.h"
-#include "learn/run_directory.h"
-#include "resources.h"
-#include "rules/rule_text.h"
-#include "sim/baselines.h"
-#include "small_experiment.h"
+#include "tests/support/small_experiment.h"
 
 using namespace samuel;
 

@@ -4,7 +4,7 @@
 #include <QtTest>
 
 #include "app/studio/learning_curve_chart.h"
-#include "learn/run_directory.h"
+#include "core/learn/run_directory.h"
 
 using namespace samuel;
 

@@ -9,10 +9,10 @@
 #include "app/robot/robot_client.h"
 #include "app/robot/robot_server.h"
 #include "app/studio/robot_panel.h"
-#include "resources.h"
-#include "robot/messages.h"
-#include "rules/rule_text.h"
-#include "sim/profile.h"
+#include "core/resources.h"
+#include "core/robot/messages.h"
+#include "core/rules/rule_text.h"
+#include "core/sim/profile.h"
 #include "simview/room_view.h"
 
 using namespace samuel;

@@ -15,16 +15,16 @@
 #include "app/studio/rule_editor_window.h"
 #include "app/studio/rule_reference_dialog.h"
 #include "app/studio/test_drive_panel.h"
+#include "core/learn/experiment.h"
+#include "core/learn/learner.h"
+#include "core/resources.h"
+#include "core/rules/rule_text.h"
 #include "editor/interval_editor.h"
 #include "editor/rule_set_document.h"
 #include "editor/rule_table_model.h"
 #include "editor/rule_table_view.h"
 #include "editor/rule_text_editor.h"
-#include "learn/experiment.h"
-#include "learn/learner.h"
-#include "resources.h"
-#include "rules/rule_text.h"
-#include "small_experiment.h"
+#include "tests/support/small_experiment.h"
 
 using namespace samuel;
 

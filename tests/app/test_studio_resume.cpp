@@ -8,9 +8,9 @@
 
 #include "app/studio/learning_curve_chart.h"
 #include "app/studio/main_window.h"
-#include "learn/run_directory.h"
-#include "resources.h"
-#include "small_experiment.h"
+#include "core/learn/run_directory.h"
+#include "core/resources.h"
+#include "tests/support/small_experiment.h"
 
 using namespace samuel;
 

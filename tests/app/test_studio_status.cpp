@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include "app/studio/main_window.h"
-#include "resources.h"
-#include "small_experiment.h"
+#include "core/resources.h"
+#include "tests/support/small_experiment.h"
 
 using namespace samuel;
 

@@ -8,12 +8,12 @@
 #include <QUndoStack>
 #include <QtTest>
 
+#include "core/rules/rule_text.h"
 #include "editor/interval_editor.h"
 #include "editor/rule_set_document.h"
 #include "editor/rule_set_model.h"
 #include "editor/rule_table_model.h"
 #include "editor/rule_table_view.h"
-#include "rules/rule_text.h"
 
 using namespace samuel;
 using editor::RuleTableModel;

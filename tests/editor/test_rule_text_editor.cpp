@@ -6,9 +6,9 @@
 #include <QUndoStack>
 #include <QtTest>
 
+#include "core/rules/rule_text.h"
 #include "editor/rule_set_document.h"
 #include "editor/rule_text_editor.h"
-#include "rules/rule_text.h"
 
 using namespace samuel;
 

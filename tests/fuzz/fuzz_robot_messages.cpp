@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "robot/messages.h"
+#include "core/robot/messages.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace samuel::core;

@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "rules/rule_text.h"
+#include "core/rules/rule_text.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace samuel::core;

@@ -1,7 +1,7 @@
 // The room view draws the robot and the boxes where their coordinates say.
 #include <QtTest>
 
-#include "sim/units.h"
+#include "core/sim/units.h"
 #include "simview/room_view.h"
 
 using namespace samuel;

@@ -2,8 +2,8 @@
 // Random rule sets on the attribute table's grid, shared by round-trip tests and the fuzzer's
 // corpus generator.
 
-#include "random.h"
-#include "rules/rule_set.h"
+#include "core/random.h"
+#include "core/rules/rule_set.h"
 
 namespace samuel::testing {
 

@@ -1,8 +1,8 @@
 #pragma once
 // The paper's experiment shrunk for tests: a few members, trials and generations, and a
 // Figure-2 protocol small enough to run in moments.
-#include "learn/experiment.h"
-#include "resources.h"
+#include "core/learn/experiment.h"
+#include "core/resources.h"
 
 namespace samuel::test {
 

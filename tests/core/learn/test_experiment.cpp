@@ -4,9 +4,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "learn/experiment.h"
-#include "learn/population.h"
-#include "resources.h"
+#include "core/learn/experiment.h"
+#include "core/learn/population.h"
+#include "core/resources.h"
 
 using namespace samuel::core;
 

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <set>
 
-#include "learn/interpreter.h"
-#include "rules/rule_text.h"
+#include "core/learn/interpreter.h"
+#include "core/rules/rule_text.h"
 
 using namespace samuel::core;
 

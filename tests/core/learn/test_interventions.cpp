@@ -5,11 +5,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "learn/intervention.h"
-#include "learn/learner.h"
-#include "resources.h"
-#include "rules/rule_text.h"
-#include "small_experiment.h"
+#include "core/learn/intervention.h"
+#include "core/learn/learner.h"
+#include "core/resources.h"
+#include "core/rules/rule_text.h"
+#include "tests/support/small_experiment.h"
 
 using namespace samuel::core;
 

@@ -3,11 +3,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "learn/learner.h"
-#include "learn/run_directory.h"
-#include "resources.h"
-#include "rules/rule_text.h"
-#include "small_experiment.h"
+#include "core/learn/learner.h"
+#include "core/learn/run_directory.h"
+#include "core/resources.h"
+#include "core/rules/rule_text.h"
+#include "tests/support/small_experiment.h"
 
 using namespace samuel::core;
 

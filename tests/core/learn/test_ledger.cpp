@@ -3,10 +3,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "learn/learner.h"
-#include "learn/ledger.h"
-#include "resources.h"
-#include "small_experiment.h"
+#include "core/learn/learner.h"
+#include "core/learn/ledger.h"
+#include "core/resources.h"
+#include "tests/support/small_experiment.h"
 
 using namespace samuel::core;
 

@@ -1,9 +1,9 @@
 // Rule operators on worked cases on the step grid.
 #include <QtTest>
 
-#include "learn/operators.h"
-#include "learn/population.h"
-#include "rules/rule_text.h"
+#include "core/learn/operators.h"
+#include "core/learn/population.h"
+#include "core/rules/rule_text.h"
 
 using namespace samuel::core;
 

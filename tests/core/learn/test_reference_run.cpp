@@ -4,9 +4,9 @@
 // intended and documented). Speed work and restructuring are checked against it.
 #include <QtTest>
 
-#include "learn/experiment.h"
-#include "learn/run_directory.h"
-#include "resources.h"
+#include "core/learn/experiment.h"
+#include "core/learn/run_directory.h"
+#include "core/resources.h"
 
 using namespace samuel::core;
 

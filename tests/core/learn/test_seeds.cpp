@@ -3,11 +3,11 @@
 
 #include <algorithm>
 
-#include "learn/experiment.h"
-#include "learn/trials.h"
-#include "parallel.h"
-#include "resources.h"
-#include "rules/rule_text.h"
+#include "core/learn/experiment.h"
+#include "core/learn/trials.h"
+#include "core/parallel.h"
+#include "core/resources.h"
+#include "core/rules/rule_text.h"
 
 using namespace samuel::core;
 

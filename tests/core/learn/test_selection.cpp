@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "learn/selection.h"
+#include "core/learn/selection.h"
 
 using namespace samuel::core;
 

@@ -6,9 +6,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "learn/learner.h"
-#include "reference/mlp_policy.h"
-#include "resources.h"
+#include "core/learn/learner.h"
+#include "core/reference/mlp_policy.h"
+#include "core/resources.h"
 
 using namespace samuel::core;
 

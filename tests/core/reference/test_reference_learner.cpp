@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "reference/reference_learner.h"
+#include "core/reference/reference_learner.h"
 
 using namespace samuel::core;
 

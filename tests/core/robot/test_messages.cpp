@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "robot/messages.h"
-#include "sim/units.h"
+#include "core/robot/messages.h"
+#include "core/sim/units.h"
 
 using namespace samuel::core;
 using namespace samuel::core::robot;

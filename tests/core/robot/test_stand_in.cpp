@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "robot/stand_in.h"
+#include "core/robot/stand_in.h"
 
 using namespace samuel::core;
 using namespace samuel::core::robot;

@@ -1,9 +1,9 @@
 // The rule language: the paper's rules, every syntax error with its position, round trips.
 #include <QtTest>
 
-#include "random.h"
-#include "random_rules.h"
-#include "rules/rule_text.h"
+#include "core/random.h"
+#include "core/rules/rule_text.h"
+#include "tests/support/random_rules.h"
 
 using namespace samuel::core;
 

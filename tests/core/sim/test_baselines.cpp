@@ -2,9 +2,9 @@
 // the success rates docs/results.md quotes for them.
 #include <QtTest>
 
-#include "learn/trials.h"
-#include "parallel.h"
-#include "sim/baselines.h"
+#include "core/learn/trials.h"
+#include "core/parallel.h"
+#include "core/sim/baselines.h"
 
 using namespace samuel::core;
 

@@ -1,8 +1,8 @@
 // The obstacle generator's invariants (spec §4) over many seeds.
 #include <QtTest>
 
-#include "random.h"
-#include "sim/layout.h"
+#include "core/random.h"
+#include "core/sim/layout.h"
 
 using namespace samuel::core;
 

@@ -3,7 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/profile.h"
+#include "core/sim/profile.h"
 
 using namespace samuel::core;
 

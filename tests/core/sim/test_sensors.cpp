@@ -3,12 +3,12 @@
 
 #include <cmath>
 
-#include "random.h"
-#include "sim/episode.h"
-#include "sim/layout.h"
-#include "sim/sensors.h"
-#include "sim/units.h"
-#include "sim/world.h"
+#include "core/random.h"
+#include "core/sim/episode.h"
+#include "core/sim/layout.h"
+#include "core/sim/sensors.h"
+#include "core/sim/units.h"
+#include "core/sim/world.h"
 
 using namespace samuel::core;
 
