@@ -30,6 +30,9 @@ Interpreter::Interpreter(const RuleSet& rs, InterpreterOptions options)
     matched_.assign(rs.rules.size(), 0);
     count_.assign(rs.rules.size(), 0);
     matchSet_.reserve(rs.rules.size());
+    isDefault_.assign(rs.rules.size(), 0);
+    for (std::size_t r = 0; r < rs.rules.size(); ++r)
+        isDefault_[r] = rs.rules[r].fixed == Fixed::Default;
 }
 
 void Interpreter::beginEpisode(std::uint64_t seed) {
@@ -46,8 +49,10 @@ void Interpreter::beginEpisode(std::uint64_t seed) {
 
 bool Interpreter::match(const SensorState& s) {
     const int n = static_cast<int>(rs_.rules.size());
-    // Count satisfied conditions; full matches win, else the best partial matches.
+    // Count satisfied conditions; full matches win (default rules only when no other rule
+    // matches), else the best partial matches.
     matchSet_.clear();
+    defaultSet_.clear();
     for (int r = 0; r < n; ++r) {
         int ok = 0;
         const std::uint32_t b = begin_[r], e = begin_[r + 1];
@@ -59,8 +64,9 @@ bool Interpreter::match(const SensorState& s) {
             ok += c.lo <= c.hi ? (above && below) : (above || below);
         }
         count_[r] = static_cast<int>(e - b) - ok;  // violated conditions
-        if (count_[r] == 0) matchSet_.push_back(r);
+        if (count_[r] == 0) (isDefault_[r] ? defaultSet_ : matchSet_).push_back(r);
     }
+    if (matchSet_.empty()) matchSet_.swap(defaultSet_);
     const bool partial = matchSet_.empty() && n > 0;
     if (partial) {
         int best = -1;
@@ -196,9 +202,10 @@ void shareProfit(RuleSet& rs, const std::vector<std::uint8_t>& active, double pa
                  const CreditOptions& options) {
     if (!options.learn) return;
     for (std::size_t r = 0; r < rs.rules.size() && r < active.size(); ++r)
-        for (std::size_t a = 0; a < kActCount; ++a)
-            if (active[r] & (1u << a))
-                updateStats(rs.rules[r].stats[a], payoff, options.alpha, options.beta);
+        if (rs.rules[r].fixed != Fixed::Frozen)
+            for (std::size_t a = 0; a < kActCount; ++a)
+                if (active[r] & (1u << a))
+                    updateStats(rs.rules[r].stats[a], payoff, options.alpha, options.beta);
 }
 
 }  // namespace samuel::core

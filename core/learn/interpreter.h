@@ -81,6 +81,8 @@ private:
     std::vector<std::uint8_t> active_;
     std::vector<std::uint8_t> matched_;
     std::vector<int> matchSet_;
+    std::vector<int> defaultSet_;          // default rules that match, used when no other does
+    std::vector<std::uint8_t> isDefault_;  // SAMUEL-97's Fixed 3, per rule
     std::vector<int> count_;
     std::vector<std::uint64_t> priority_;  // per rule, this episode's tie-break order
     std::vector<Firing> firings_;

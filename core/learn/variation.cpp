@@ -100,6 +100,7 @@ std::optional<Rule> propose(RuleOperator op, const OperatorContext& c, const GaS
 // handicap (new_rule_penalty), so it loses ties with its parent until it earns more.
 void startNewRule(Rule& child, const GaSettings& ga, int generation) {
     child.born = generation;
+    child.fixed = Fixed::None;  // a fixed parent's child is an ordinary rule
     child.activity = ga.newRuleActivity;
     for (std::size_t a = 0; a < kActCount; ++a) {
         ActionStats& st = child.stats[a];
@@ -162,7 +163,8 @@ int deleteRules(RuleSet& rs, const GaSettings& ga, const AttributeTable& table, 
     for (std::size_t i = 0; i < rules.size() && eligible; ++i) {
         const Rule& r = rules[i];
         // Incubation protects a rule from every criterion: it needs time to earn a strength.
-        if (generation - r.born <= ga.incubation) continue;
+        // Fixed rules (SAMUEL-97's Fixed 1-3) are never deleted.
+        if (generation - r.born <= ga.incubation || r.fixed != Fixed::None) continue;
         if (r.activity < ga.minActivity || maxStrength(r) < ga.minStrength) {
             drop[i] = true;
             continue;
@@ -187,8 +189,16 @@ int deleteRules(RuleSet& rs, const GaSettings& ga, const AttributeTable& table, 
     std::vector<Rule> kept;
     for (std::size_t i = 0; i < rules.size(); ++i)
         if (!drop[i]) kept.push_back(std::move(rules[i]));
-    while (kept.size() > static_cast<std::size_t>(ga.maxRules))
-        kept.erase(kept.begin() + static_cast<std::ptrdiff_t>(rng.below(kept.size())));
+    // Over the cap, random ordinary rules go; fixed ones stay even then.
+    auto ordinary = [](const Rule& r) { return r.fixed == Fixed::None; };
+    auto count = std::count_if(kept.begin(), kept.end(), ordinary);
+    while (kept.size() > static_cast<std::size_t>(ga.maxRules) && count > 0) {
+        auto k = static_cast<std::ptrdiff_t>(rng.below(static_cast<std::uint64_t>(count)));
+        auto it = std::find_if(kept.begin(), kept.end(), ordinary);
+        while (k-- > 0) it = std::find_if(std::next(it), kept.end(), ordinary);
+        kept.erase(it);
+        --count;
+    }
     rules = std::move(kept);
     return static_cast<int>(before - rules.size());
 }

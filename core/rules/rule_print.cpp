@@ -42,7 +42,8 @@ std::string printCondition(const Condition& c, const AttributeTable& table) {
 }
 
 std::string printRule(const Rule& r, const AttributeTable& table, bool withStats) {
-    std::string out = "IF ";
+    static constexpr const char* kPrefix[] = {"", "FIXED ", "FROZEN ", "DEFAULT "};
+    std::string out = std::string(kPrefix[static_cast<int>(r.fixed)]) + "IF ";
     if (r.conditions.empty()) out += "true";
     for (std::size_t i = 0; i < r.conditions.size(); ++i)
         out += (i ? " AND " : "") + printCondition(r.conditions[i], table);

@@ -40,6 +40,14 @@ struct ActionStats {
     bool operator==(const ActionStats&) const = default;
 };
 
+/// SAMUEL-97's `Fixed` field (spec §5): how a rule is protected from the learner.
+enum class Fixed : std::uint8_t {
+    None = 0,     ///< an ordinary rule
+    Kept = 1,     ///< never deleted (written `FIXED IF …`)
+    Frozen = 2,   ///< never deleted, strength never updated (`FROZEN IF …`)
+    Default = 3,  ///< never deleted; ignored whenever a non-default rule matches (`DEFAULT IF …`)
+};
+
 /// One stimulus-response rule.
 struct Rule {
     std::vector<Condition> conditions;   ///< at most one per attribute, in attribute order
@@ -52,6 +60,7 @@ struct Rule {
     int born = 0;             ///< generation of creation
     std::string op = "seed";  ///< the operator (or source) that made it
     int id = 0;  ///< identity within a run (0: none yet); copies share it, operators make new ones
+    Fixed fixed = Fixed::None;  ///< protection; rules made by operators are ordinary
 
     bool setsAction(Act a) const { return sets[static_cast<std::size_t>(a)]; }
     double actionValue(Act a) const { return value[static_cast<std::size_t>(a)]; }

@@ -50,19 +50,26 @@ public:
                 } else if (keyword(peek(), "origin")) {
                     next();
                     rs.origin = expectString("an origin in quotes after 'origin'");
-                } else if (keyword(peek(), "if")) {
+                } else if (startsRule(peek())) {
                     const Token& first = peek();
                     RuleSpan span{first.begin, first.end, first.line};
+                    const Fixed fixed = protection();
+                    if (!keyword(peek(), "if"))
+                        error(peek(), "expected 'IF' after '" + first.text + "', found " +
+                                          describe(peek()));
                     rs.rules.push_back(rule());
+                    rs.rules.back().fixed = fixed;
                     span.end = toks_[pos_ - 1].end;
                     spans_.push_back(span);
                 } else {
-                    error(peek(), "expected 'IF' to start a rule, found " + describe(peek()));
+                    error(peek(),
+                          "expected 'IF' (or FIXED, FROZEN, DEFAULT) to start a rule, found " +
+                              describe(peek()));
                 }
             } catch (const ParseError&) {
                 // Recover at the next rule so later errors are reported too.
-                if (peek().kind != Tok::End && keyword(peek(), "if")) next();
-                while (peek().kind != Tok::End && !keyword(peek(), "if") &&
+                if (peek().kind != Tok::End && startsRule(peek())) next();
+                while (peek().kind != Tok::End && !startsRule(peek()) &&
                        !keyword(peek(), "ruleset"))
                     next();
             }
@@ -71,6 +78,20 @@ public:
     }
 
 private:
+    // A rule opens with IF, or with the word of its protection (SAMUEL-97's Fixed field).
+    static bool startsRule(const Token& t) {
+        return keyword(t, "if") || keyword(t, "fixed") || keyword(t, "frozen") ||
+               keyword(t, "default");
+    }
+    Fixed protection() {
+        const Token& t = peek();
+        if (keyword(t, "if")) return Fixed::None;
+        next();
+        return keyword(t, "fixed")    ? Fixed::Kept
+               : keyword(t, "frozen") ? Fixed::Frozen
+                                      : Fixed::Default;
+    }
+
     const Token& peek() const { return toks_[pos_]; }
     const Token& next() { return toks_[pos_ < toks_.size() - 1 ? pos_++ : pos_]; }
 
@@ -206,7 +227,7 @@ private:
     void stats(Rule& r) {
         for (;;) {
             const Token& t = peek();
-            if (t.kind != Tok::Ident || keyword(t, "if") || keyword(t, "ruleset")) return;
+            if (t.kind != Tok::Ident || startsRule(t) || keyword(t, "ruleset")) return;
             if (auto act = table_.findAct(t.text)) {
                 next();
                 actionStats(r.stats[static_cast<std::size_t>(*act)], t.text);
@@ -299,8 +320,7 @@ private:
         if (keyword(peek(), "with")) {
             next();
             stats(r);
-        } else if (peek().kind != Tok::End && !keyword(peek(), "if") &&
-                   !keyword(peek(), "ruleset")) {
+        } else if (peek().kind != Tok::End && !startsRule(peek()) && !keyword(peek(), "ruleset")) {
             error(peek(), "expected 'AND', 'WITH' or the next rule after an action, found " +
                               describe(peek()));
         }

@@ -45,6 +45,7 @@ inline samuel::core::RuleSet randomRuleSet(
             r.born = rng.between(0, 50);
             r.op = rng.chance(0.5) ? "creep" : "seed variant";
         }
+        if (rng.chance(0.15)) r.fixed = static_cast<Fixed>(rng.between(1, 3));
         rs.rules.push_back(r);
     }
     return rs;

@@ -234,6 +234,47 @@ private slots:
         shareProfit(rs, {3, 3}, 0.0, frozen);
         QVERIFY(rs == before);
     }
+
+    void defaultRulesDecideOnlyWhereNoOtherRuleMatches() {
+        // SAMUEL-97's Fixed 3: the stronger default rule loses to any matching ordinary rule,
+        // decides where none matches, and goes before partial matches.
+        const RuleSet rs = rules(
+            "DEFAULT IF true THEN speed = 5 AND turn = 0 WITH speed(mu=0.9, var=0, strength=0.9) "
+            "turn(mu=0.9, var=0, strength=0.9)\n"
+            "IF forward_sonar < 30 AND bearing > 10 THEN turn = 20 "
+            "WITH turn(mu=0.1, var=0, strength=0.1)\n");
+        QCOMPARE(rs.rules[0].fixed, Fixed::Default);
+        Interpreter in(rs);
+        in.beginEpisode(1);
+        Decision d = in.decide(state(20, 30), {});
+        QCOMPARE(d.turnRule, 1);
+        QCOMPARE(d.action.turn, 20.0);
+        QCOMPARE(d.speedRule, -1);  // the default rule is ignored, even for speed
+        QCOMPARE(in.matched()[0], std::uint8_t(0));
+        d = in.decide(state(100, 30), d.action);
+        QCOMPARE(d.match, MatchKind::Full);
+        QCOMPARE(d.turnRule, 0);
+        QCOMPARE(d.action.speed, 5.0);
+        QCOMPARE(in.active()[0], std::uint8_t(3));
+        // A default rule with conditions that do not hold leaves the partial match to all.
+        const RuleSet conditional = rules(
+            "DEFAULT IF range < 50 THEN turn = -5\n"
+            "IF forward_sonar < 30 AND bearing > 10 THEN turn = 20\n");
+        Interpreter pin(conditional);
+        pin.beginEpisode(1);
+        d = pin.decide(state(100, 30, 200), {});
+        QCOMPARE(d.match, MatchKind::Partial);
+        QCOMPARE(d.turnRule, 1);
+    }
+
+    void frozenRulesKeepTheirStrength() {
+        RuleSet rs = rules(
+            "FROZEN IF bearing > 0 THEN turn = 20\n"
+            "FIXED IF bearing > 0 THEN turn = -20\n");
+        shareProfit(rs, {2, 2}, 1.0, {});
+        QCOMPARE(rs.rules[0].stats[1].mu, 0.5);  // Fixed 2: strength never updated
+        QVERIFY(rs.rules[1].stats[1].mu > 0.5);  // Fixed 1: learned as usual
+    }
 };
 
 QTEST_APPLESS_MAIN(TestInterpreter)

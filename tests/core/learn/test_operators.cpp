@@ -268,6 +268,43 @@ private slots:
             QCOMPARE(cb.rules.size(), std::size_t(2));
         }
     }
+    void fixedRulesAreNeverDeleted() {
+        // Weak, inactive, subsumed and over the cap: only the ordinary rules go.
+        const AttributeTable t = wideTable();
+        GaSettings ga;
+        ga.maxRules = 2;
+        ga.deleteTrigger = 0;
+        RuleSet rs;
+        for (Fixed f :
+             {Fixed::Kept, Fixed::None, Fixed::Frozen, Fixed::None, Fixed::Default, Fixed::None}) {
+            Rule r = oneCondition(200, 500);
+            r.value[1] = 5.0 * static_cast<double>(rs.rules.size());
+            r.stats[1].strength = 0.01;
+            r.activity = 0;
+            r.fixed = f;
+            rs.rules.push_back(r);
+        }
+        Rule general = oneCondition(0, 1000);
+        general.stats[1].strength = 0.9;
+        rs.rules.push_back(general);
+        Rng rng(3);
+        QCOMPARE(deleteRules(rs, ga, t, 50, rng), 4);
+        QCOMPARE(rs.rules.size(), std::size_t(3));
+        for (const Rule& r : rs.rules) QVERIFY(r.fixed != Fixed::None);
+        // A fixed rule's offspring is an ordinary rule.
+        Member m;
+        m.rules.rules = {oneCondition(200, 500)};
+        m.rules.rules[0].fixed = Fixed::Default;
+        ga.mutateRate = 1;
+        ga.creepRate = ga.specializeRate = ga.generalizeRate = ga.coverRate = ga.avoidRate =
+            ga.mergeRate = 0;
+        applyOperators(m, ga, t, 1, 3, rng);
+        QVERIFY(m.rules.rules.size() > 1);
+        QCOMPARE(m.rules.rules[0].fixed, Fixed::Default);
+        for (std::size_t i = 1; i < m.rules.rules.size(); ++i)
+            QCOMPARE(m.rules.rules[i].fixed, Fixed::None);
+    }
+
     void subsumption() {
         const AttributeTable t = wideTable();
         QVERIFY(subsumes(oneCondition(0, 1000), oneCondition(200, 500), t));

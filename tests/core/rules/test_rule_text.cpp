@@ -102,6 +102,8 @@ private slots:
             << "IF range < 12 THEN turn = 5 7" << 1 << 29 << "expected 'AND', 'WITH'";
         QTest::newRow("bad statistic")
             << "IF range < 12 THEN turn = 5 WITH luck=3" << 1 << 34 << "unknown statistic";
+        QTest::newRow("protection without IF")
+            << "DEFAULT THEN turn = 5" << 1 << 9 << "expected 'IF' after 'DEFAULT'";
         QTest::newRow("second line")
             << "IF range < 12 THEN turn = 5\n  IF bearing >> 3 THEN turn = 5" << 2 << 15
             << "expected a number";
@@ -148,6 +150,31 @@ private slots:
         QCOMPARE(a.born, 4);
         QCOMPARE(QString::fromStdString(a.op), QString("creep"));
         QCOMPARE(QString::fromStdString(printRuleSet(r.ruleSet)), QString::fromStdString(text));
+    }
+
+    void protectionWordsRoundTrip() {
+        // SAMUEL-97's Fixed field 1, 2, 3 as FIXED, FROZEN, DEFAULT, in any case.
+        const ParseResult r = parseRuleSet(
+            "fixed IF range < 12 THEN speed = 0\n"
+            "Frozen IF range < 24 THEN turn = 5\n"
+            "DEFAULT IF true THEN speed = 5\n"
+            "IF range < 36 THEN turn = 0\n");
+        QVERIFY(r.ok());
+        QCOMPARE(r.ruleSet.rules.size(), std::size_t(4));
+        QCOMPARE(r.ruleSet.rules[0].fixed, Fixed::Kept);
+        QCOMPARE(r.ruleSet.rules[1].fixed, Fixed::Frozen);
+        QCOMPARE(r.ruleSet.rules[2].fixed, Fixed::Default);
+        QCOMPARE(r.ruleSet.rules[3].fixed, Fixed::None);
+        QCOMPARE(QString::fromStdString(printRuleSet(r.ruleSet)),
+                 QString("FIXED IF range < 12 THEN speed = 0\nFROZEN IF range < 24 THEN turn = 5\n"
+                         "DEFAULT IF true THEN speed = 5\nIF range < 36 THEN turn = 0\n"));
+        // An error in a protected rule does not hide the next one.
+        const ParseResult bad = parseRuleSet(
+            "DEFAULT IF foo < 3 THEN turn = 5\nFIXED IF range < 12 "
+            "THEN spin = 5\nIF range < 12 THEN turn = 5\n");
+        QCOMPARE(bad.errorCount(), 2);
+        QCOMPARE(bad.diagnostics[1].line, 2);
+        QCOMPARE(bad.ruleSet.rules.size(), std::size_t(1));
     }
 
     void roundTripOfRandomRuleSets() {
