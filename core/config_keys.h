@@ -25,7 +25,7 @@ using KeyTable = std::vector<Key<S>>;
 /// The member a key reads and writes: `SAMUEL_FIELD(credit.alpha)`.
 #define SAMUEL_FIELD(member) \
     [](auto& s) -> auto& {   \
-        return s.member;     \
+        return (s.member);   \
     }
 
 template <class S, class Get>
@@ -52,6 +52,7 @@ Key<S> choiceKey(const char* name, Get get, std::vector<std::pair<std::string, V
         return choices.front().first;
     };
     std::vector<std::string> names;
+    names.reserve(choices.size());
     for (const auto& c : choices) names.push_back(c.first);
     return {name,
             [=](ConfigReader& r, S& s) {

@@ -24,7 +24,8 @@ std::string ConfigErrors::join(const std::string& where) const {
     std::string out;
     for (const auto& m : messages) {
         if (!out.empty()) out += '\n';
-        out += where.empty() ? m : where + ": " + m;
+        if (!where.empty()) out += where + ": ";
+        out += m;
     }
     return out;
 }
@@ -39,7 +40,11 @@ ConfigReader::ConfigReader(const nlohmann::json& object, std::string path, Confi
 }
 
 ConfigReader::~ConfigReader() {
-    if (!finished_) finish();
+    // finish() only appends messages; out of memory there, the messages are lost, not the run.
+    try {
+        if (!finished_) finish();
+    } catch (...) {  // NOLINT(bugprone-empty-catch)
+    }
 }
 
 std::string ConfigReader::pathOf(const char* key) const {

@@ -73,7 +73,7 @@ public:
     }
     /// Uniform integer in [lo, hi].
     int between(int lo, int hi) {
-        return lo + static_cast<int>(below(static_cast<std::uint64_t>(hi - lo + 1)));
+        return lo + static_cast<int>(below(static_cast<std::uint64_t>(std::int64_t{hi} - lo + 1)));
     }
     /// True with probability p.
     bool chance(double p) { return uniform() < p; }

@@ -21,7 +21,7 @@ std::filesystem::path resourceDir() {
     std::error_code ec;
     const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
     if (!ec) {
-        const auto installed = exe.parent_path().parent_path() / "share" / "samuel-studio";
+        auto installed = exe.parent_path().parent_path() / "share" / "samuel-studio";
         if (std::filesystem::exists(installed / "profiles", ec)) return installed;
     }
     return SAMUEL_SOURCE_RESOURCES;

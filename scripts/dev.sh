@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # One entry point for people and CI:
 #   scripts/dev.sh run   install dependencies, build, start Samuel Studio
-#   scripts/dev.sh test  install dependencies, build (warnings are errors), run every test
+#   scripts/dev.sh test  install dependencies, build (warnings are errors), run every test, also
+#                        under clang-tidy, the fuzzers and the sanitizers
 #   scripts/dev.sh build install dependencies and build only
 # Extra arguments after `run` go to samuel-studio.
 set -euo pipefail
@@ -11,6 +12,9 @@ shift || true
 
 bash scripts/install-deps.sh
 jobs="$(nproc)"
+# ccache keys relative to the checkout, so a fresh clone (CI) reuses what an earlier build of
+# the same sources compiled.
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}" CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-true}"
 
 case "$what" in
   build)
@@ -38,6 +42,9 @@ case "$what" in
     npm ci --prefix tests/robot --no-audit --no-fund --loglevel=error ||
       echo "dev.sh: npm could not install roslib; the interop test will be skipped" >&2
     QT_QPA_PLATFORM=offscreen ctest --preset ci -j "$jobs"
+    # clang-tidy over the core, .clang-tidy's checks as errors.
+    run-clang-tidy -quiet -p build/ci -j "$jobs" "$PWD/core/.*\.cpp$" > build/ci/clang-tidy.log 2>&1 ||
+      { grep -E "(warning|error):" build/ci/clang-tidy.log; echo "dev.sh: clang-tidy failed" >&2; exit 1; }
     # 3. The rule parser and the robot link's message decoder under libFuzzer, each for a
     #    bounded time.
     cmake --preset fuzz >/dev/null
@@ -47,6 +54,14 @@ case "$what" in
       -max_len=4096 build/fuzz/corpus resources/seeds
     build/fuzz/tests/fuzz/fuzz_robot_messages -max_total_time="${SAMUEL_FUZZ_SECONDS:-60}" \
       -max_len=4096 build/fuzz/robot-corpus tests/fuzz/robot-corpus
+    # 4. AddressSanitizer and UndefinedBehaviorSanitizer over every test; ThreadSanitizer over
+    #    the tests that run threads (the learner's parallel evaluation, the GUI's worker).
+    cmake --preset asan >/dev/null
+    cmake --build --preset asan -j "$jobs"
+    ctest --preset asan -j "$jobs"
+    cmake --preset tsan >/dev/null
+    cmake --build --preset tsan -j "$jobs"
+    ctest --preset tsan
     echo "dev.sh test: all passed"
     ;;
   *)

@@ -92,14 +92,15 @@ bool Learner::screenChildren(const std::atomic<bool>* cancel) {
         const Breeding& b = population_[i].breeding;
         if (!b.parent.empty() && b.parent != population_[i].rules.name) members.push_back(i);
     }
-    std::vector<double> payoff(members.size() * 2 * trials);
+    const auto pairTrials = 2 * static_cast<std::size_t>(trials);
+    std::vector<double> payoff(members.size() * pairTrials);
     std::atomic<bool> cancelled{false};
     parallelFor(payoff.size(), threads_, [&](std::size_t k) {
         if (cancel && cancel->load()) {
             cancelled = true;
             return;
         }
-        const int i = members[k / (2 * trials)];
+        const int i = members[k / pairTrials];
         const bool parent = (k / trials) % 2 == 1;
         const auto t = k % trials;
         const TrialSeeds seeds = trainingSeeds(kScreenPhase, i, t);
@@ -261,6 +262,7 @@ bool Learner::measurePoint(GenerationRecord& rec, const std::vector<int>& order,
     if (generation_ % experiment_.protocol.every != 0 && generation_ != experiment_.ga.generations)
         return true;
     std::vector<const RuleSet*> candidates;
+    candidates.reserve(order.size());
     for (int i : order) candidates.push_back(&population_[i].rules);
     const auto point = measureFigure2(experiment_, candidates, threads_, cancel);
     if (!point) return false;

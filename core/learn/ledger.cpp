@@ -171,6 +171,7 @@ std::vector<LedgerRow> Ledger::rows() const {
         }
     }
     std::vector<LedgerRow> v;
+    v.reserve(out.size());
     for (auto& [k, r] : out) v.push_back(r);
     return v;
 }

@@ -80,6 +80,7 @@ std::vector<Member> breed(const std::vector<Member>& pop, const GaSettings& ga,
     // The next generation has the configured size, also after one that had an added member.
     const int n = ga.populationSize;
     std::vector<double> fitness;
+    fitness.reserve(pop.size());
     for (const Member& m : pop) fitness.push_back(m.fitness);
     const MeanSd ms = meanSd(fitness);
     baseline = nextBaseline(baseline, ms.mean, ms.sd, ga.baselineRate);

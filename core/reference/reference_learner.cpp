@@ -77,6 +77,7 @@ struct PolicyProblem {
         ctx->log.push_back(ev);
         return {-ev.payoff};
     }
+    // NOLINTNEXTLINE(readability-identifier-naming): the name pagmo's problem concept requires
     std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
         // CMA-ES is unbounded here (force_bounds off); pagmo wants finite bounds all the same.
         return {pagmo::vector_double(dim, -1e3), pagmo::vector_double(dim, 1e3)};

@@ -76,7 +76,10 @@ Decoded<Frame> decodeFrame(std::string_view text_, std::size_t maxBytes) {
             return fail<Frame>("publish needs an object 'msg'");
         f.msg = std::move(j["msg"]);  // moved, not copied: a copy recurses on nesting
     }
-    if (f.op == "auth") f.args = std::move(j);  // its fields are the whole frame
+    if (f.op == "auth") {
+        f.args = std::move(j);  // its fields are the whole frame
+        return {std::move(f), {}};
+    }
     if (f.op == "call_service" || f.op == "service_response") {
         if (f.service.empty()) return fail<Frame>("op '" + f.op + "' needs a service");
         if (j.contains("args")) f.args = std::move(j["args"]);

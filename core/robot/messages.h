@@ -44,13 +44,13 @@ std::string checkTopicName(std::string_view name);
 std::string setTopic(Topics& topics, std::string_view assignment);
 
 /// The largest frame accepted (bytes); a robot's frames are a few hundred.
-inline constexpr std::size_t kMaxFrameBytes = 64 * 1024;
+inline constexpr std::size_t kMaxFrameBytes = std::size_t{64} * 1024;
 
 /// One rosbridge v2 frame, as far as the link needs it.
-struct Frame {
-    std::string op;         ///< "publish", "subscribe", "advertise", "call_service", ...
-    std::string topic;      ///< publish, subscribe, advertise, unadvertise, unsubscribe
-    std::string type;       ///< message or service type, when given
+struct Frame {          // NOLINT(bugprone-exception-escape): std::string members, as any aggregate
+    std::string op;     ///< "publish", "subscribe", "advertise", "call_service", ...
+    std::string topic;  ///< publish, subscribe, advertise, unadvertise, unsubscribe
+    std::string type;   ///< message or service type, when given
     std::string service;    ///< call_service, service_response
     std::string id;         ///< the frame's id, when given
     nlohmann::json msg;     ///< publish: the message

@@ -71,14 +71,15 @@ Decision SideAwareController::decide(const SensorState& s, const Action& previou
         const double toGoal = bearing >= 0 ? p_.hardTurn : -p_.hardTurn;
         const double goalSide = bearing >= 0 ? left : right;
         const double otherSide = bearing >= 0 ? right : left;
-        if (goalSide > p_.sideOpen)
-            d.action.turn = toGoal;
-        else if (otherSide > p_.sideOpen)
-            d.action.turn = -toGoal;
-        else if (p_.compareSides)
-            d.action.turn = left > right ? p_.hardTurn : -p_.hardTurn;
-        else
-            d.action.turn = toGoal;
+        // Toward the goal's side unless it is closed: then the other side if open, else the
+        // freer side when comparing.
+        d.action.turn = toGoal;
+        if (goalSide <= p_.sideOpen) {
+            if (otherSide > p_.sideOpen)
+                d.action.turn = -toGoal;
+            else if (p_.compareSides)
+                d.action.turn = left > right ? p_.hardTurn : -p_.hardTurn;
+        }
         if (at(s, Attr::ForwardIr) < p_.stop) d.action.speed = 0;
     }
     d.action.turn = guardFlanks(d.action.turn, at(s, Attr::LeftIr), at(s, Attr::RightIr), p_.flank);
