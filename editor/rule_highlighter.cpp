@@ -9,7 +9,8 @@ namespace samuel::editor {
 namespace {
 
 const QSet<QString>& keywords() {
-    static const QSet<QString> k{"if", "and", "then", "with", "ruleset", "origin", "in", "true"};
+    static const QSet<QString> k{"if", "and",  "then",  "with",   "ruleset", "origin",
+                                 "in", "true", "fixed", "frozen", "default"};
     return k;
 }
 

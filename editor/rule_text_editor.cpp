@@ -28,7 +28,8 @@ namespace samuel::editor {
 namespace {
 
 QStringList vocabulary() {
-    QStringList words{"IF", "AND", "THEN", "WITH", "in", "ruleset", "origin", "true"};
+    QStringList words{"IF",     "AND",  "THEN",  "WITH",   "in",     "ruleset",
+                      "origin", "true", "FIXED", "FROZEN", "DEFAULT"};
     const core::AttributeTable& t = core::defaultAttributes();
     for (const auto& a : t.attrs) words << QString::fromUtf8(a.name.data(), int(a.name.size()));
     for (const auto& a : t.acts) words << QString::fromUtf8(a.name.data(), int(a.name.size()));

@@ -3,10 +3,13 @@
 #include <QPlainTextEdit>
 #include <QSignalSpy>
 #include <QTextBlock>
+#include <QTextDocument>
+#include <QTextLayout>
 #include <QUndoStack>
 #include <QtTest>
 
 #include "core/rules/rule_text.h"
+#include "editor/rule_highlighter.h"
 #include "editor/rule_set_document.h"
 #include "editor/rule_text_editor.h"
 
@@ -23,6 +26,22 @@ const char* kText =
 class TestRuleTextEditor : public QObject {
     Q_OBJECT
 private slots:
+    void protectionWordsAreKeywords() {
+        // DEFAULT, FIXED and FROZEN are drawn like IF and THEN; a sensor name is not.
+        QTextDocument doc("DEFAULT IF true THEN speed = 5\nfrozen IF range < 12 THEN turn = 0");
+        editor::RuleHighlighter h(&doc);
+        h.rehighlight();
+        auto weightAt = [&](int block, int column) {
+            for (const auto& r : doc.findBlockByNumber(block).layout()->formats())
+                if (column >= r.start && column < r.start + r.length) return r.format.fontWeight();
+            return int(QFont::Normal);
+        };
+        QCOMPARE(weightAt(0, 0), int(QFont::Bold));    // DEFAULT
+        QCOMPARE(weightAt(0, 8), int(QFont::Bold));    // IF
+        QCOMPARE(weightAt(1, 2), int(QFont::Bold));    // frozen
+        QVERIFY(weightAt(1, 11) != int(QFont::Bold));  // range
+    }
+
     void problemsAreListedWhereTheParserPutsThem() {
         editor::RuleTextEditor e;
         e.setText(kText);
