@@ -17,6 +17,7 @@ add_library(samuel_core STATIC
   learn/evaluation.cpp
   learn/crossover.cpp
   learn/variation.cpp
+  learn/generation.cpp
   learn/learner.cpp
   learn/protocol.cpp
   learn/checkpoint.cpp

@@ -23,10 +23,7 @@ template <class S>
 using KeyTable = std::vector<Key<S>>;
 
 /// The member a key reads and writes: `SAMUEL_FIELD(credit.alpha)`.
-#define SAMUEL_FIELD(member) \
-    [](auto& s) -> auto& {   \
-        return (s.member);   \
-    }
+#define SAMUEL_FIELD(member) ([](auto& s) -> auto& { return (s.member); })
 
 template <class S, class Get>
 Key<S> numberKey(const char* name, Get get, double lo, double hi) {

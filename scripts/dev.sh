@@ -43,7 +43,8 @@ case "$what" in
       echo "dev.sh: npm could not install roslib; the interop test will be skipped" >&2
     QT_QPA_PLATFORM=offscreen ctest --preset ci -j "$jobs"
     # clang-tidy over the core, .clang-tidy's checks as errors.
-    run-clang-tidy -quiet -p build/ci -j "$jobs" "$PWD/core/.*\.cpp$" > build/ci/clang-tidy.log 2>&1 ||
+    run-clang-tidy -quiet -p build/ci -j "$jobs" -extra-arg=-Wno-unknown-warning-option \
+      "$PWD/core/.*\.cpp$" > build/ci/clang-tidy.log 2>&1 ||
       { grep -E "(warning|error):" build/ci/clang-tidy.log; echo "dev.sh: clang-tidy failed" >&2; exit 1; }
     # 3. The rule parser and the robot link's message decoder under libFuzzer, each for a
     #    bounded time.

@@ -42,7 +42,7 @@ RuleSet parseOrThrow(const std::string& text, const std::string& what) {
 
 nlohmann::json Learner::checkpointJson() const {
     nlohmann::json pop = nlohmann::json::array();
-    for (const Member& m : population_)
+    for (const Member& m : state_.population)
         pop.push_back({{"born", m.born},
                        {"rules", printRuleSet(m.rules)},
                        {"past_payoff", m.pastPayoff},
@@ -55,18 +55,18 @@ nlohmann::json Learner::checkpointJson() const {
                          {"parent_rules", printRuleSet(m.breeding.parentRules)}}}});
     return {{"format", "samuel-checkpoint-1"},
             {"experiment", experimentToJson(experiment_)},
-            {"generation", generation_},
-            {"baseline", baseline_},
-            {"next_rule_id", nextRuleId_},
-            {"ledger", ledger_.toJson()},
+            {"generation", state_.generation},
+            {"baseline", state_.baseline},
+            {"next_rule_id", state_.nextRuleId},
+            {"ledger", state_.ledger.toJson()},
             {"interventions", interventionsToJson(interventions_)},
             {"population", pop},
             {"curve", curveToJson(curve_)},
-            {"episodes", episodes_},
+            {"episodes", state_.episodes},
             {"champion",
-             {{"generation", champion_.generation},
-              {"success_rate", champion_.successRate},
-              {"rules", printRuleSet(champion_.rules)}}}};
+             {{"generation", state_.champion.generation},
+              {"success_rate", state_.champion.successRate},
+              {"rules", printRuleSet(state_.champion.rules)}}}};
 }
 
 Experiment checkpointExperiment(const nlohmann::json& checkpoint, const std::string& format,
@@ -84,10 +84,10 @@ Learner Learner::fromCheckpoint(const nlohmann::json& j, int threads) {
         l.experiment_ =
             checkpointExperiment(j, "samuel-checkpoint-1", "not a Samuel Studio checkpoint");
         l.threads_ = threads;
-        l.generation_ = j.at("generation");
-        l.baseline_ = j.at("baseline");
-        l.nextRuleId_ = j.value("next_rule_id", 1);
-        if (j.contains("ledger")) l.ledger_ = Ledger::fromJson(j.at("ledger"));
+        l.state_.generation = j.at("generation");
+        l.state_.baseline = j.at("baseline");
+        l.state_.nextRuleId = j.value("next_rule_id", 1);
+        if (j.contains("ledger")) l.state_.ledger = Ledger::fromJson(j.at("ledger"));
         if (j.contains("interventions"))
             l.interventions_ = interventionsFromJson(j.at("interventions"), "checkpoint");
         for (const auto& m : j.at("population")) {
@@ -105,14 +105,14 @@ Learner Learner::fromCheckpoint(const nlohmann::json& j, int threads) {
                 const std::string parent = b.at("parent_rules");
                 if (!parent.empty()) mem.breeding.parentRules = parseOrThrow(parent, "parent");
             }
-            l.population_.push_back(std::move(mem));
+            l.state_.population.push_back(std::move(mem));
         }
         l.curve_ = curveFromJson(j.at("curve"));
-        l.episodes_ = j.value("episodes", l.curve_.empty() ? 0LL : l.curve_.back().episodes);
+        l.state_.episodes = j.value("episodes", l.curve_.empty() ? 0LL : l.curve_.back().episodes);
         const auto& c = j.at("champion");
-        l.champion_.generation = c.at("generation");
-        l.champion_.successRate = c.at("success_rate");
-        l.champion_.rules = parseOrThrow(c.at("rules"), "champion");
+        l.state_.champion.generation = c.at("generation");
+        l.state_.champion.successRate = c.at("success_rate");
+        l.state_.champion.rules = parseOrThrow(c.at("rules"), "champion");
         return l;
     } catch (const nlohmann::json::exception& e) {
         throw std::runtime_error(std::string("checkpoint: ") + e.what());

@@ -79,6 +79,32 @@ private slots:
         QCOMPARE(l.checkpointJson(), before);
     }
 
+    void aGenerationIsAFunctionOfTheState() {
+        // evolveGeneration: the same state in, the same state and record out, for any thread
+        // count, and the state given is left as it was; Learner::step is that function.
+        Learner l(small(), {});
+        l.step();
+        const LearnerState in = l.state();
+        const auto rules = [](const LearnerState& s) {
+            std::string text;
+            for (const Member& m : s.population) text += printRuleSet(m.rules);
+            return text;
+        };
+        const std::string before = rules(in);
+        const auto a = evolveGeneration(l.experiment(), in, 1);
+        const auto b = evolveGeneration(l.experiment(), in, 2);
+        QVERIFY(a && b);
+        QCOMPARE(a->record, b->record);
+        QCOMPARE(rules(a->state), rules(b->state));
+        QCOMPARE(a->state.generation, in.generation + 1);
+        QCOMPARE(rules(in), before);
+        QVERIFY(rules(a->state) != before);
+        QCOMPARE(*l.step(), a->record);
+        QCOMPARE(rules(l.state()), rules(a->state));
+        std::atomic<bool> cancel{true};
+        QVERIFY(!evolveGeneration(l.experiment(), l.state(), 1, &cancel));
+    }
+
     void runDirectoryHoldsTheFiles() {
         QTemporaryDir tmp;
         const std::filesystem::path dir = tmp.filePath("run").toStdString();
