@@ -103,8 +103,14 @@ QVariant RuleTableModel::data(const QModelIndex& index, int role) const {
             return QString::number(r.meanStrength(), 'f', 3);
         case kFires:
             return r.fires;
-        case kOrigin:
-            return QString("%1, gen. %2").arg(QString::fromStdString(r.op)).arg(r.born);
+        case kOrigin: {
+            // The protection word the text writes before IF, so the table shows it too.
+            static const char* const kProtection[] = {"", " · fixed", " · frozen", " · default"};
+            return QString("%1, gen. %2%3")
+                .arg(QString::fromStdString(r.op))
+                .arg(r.born)
+                .arg(kProtection[static_cast<int>(r.fixed)]);
+        }
         default:
             return {};
     }

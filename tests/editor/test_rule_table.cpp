@@ -98,6 +98,14 @@ private slots:
         QCOMPARE(m.data(m.index(2, col(core::Act::Turn)), Qt::EditRole).toDouble(), 25.0);
         QVERIFY(!m.data(m.index(2, col(core::Act::Speed)), Qt::EditRole).isValid());
         QVERIFY(!(m.flags(m.index(0, RuleTableModel::kStrength)) & Qt::ItemIsEditable));
+        QCOMPARE(m.data(m.index(0, RuleTableModel::kOrigin), Qt::DisplayRole).toString(),
+                 QString("seed, gen. 0"));
+        // A protected rule says so where the table says who made it.
+        doc.load("FROZEN IF forward_ir < 3 THEN speed = -1\nDEFAULT IF true THEN speed = 5\n");
+        QCOMPARE(m.data(m.index(0, RuleTableModel::kOrigin), Qt::DisplayRole).toString(),
+                 QString("seed, gen. 0 · frozen"));
+        QCOMPARE(m.data(m.index(1, RuleTableModel::kOrigin), Qt::DisplayRole).toString(),
+                 QString("seed, gen. 0 · default"));
         QVERIFY(m.flags(m.index(0, col(core::Attr::Range))) & Qt::ItemIsEditable);
     }
 
