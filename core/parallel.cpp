@@ -6,6 +6,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <atomic>
 #include <thread>
 
 namespace samuel::core {
@@ -20,13 +21,21 @@ void parallelFor(std::size_t n, int threads, const std::function<void(std::size_
         for (std::size_t i = 0; i < n; ++i) body(i);
         return;
     }
+    // oneTBB orders the caller's writes before every chunk and every chunk before the return,
+    // but inside a library ThreadSanitizer cannot see; the same order said with atomics (a
+    // release before and after, acquires where the other side continues) lets it check ours.
+    std::atomic<std::size_t> handOff{0};
+    handOff.store(0, std::memory_order_release);
     tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
     arena.execute([&] {
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1),
                           [&](const tbb::blocked_range<std::size_t>& r) {
+                              (void)handOff.load(std::memory_order_acquire);
                               for (std::size_t i = r.begin(); i != r.end(); ++i) body(i);
+                              handOff.fetch_add(1, std::memory_order_release);
                           });
     });
+    (void)handOff.load(std::memory_order_acquire);
 }
 
 }  // namespace samuel::core
