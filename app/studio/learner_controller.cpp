@@ -39,6 +39,7 @@ public:
             wake_.wakeAll();
         }
         wait();
+        (void)ran_.load(std::memory_order_acquire);  // run()'s end, as TSan sees it (below)
     }
     void setPaused(bool paused) {
         QMutexLocker lock(&mutex_);
@@ -81,6 +82,12 @@ signals:
 
 protected:
     void run() override {
+        // QThread::wait() orders run()'s end before its return, but inside Qt, where
+        // ThreadSanitizer cannot see; this release and the acquire after wait() say it again.
+        struct Ran {
+            std::atomic<bool>& flag;
+            ~Ran() { flag.store(true, std::memory_order_release); }
+        } ran{ran_};
         auto t0 = std::chrono::steady_clock::now();
         std::chrono::steady_clock::duration pausedFor{};  // not counted as run time
         try {
@@ -173,6 +180,7 @@ private:
     // guarded by mutex_
     bool paused_ = false;
     bool stop_ = false;
+    std::atomic<bool> ran_{false};  // set when run() returns
     int stepsLeft_ = -1;
     bool paced_ = false;
     bool paceReleased_ = false;
