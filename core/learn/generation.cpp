@@ -11,8 +11,8 @@
 namespace samuel::core {
 
 namespace {
-// Phase numbers within the training stream: the screening trials (ga.screen_trials), and the
-// draw that salts each member's evidence sampling during credit.
+// The screening trials' phase in the training-layout stream (ga.screen_trials), and the salt
+// of each member's evidence sampling during credit in the breeding stream.
 constexpr std::uint64_t kScreenPhase = 9;
 constexpr std::uint64_t kCreditDraw = 7;
 
