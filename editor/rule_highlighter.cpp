@@ -9,8 +9,11 @@ namespace samuel::editor {
 namespace {
 
 const QSet<QString>& keywords() {
-    static const QSet<QString> k{"if", "and",  "then",  "with",   "ruleset", "origin",
-                                 "in", "true", "fixed", "frozen", "default"};
+    static const QSet<QString> k = [] {
+        QSet<QString> s{"if", "and", "then", "with", "ruleset", "origin", "in", "true"};
+        for (core::Fixed f : core::kProtections) s.insert(QString::fromLatin1(core::fixedWord(f)));
+        return s;
+    }();
     return k;
 }
 

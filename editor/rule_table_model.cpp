@@ -105,11 +105,11 @@ QVariant RuleTableModel::data(const QModelIndex& index, int role) const {
             return r.fires;
         case kOrigin: {
             // The protection word the text writes before IF, so the table shows it too.
-            static const char* const kProtection[] = {"", " · fixed", " · frozen", " · default"};
+            const QString word = QString::fromLatin1(core::fixedWord(r.fixed));
             return QString("%1, gen. %2%3")
                 .arg(QString::fromStdString(r.op))
                 .arg(r.born)
-                .arg(kProtection[static_cast<int>(r.fixed)]);
+                .arg(word.isEmpty() ? QString() : " · " + word);
         }
         default:
             return {};

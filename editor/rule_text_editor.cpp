@@ -28,8 +28,9 @@ namespace samuel::editor {
 namespace {
 
 QStringList vocabulary() {
-    QStringList words{"IF",     "AND",  "THEN",  "WITH",   "in",     "ruleset",
-                      "origin", "true", "FIXED", "FROZEN", "DEFAULT"};
+    QStringList words{"IF", "AND", "THEN", "WITH", "in", "ruleset", "origin", "true"};
+    for (core::Fixed f : core::kProtections)
+        words << QString::fromLatin1(core::fixedWord(f)).toUpper();
     const core::AttributeTable& t = core::defaultAttributes();
     for (const auto& a : t.attrs) words << QString::fromUtf8(a.name.data(), int(a.name.size()));
     for (const auto& a : t.acts) words << QString::fromUtf8(a.name.data(), int(a.name.size()));

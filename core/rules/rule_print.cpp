@@ -1,4 +1,5 @@
 // The rule language's printer: rule sets back to text that parses to the same rule set.
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <string>
@@ -42,8 +43,10 @@ std::string printCondition(const Condition& c, const AttributeTable& table) {
 }
 
 std::string printRule(const Rule& r, const AttributeTable& table, bool withStats) {
-    static constexpr const char* kPrefix[] = {"", "FIXED ", "FROZEN ", "DEFAULT "};
-    std::string out = std::string(kPrefix[static_cast<int>(r.fixed)]) + "IF ";
+    std::string out;
+    for (const char* c = fixedWord(r.fixed); *c; ++c)
+        out += static_cast<char>(std::toupper(static_cast<unsigned char>(*c)));
+    out += out.empty() ? "IF " : " IF ";
     if (r.conditions.empty()) out += "true";
     for (std::size_t i = 0; i < r.conditions.size(); ++i)
         out += (i ? " AND " : "") + printCondition(r.conditions[i], table);

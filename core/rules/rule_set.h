@@ -48,6 +48,25 @@ enum class Fixed : std::uint8_t {
     Default = 3,  ///< never deleted; ignored whenever a non-default rule matches (`DEFAULT IF …`)
 };
 
+/// The protections a rule's text may name before IF, in the enum's order.
+inline constexpr Fixed kProtections[] = {Fixed::Kept, Fixed::Frozen, Fixed::Default};
+
+/// The word that names a protection in a rule's text (lower case; the parser ignores case), or
+/// "" for an ordinary rule: one spelling for the parser, the printer and the editor.
+constexpr const char* fixedWord(Fixed f) {
+    switch (f) {
+        case Fixed::Kept:
+            return "fixed";
+        case Fixed::Frozen:
+            return "frozen";
+        case Fixed::Default:
+            return "default";
+        case Fixed::None:
+            break;
+    }
+    return "";
+}
+
 /// One stimulus-response rule.
 struct Rule {
     std::vector<Condition> conditions;   ///< at most one per attribute, in attribute order

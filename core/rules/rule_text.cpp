@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -79,17 +80,19 @@ public:
 
 private:
     // A rule opens with IF, or with the word of its protection (SAMUEL-97's Fixed field).
+    static std::optional<Fixed> protectionWord(const Token& t) {
+        for (Fixed f : kProtections)
+            if (keyword(t, fixedWord(f))) return f;
+        return std::nullopt;
+    }
     static bool startsRule(const Token& t) {
-        return keyword(t, "if") || keyword(t, "fixed") || keyword(t, "frozen") ||
-               keyword(t, "default");
+        return keyword(t, "if") || protectionWord(t).has_value();
     }
     Fixed protection() {
-        const Token& t = peek();
-        if (keyword(t, "if")) return Fixed::None;
+        const std::optional<Fixed> f = protectionWord(peek());
+        if (!f) return Fixed::None;
         next();
-        return keyword(t, "fixed")    ? Fixed::Kept
-               : keyword(t, "frozen") ? Fixed::Frozen
-                                      : Fixed::Default;
+        return *f;
     }
 
     const Token& peek() const { return toks_[pos_]; }
