@@ -20,7 +20,7 @@ if(SAMUEL_WITH_QT)
   find_program(SAMUEL_NODE node)
   if(SAMUEL_NODE)
     add_test(NAME robotd_roslib_interop
-             COMMAND ${SAMUEL_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/robot/interop.test.js)
+             COMMAND ${SAMUEL_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/robot/interop.test.js)
     set_tests_properties(robotd_roslib_interop PROPERTIES
       ENVIRONMENT "SAMUEL_ROBOTD=$<TARGET_FILE:samuel-robotd>;${SAMUEL_TEST_ENV}"
       SKIP_RETURN_CODE 77 TIMEOUT 120)

@@ -1,5 +1,6 @@
 // Interop test with the ecosystem's own rosbridge client: roslib (npm) against samuel-robotd.
-// Run: SAMUEL_ROBOTD=build/dev/app/samuel-robotd node --test tests/robot/interop.test.js
+// Run: SAMUEL_ROBOTD=build/dev/app/samuel-robotd node tests/robot/interop.test.js (run directly,
+// not under `node --test`, so that its exit code 77 for a missing roslib reaches CTest as a skip)
 'use strict';
 const { test, before, after } = require('node:test');
 const assert = require('node:assert');
