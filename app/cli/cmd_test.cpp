@@ -25,7 +25,9 @@ Action addTest(CLI::App& app) {
     addTrialSubjectOptions(cmd, o->subject);
     cmd->add_option("--trials", o->trials, "Number of trials")->check(CLI::Range(1, 1000000));
     cmd->add_option("--seed", o->seed, "Master seed of the trial layouts");
-    cmd->add_flag("--learn", o->learn, "Let strengths learn between trials (runs sequentially)");
+    cmd->add_flag("--learn", o->learn,
+                  "Let strengths learn between trials, as --experiment's generations do (runs "
+                  "sequentially)");
     cmd->add_flag("--json", o->json, "Print one JSON object");
     cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)");
     return [=]() {
@@ -38,10 +40,14 @@ Action addTest(CLI::App& app) {
             seeds[t] = core::trialSeeds(o->seed, core::Stream::User, {std::uint64_t(t)});
         std::vector<core::EpisodeResult> results(o->trials);
         if (o->learn) {
+            core::InterpreterOptions learning = subject.interpreter;
+            learning.sampleStrengths = subject.explore;
             for (int t = 0; t < o->trials; ++t) {
                 auto rec = core::runTrial(subject.rules, subject.task, subject.profile, seeds[t],
-                                          subject.interpreter);
-                core::shareProfit(subject.rules, rec.active, rec.result.payoff, {});
+                                          learning);
+                core::shareProfit(subject.rules, rec.active, rec.result.payoff, subject.credit);
+                for (std::size_t r = 0; r < subject.rules.rules.size(); ++r)
+                    if (rec.active[r]) ++subject.rules.rules[r].fires;
                 results[t] = rec.result;
             }
         } else {

@@ -38,6 +38,8 @@ TrialSubject resolveTrialSubject(const TrialSubjectOptions& o) {
         const core::Experiment e = core::loadExperiment(o.experiment);
         s.task = e.task;
         s.interpreter = e.ga.interpreter;
+        s.credit = e.ga.credit;
+        s.explore = e.ga.explore;
         if (o.profileOption && o.profileOption->count() == 0) profileName = e.testProfileName;
     }
     if (!o.rules.empty()) s.rules = core::loadRuleSet(o.rules);

@@ -35,6 +35,8 @@ struct TrialSubject {
     std::string name;                       ///< the rule file or the baseline, for output
     core::Task task;
     core::InterpreterOptions interpreter;
+    core::CreditOptions credit;  ///< the experiment's profit sharing (samuel test --learn)
+    double explore = 0;          ///< the experiment's Thompson sampling while learning
     core::Profile profile;
 
     /// Runs one trial of the subject (strengths frozen) and records it into trace if given.

@@ -57,6 +57,7 @@ bool Generation::evaluate(int phase, bool learn, bool record, const std::atomic<
     const int trials = e_.ga.trialsPerEvaluation;
     InterpreterOptions opts = e_.ga.interpreter;
     opts.recordFirings = record;
+    if (learn) opts.sampleStrengths = e_.ga.explore;
     std::vector<TrialRecord> records(static_cast<std::size_t>(n) * trials);
     std::atomic<bool> cancelled{false};
     // One parallel loop over (rule set, trial) pairs. Strengths are read-only during the

@@ -45,6 +45,19 @@ void Interpreter::beginEpisode(std::uint64_t seed) {
         priority_.resize(rs_.rules.size());
         for (auto& p : priority_) p = rng_->next();
     }
+    if (options_.sampleStrengths > 0) {
+        // Thompson sampling: one draw per rule and action, kept for the whole episode.
+        sampled_.resize(rs_.rules.size() * kActCount);
+        for (std::size_t r = 0; r < rs_.rules.size(); ++r) {
+            const Rule& rule = rs_.rules[r];
+            const double n = 1.0 + std::max(rule.fires, 0);
+            for (std::size_t a = 0; a < kActCount; ++a) {
+                const ActionStats& st = rule.stats[a];
+                const double sd = options_.sampleStrengths * std::sqrt(std::max(st.var, 0.0) / n);
+                sampled_[r * kActCount + a] = rule.sets[a] ? st.strength + sd * rng_->normal() : 0;
+            }
+        }
+    }
 }
 
 bool Interpreter::match(const SensorState& s) {
@@ -87,7 +100,7 @@ void Interpreter::collectBids(std::size_t a, Bids& b) const {
         const Rule& rule = rs_.rules[r];
         if (!rule.sets[a]) continue;
         const double v = rule.value[a];
-        const double st = scaledBid(rule.stats[a].strength, bidScale_[r]);
+        const double st = scaledBid(episodeStrength(r, a), bidScale_[r]);
         int k = 0;
         while (k < b.n && b.vals[k] != v) ++k;
         const std::uint64_t pr = byEpisode ? priority_[static_cast<std::size_t>(r)] : 0;
@@ -146,7 +159,7 @@ int Interpreter::markActive(std::size_t a, double chosen) {
         const Rule& rule = rs_.rules[r];
         if (!rule.sets[a] || rule.value[a] != chosen) continue;
         active_[r] |= static_cast<std::uint8_t>(1u << a);
-        const double bid = scaledBid(rule.stats[a].strength, bidScale_[r]);
+        const double bid = scaledBid(episodeStrength(r, a), bidScale_[r]);
         if (firedRule < 0 || bid > firedStrength) firedRule = r, firedStrength = bid;
     }
     return firedRule;
@@ -201,11 +214,16 @@ void updateStats(ActionStats& s, double payoff, double alpha, double beta) {
 void shareProfit(RuleSet& rs, const std::vector<std::uint8_t>& active, double payoff,
                  const CreditOptions& options) {
     if (!options.learn) return;
-    for (std::size_t r = 0; r < rs.rules.size() && r < active.size(); ++r)
-        if (rs.rules[r].fixed != Fixed::Frozen)
-            for (std::size_t a = 0; a < kActCount; ++a)
-                if (active[r] & (1u << a))
-                    updateStats(rs.rules[r].stats[a], payoff, options.alpha, options.beta);
+    for (std::size_t r = 0; r < rs.rules.size() && r < active.size(); ++r) {
+        Rule& rule = rs.rules[r];
+        if (rule.fixed == Fixed::Frozen) continue;
+        const double alpha =
+            options.prior > 0
+                ? std::max(options.alpha, 1.0 / (options.prior + std::max(rule.fires, 0) + 1))
+                : options.alpha;
+        for (std::size_t a = 0; a < kActCount; ++a)
+            if (active[r] & (1u << a)) updateStats(rule.stats[a], payoff, alpha, options.beta);
+    }
 }
 
 }  // namespace samuel::core

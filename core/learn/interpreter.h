@@ -26,6 +26,13 @@ struct InterpreterOptions {
     /// its start) instead of at every step, so a rule and its tied variant take turns by
     /// episode and profit sharing can tell them apart. false: SAMUEL-97's per-step coin.
     bool episodeTieBreak = false;
+    /// k > 0: at the start of each episode every rule's strength for each action is drawn once
+    /// from a normal around it with deviation k·σ/√(1 + n), σ its payoff deviation and n the
+    /// episodes it was active in (Thompson sampling). A new rule and the parent it ties with
+    /// then take turns by episode, the unproven one more often, so profit sharing can tell them
+    /// apart. 0: the strengths as they are (SAMUEL-97). The learner sets it only in episodes
+    /// that learn (GaSettings::explore).
+    double sampleStrengths = 0.0;
 };
 
 /// One decision of an episode, as the rule operators need it.
@@ -72,6 +79,11 @@ private:
     void collectBids(std::size_t a, Bids& b) const;
     int chooseWinner(const Bids& b);
     int markActive(std::size_t a, double chosen);
+    // The strength rule r bids for action a this episode (drawn when sampleStrengths > 0).
+    double episodeStrength(int r, std::size_t a) const {
+        return sampled_.empty() ? rs_.rules[static_cast<std::size_t>(r)].stats[a].strength
+                                : sampled_[static_cast<std::size_t>(r) * kActCount + a];
+    }
 
     const RuleSet& rs_;
     InterpreterOptions options_;
@@ -85,6 +97,7 @@ private:
     std::vector<std::uint8_t> isDefault_;  // SAMUEL-97's Fixed 3, per rule
     std::vector<int> count_;
     std::vector<std::uint64_t> priority_;  // per rule, this episode's tie-break order
+    std::vector<double> sampled_;          // per rule and action, this episode's drawn strength
     std::vector<Firing> firings_;
     std::optional<Rng> rng_;
     int step_ = 0;
@@ -94,6 +107,11 @@ private:
 struct CreditOptions {
     double alpha = 0.01;
     double beta = 0.1;
+    /// p > 0: a rule's first updates average its payoffs with the statistics it inherited as
+    /// if those were p episodes, α_n = max(α, 1/(p + n + 1)) after n active episodes (the
+    /// MAM rule of learning classifier systems), so a new rule's strength soon says what it
+    /// does rather than what its parent did. 0: fixed α (SAMUEL-97).
+    double prior = 0.0;
     bool learn = true;  ///< false freezes strengths
 };
 

@@ -70,6 +70,9 @@ struct GaSettings {
     /// the operator ledger and the lineage hold paired gains (costs up to one more
     /// evaluation per generation; with common layouts one per distinct parent).
     bool pairedParents = false;
+    /// Thompson sampling of strengths in the episodes that learn (InterpreterOptions::
+    /// sampleStrengths); fitness phases that do not learn, the protocol and tests stay greedy.
+    double explore = 0.0;
     CreditOptions credit;
     InterpreterOptions interpreter;
 };

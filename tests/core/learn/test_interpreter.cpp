@@ -191,6 +191,64 @@ private slots:
         }
     }
 
+    void sampledStrengthsTryTheUnprovenRuleByEpisode() {
+        // A parent proven over 400 episodes and its new, tied variant: each episode draws
+        // the strengths once, so one of them decides every step of it; the unproven variant
+        // wins about half the episodes (its draw is wide, the parent's narrow).
+        RuleSet rs = rules(
+            "IF bearing > 0 THEN turn = 20 WITH turn(mu=0.5, var=0.04, strength=0.48)\n"
+            "IF bearing > 0 THEN turn = -20 WITH turn(mu=0.5, var=0.04, strength=0.48)\n");
+        rs.rules[0].fires = 400;
+        InterpreterOptions o;
+        o.sampleStrengths = 1;
+        int variant = 0;
+        for (std::uint64_t seed = 0; seed < 400; ++seed) {
+            Interpreter in(rs, o), again(rs, o);
+            in.beginEpisode(seed);
+            again.beginEpisode(seed);
+            std::set<double> seen;
+            for (int k = 0; k < 10; ++k) seen.insert(in.decide(state(100, 30), {}).action.turn);
+            QCOMPARE(int(seen.size()), 1);
+            QCOMPARE(again.decide(state(100, 30), {}).action.turn, *seen.begin());
+            variant += *seen.begin() < 0;
+            QCOMPARE(int(in.active()[0] != 0) + int(in.active()[1] != 0), 1);
+        }
+        QVERIFY2(variant > 150 && variant < 250, qPrintable(QString::number(variant)));
+        // Once the variant has a record of its own that is clearly worse, it is rarely tried.
+        rs.rules[1].fires = 100;
+        rs.rules[1].stats[1] = {0.3, 0.04, 0.28};
+        variant = 0;
+        for (std::uint64_t seed = 0; seed < 400; ++seed) {
+            Interpreter in(rs, o);
+            in.beginEpisode(seed);
+            variant += in.decide(state(100, 30), {}).action.turn < 0;
+        }
+        QVERIFY2(variant < 5, qPrintable(QString::number(variant)));
+        // Without sampling the strengths are used as they are.
+        Interpreter greedy(rs);
+        greedy.beginEpisode(1);
+        QCOMPARE(greedy.decide(state(100, 30), {}).action.turn, 20.0);
+    }
+
+    void creditPriorAveragesANewRulesFirstPayoffs() {
+        // prior p: after n active episodes the rate is max(alpha, 1/(p + n + 1)).
+        RuleSet rs = rules("IF bearing > 0 THEN turn = 20\n");
+        CreditOptions c;
+        c.prior = 1;
+        shareProfit(rs, {2}, 1.0, c);  // n = 0: rate 1/2
+        QVERIFY(std::fabs(rs.rules[0].stats[1].mu - 0.75) < 1e-12);
+        rs.rules[0].fires = 1;
+        shareProfit(rs, {2}, 0.0, c);  // n = 1: rate 1/3
+        QVERIFY(std::fabs(rs.rules[0].stats[1].mu - 0.5) < 1e-12);
+        // Old rules learn at alpha again; without a prior, alpha from the start.
+        rs.rules[0].fires = 1000;
+        shareProfit(rs, {2}, 1.0, c);
+        QVERIFY(std::fabs(rs.rules[0].stats[1].mu - (0.99 * 0.5 + 0.01)) < 1e-12);
+        RuleSet fresh = rules("IF bearing > 0 THEN turn = 20\n");
+        shareProfit(fresh, {2}, 1.0, {});
+        QVERIFY(std::fabs(fresh.rules[0].stats[1].mu - 0.505) < 1e-12);
+    }
+
     void rouletteFollowsBidPower() {
         const RuleSet rs = rules(
             "IF bearing > 0 THEN turn = 20 WITH turn(mu=0.5, var=0, strength=0.9)\n"

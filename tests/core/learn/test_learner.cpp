@@ -46,6 +46,22 @@ private slots:
         QCOMPARE(printRuleSet(one.population()[3].rules), printRuleSet(two.population()[3].rules));
     }
 
+    void explorationIsTheSameForAnyThreadCount() {
+        // Thompson sampling and the credit prior draw from each trial's own decision stream,
+        // so they leave the run a function of the master seed; and they do change it.
+        Experiment e = small();
+        e.ga.explore = 1;
+        e.ga.credit.prior = 10;
+        e.ga.generationMode = GenerationMode::FourPhase;
+        Learner one(e, {}, 1), two(e, {}, 2);
+        const auto a = runAll(one);
+        QVERIFY(a == runAll(two));
+        QCOMPARE(printRuleSet(one.population()[2].rules), printRuleSet(two.population()[2].rules));
+        e.ga.explore = 0;
+        Learner greedy(e, {}, 1);
+        QVERIFY(!(runAll(greedy) == a));
+    }
+
     void differentMasterSeedsDiffer() {
         Experiment e = small();
         e.masterSeed = 2;
