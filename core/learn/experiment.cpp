@@ -104,6 +104,7 @@ const KeyTable<GaSettings> kGaKeys = {
                           std::vector<std::pair<std::string, GenerationMode>>{
                               {"single", GenerationMode::Single},
                               {"four_phase", GenerationMode::FourPhase}}),
+    integerKey<GaSettings>("experience_trials", SAMUEL_FIELD(experienceTrials), 0, 100000),
     booleanKey<GaSettings>("paired_parents", SAMUEL_FIELD(pairedParents)),
     numberKey<GaSettings>("alpha", SAMUEL_FIELD(credit.alpha), 0, 1),
     numberKey<GaSettings>("beta", SAMUEL_FIELD(credit.beta), 0, 100),

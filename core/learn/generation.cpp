@@ -54,7 +54,10 @@ TrialSeeds Generation::trainingSeeds(std::uint64_t phase, int member, std::size_
 
 bool Generation::evaluate(int phase, bool learn, bool record, const std::atomic<bool>* cancel) {
     const int n = static_cast<int>(s_.population.size());
-    const int trials = e_.ga.trialsPerEvaluation;
+    // four_phase's two experience phases may run longer than the fitness phase.
+    const bool experience = e_.ga.generationMode == GenerationMode::FourPhase && phase < 2;
+    const int trials = experience && e_.ga.experienceTrials > 0 ? e_.ga.experienceTrials
+                                                                : e_.ga.trialsPerEvaluation;
     InterpreterOptions opts = e_.ga.interpreter;
     opts.recordFirings = record;
     if (learn) opts.sampleStrengths = e_.ga.explore;

@@ -66,6 +66,8 @@ struct GaSettings {
     int maxRules = 256;
     int seedVariantMutations = 3;  ///< mutations/creeps per automatically made seed variant
     GenerationMode generationMode = GenerationMode::Single;
+    /// Trials of each of four_phase's two experience phases (0: trials_per_evaluation).
+    int experienceTrials = 0;
     /// Instrument: also run each member's primary parent on the member's fitness trials, so
     /// the operator ledger and the lineage hold paired gains (costs up to one more
     /// evaluation per generation; with common layouts one per distinct parent).

@@ -62,6 +62,21 @@ private slots:
         QVERIFY(!(runAll(greedy) == a));
     }
 
+    void experiencePhasesRunTheirOwnTrials() {
+        // four_phase: two experience phases of experience_trials each, then the re-evaluation
+        // and the fitness phase of trials_per_evaluation.
+        Experiment e = samuel::test::smallExperiment(6, 4, 2);
+        e.ga.generationMode = GenerationMode::FourPhase;
+        e.ga.experienceTrials = 9;
+        Learner l(e, {});
+        const auto curve = runAll(l);
+        QCOMPARE(curve[2].episodes - curve[1].episodes, 6LL * (9 + 9 + 4 + 4));
+        e.ga.experienceTrials = 0;  // the default: every phase has trials_per_evaluation
+        Learner same(e, {});
+        const auto plain = runAll(same);
+        QCOMPARE(plain[2].episodes - plain[1].episodes, 6LL * 4 * 4);
+    }
+
     void differentMasterSeedsDiffer() {
         Experiment e = small();
         e.masterSeed = 2;
