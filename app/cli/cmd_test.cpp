@@ -45,9 +45,7 @@ Action addTest(CLI::App& app) {
             for (int t = 0; t < o->trials; ++t) {
                 auto rec = core::runTrial(subject.rules, subject.task, subject.profile, seeds[t],
                                           learning);
-                core::shareProfit(subject.rules, rec.active, rec.result.payoff, subject.credit);
-                for (std::size_t r = 0; r < subject.rules.rules.size(); ++r)
-                    if (rec.active[r]) ++subject.rules.rules[r].fires;
+                core::learnFromTrial(subject.rules, rec, subject.credit);
                 results[t] = rec.result;
             }
         } else {

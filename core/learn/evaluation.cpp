@@ -56,11 +56,10 @@ void absorbTrials(Member& m, const std::vector<TrialRecord>& trials, const GaSet
         m.successes += tr.result.outcome == Outcome::Success;
         m.log.payoffs.push_back(tr.result.payoff);
         if (best < 0 || tr.result.payoff > trials[best].result.payoff) best = static_cast<int>(t);
-        shareProfit(rs, tr.active, tr.result.payoff, credit);
+        learnFromTrial(rs, tr, credit);
         for (std::size_t r = 0; r < n; ++r) {
-            rs.rules[r].matches += tr.matched[r] ? 1 : 0;
             if (!tr.active[r]) continue;
-            ++activeCount[r], ++rs.rules[r].fires;
+            ++activeCount[r];
             m.log.activePayoff[r] += tr.result.payoff;
             ++m.log.activeTrials[r];
         }

@@ -38,6 +38,19 @@ private:
     bool screenChildren(const std::atomic<bool>* cancel);
     // Runs each member's primary parent on the member's trials of `phase` (the instrument).
     bool evaluateParents(int phase, const std::atomic<bool>* cancel);
+    // fn(k) for every k < count on the worker threads; false when cancel became true first.
+    template <class Fn>
+    bool cancellableFor(std::size_t count, const std::atomic<bool>* cancel, Fn&& fn) {
+        std::atomic<bool> cancelled{false};
+        parallelFor(count, threads_, [&](std::size_t k) {
+            if (cancel && cancel->load()) {
+                cancelled = true;
+                return;
+            }
+            fn(k);
+        });
+        return !cancelled;
+    }
 
     const Experiment& e_;
     LearnerState& s_;
@@ -62,19 +75,14 @@ bool Generation::evaluate(int phase, bool learn, bool record, const std::atomic<
     opts.recordFirings = record;
     if (learn) opts.sampleStrengths = e_.ga.explore;
     std::vector<TrialRecord> records(static_cast<std::size_t>(n) * trials);
-    std::atomic<bool> cancelled{false};
     // One parallel loop over (rule set, trial) pairs. Strengths are read-only during the
     // loop; profit sharing is applied afterwards in trial order, so threads never matter.
-    parallelFor(records.size(), threads_, [&](std::size_t k) {
-        if (cancel && cancel->load()) {
-            cancelled = true;
-            return;
-        }
-        const auto i = k / trials, t = k % trials;
-        const TrialSeeds seeds = trainingSeeds(std::uint64_t(phase), int(i), t);
-        records[k] = runTrial(s_.population[i].rules, e_.task, e_.trainingProfile, seeds, opts);
-    });
-    if (cancelled) return false;
+    if (!cancellableFor(records.size(), cancel, [&](std::size_t k) {
+            const auto i = k / trials, t = k % trials;
+            const TrialSeeds seeds = trainingSeeds(std::uint64_t(phase), int(i), t);
+            records[k] = runTrial(s_.population[i].rules, e_.task, e_.trainingProfile, seeds, opts);
+        }))
+        return false;
     s_.episodes += static_cast<long long>(records.size());
     // Credit is each member's own affair (its own stream), so members absorb in parallel.
     parallelFor(s_.population.size(), threads_, [&](std::size_t i) {
@@ -104,21 +112,17 @@ bool Generation::screenChildren(const std::atomic<bool>* cancel) {
     }
     const auto pairTrials = 2 * static_cast<std::size_t>(trials);
     std::vector<double> payoff(members.size() * pairTrials);
-    std::atomic<bool> cancelled{false};
-    parallelFor(payoff.size(), threads_, [&](std::size_t k) {
-        if (cancel && cancel->load()) {
-            cancelled = true;
-            return;
-        }
-        const int i = members[k / pairTrials];
-        const bool parent = (k / trials) % 2 == 1;
-        const auto t = k % trials;
-        const TrialSeeds seeds = trainingSeeds(kScreenPhase, i, t);
-        const RuleSet& rs = parent ? s_.population[i].breeding.parentRules : s_.population[i].rules;
-        payoff[k] =
-            runTrial(rs, e_.task, e_.trainingProfile, seeds, e_.ga.interpreter).result.payoff;
-    });
-    if (cancelled) return false;
+    if (!cancellableFor(payoff.size(), cancel, [&](std::size_t k) {
+            const int i = members[k / pairTrials];
+            const bool parent = (k / trials) % 2 == 1;
+            const auto t = k % trials;
+            const TrialSeeds seeds = trainingSeeds(kScreenPhase, i, t);
+            const RuleSet& rs =
+                parent ? s_.population[i].breeding.parentRules : s_.population[i].rules;
+            payoff[k] =
+                runTrial(rs, e_.task, e_.trainingProfile, seeds, e_.ga.interpreter).result.payoff;
+        }))
+        return false;
     s_.episodes += static_cast<long long>(payoff.size());
     for (std::size_t m = 0; m < members.size(); ++m) {
         double child = 0, parent = 0;
@@ -160,20 +164,15 @@ bool Generation::evaluateParents(int phase, const std::atomic<bool>* cancel) {
         }
     }
     std::vector<EpisodeResult> results(jobs.size() * trials);
-    std::atomic<bool> cancelled{false};
-    parallelFor(results.size(), threads_, [&](std::size_t k) {
-        if (cancel && cancel->load()) {
-            cancelled = true;
-            return;
-        }
-        const int i = jobs[k / trials];
-        const auto t = k % trials;
-        const TrialSeeds seeds = trainingSeeds(std::uint64_t(phase), i, t);
-        results[k] = runTrial(s_.population[i].breeding.parentRules, e_.task, e_.trainingProfile,
-                              seeds, e_.ga.interpreter)
-                         .result;
-    });
-    if (cancelled) return false;
+    if (!cancellableFor(results.size(), cancel, [&](std::size_t k) {
+            const int i = jobs[k / trials];
+            const auto t = k % trials;
+            const TrialSeeds seeds = trainingSeeds(std::uint64_t(phase), i, t);
+            results[k] = runTrial(s_.population[i].breeding.parentRules, e_.task,
+                                  e_.trainingProfile, seeds, e_.ga.interpreter)
+                             .result;
+        }))
+        return false;
     s_.episodes += static_cast<long long>(results.size());
     for (int i = 0; i < n; ++i) {
         if (job[i] < 0) continue;

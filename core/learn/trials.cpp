@@ -19,6 +19,14 @@ EpisodeResult runTrial(Controller& controller, const Task& task, const Profile& 
                       seeds.decision, trace);
 }
 
+void learnFromTrial(RuleSet& rs, const TrialRecord& trial, const CreditOptions& credit) {
+    shareProfit(rs, trial.active, trial.result.payoff, credit);
+    for (std::size_t r = 0; r < rs.rules.size() && r < trial.active.size(); ++r) {
+        rs.rules[r].matches += trial.matched[r] ? 1 : 0;
+        rs.rules[r].fires += trial.active[r] ? 1 : 0;
+    }
+}
+
 TrialRecord runTrial(const RuleSet& rs, const Task& task, const Profile& profile,
                      const TrialSeeds& seeds, const InterpreterOptions& options, Trace* trace) {
     Interpreter interp(rs, options);

@@ -39,6 +39,10 @@ TrialRecord runTrial(const RuleSet& rs, const Task& task, const Profile& profile
                      const TrialSeeds& seeds, const InterpreterOptions& options,
                      Trace* trace = nullptr);
 
+/// Folds one trial of rs into it: profit sharing with credit (when credit.learn), then each
+/// rule's match and fire counters (the fire count is what a credit prior and exploration read).
+void learnFromTrial(RuleSet& rs, const TrialRecord& trial, const CreditOptions& credit);
+
 /// Totals over several trials.
 struct TrialSummary {
     int trials = 0;
