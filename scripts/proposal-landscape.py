@@ -11,8 +11,21 @@
               and the candidate is kept when it wins by more than MARGIN successes. Every 50
               steps the current rule set is tested on 1000 fresh trials (samuel test --seed 1).
 
+  mirror N   each rule's mirror image (left and right swapped, bearing and turn negated) is
+              added on its own, and again narrowed to one side of the goal (bearing > 0, > 30,
+              < 0), as an operator that makes a rule's mirrored twin would; gains over the base
+              on N trials (the base's rules DEFAULT, as in scan).
+
+  alternatives N
+              every rule of the base gets siblings with the same conditions and other actions
+              (turn -10, 0, +10 degrees/s from its own and the mirrored turn, speed 0 or -2 in/s
+              from its own), all at one strength, and `samuel test --learn` plays N trials with
+              Thompson sampling (explore 1, credit_prior 10): can profit sharing alone pick the
+              better action among siblings? Success (%) in each block of 250 trials.
+
   python3 scripts/proposal-landscape.py scan 2000
   python3 scripts/proposal-landscape.py climb 800
+  python3 scripts/proposal-landscape.py mirror 1000
 
 BASE names the base rule file (default the best seed, dodge-and-seek); SAMUEL the program
 (default build/dev/app/samuel); TRIALS (300), MARGIN (0) and SEED (1) the climb's settings.
@@ -125,5 +138,64 @@ def climb(n):
                       flush=True)
 
 
+SIDES = {"left_sonar": "right_sonar", "right_sonar": "left_sonar", "left_ir": "right_ir",
+         "right_ir": "left_ir"}
+FLIP = {"<": ">", ">": "<", "<=": ">=", ">=": "<="}
+
+
+def mirrored(rule):
+    """The rule with left and right swapped and the bearing and the turn negated."""
+    r = re.sub(r"\b(left_sonar|right_sonar|left_ir|right_ir)\b", lambda m: SIDES[m.group(1)], rule)
+    r = re.sub(r"bearing in \[(-?\d+), (-?\d+)\]",
+               lambda m: f"bearing in [{-int(m.group(2))}, {-int(m.group(1))}]", r)
+    r = re.sub(r"bearing (<=|>=|<|>) (-?\d+)",
+               lambda m: f"bearing {FLIP[m.group(1)]} {-int(m.group(2))}", r)
+    return re.sub(r"turn = (-?\d+)", lambda m: f"turn = {-int(m.group(1))}", r)
+
+
+def mirror(n):
+    rules = [re.sub(r"^(FIXED|FROZEN|DEFAULT) ", "", r) for r in base_rules()]
+    head = 'ruleset "probe"\n' + "".join(f"DEFAULT {r}\n" for r in rules)
+    base = successes(head, 7, n)
+    print(f"base {100 * base / n:.1f} % on {n} trials")
+    for r in rules:
+        m = mirrored(r)
+        if m == r:
+            continue
+        props = [m] if "bearing" in m else [m] + [
+            m.replace(" THEN", f" AND {side} THEN") for side in ("bearing > 0", "bearing > 30",
+                                                                 "bearing < 0")]
+        for p in props:
+            s = successes(head + p + "\n", 7, n)
+            print(f"  {(s - base) * 100 / n:+.1f}  {p}", flush=True)
+
+
+def alternatives(n):
+    out = 'ruleset "alternatives"\n'
+    for r in (re.sub(r"^(FIXED|FROZEN|DEFAULT) ", "", r) for r in base_rules()):
+        m = re.match(r"(IF .* THEN )speed = (-?\d+) AND turn = (-?\d+)$", r)
+        if not m:
+            out += r + "\n"
+            continue
+        cond, speed, turn = m.group(1), int(m.group(2)), int(m.group(3))
+        acts = {(min(5, max(-1, speed + ds)), min(40, max(-40, turn + dt)))
+                for dt in (0, -10, 10) for ds in (0, -2)} | {(speed, -turn)}
+        out += "".join(f"{cond}speed = {a} AND turn = {t}\n" for a, t in sorted(acts))
+    experiment = {"name": "alternatives", "training_profile": "paper", "test_profile": "paper",
+                  "ga": {"explore": 1, "credit_prior": 10},
+                  "seeds": [os.path.join(ROOT, "resources/seeds/dodge-and-seek.rules")]}
+    with tempfile.TemporaryDirectory() as tmp:
+        rules, exp = os.path.join(tmp, "a.rules"), os.path.join(tmp, "a.experiment.json")
+        open(rules, "w").write(out)
+        json.dump(experiment, open(exp, "w"))
+        res = subprocess.run([SAM, "test", "--rules", rules, "--experiment", exp, "--learn",
+                              "--trials", str(n), "--json"], capture_output=True, text=True,
+                             check=True)
+    t = json.loads(res.stdout)["per_trial"]
+    print(f"{out.count(chr(10)) - 1} rules; success (%) in each block of 250 trials:",
+          " ".join(str(sum(x["outcome"] == "success" for x in t[i:i + 250]) * 100 // 250)
+                   for i in range(0, len(t), 250)))
+
+
 if __name__ == "__main__":
-    {"scan": scan, "climb": climb}[sys.argv[1]](int(sys.argv[2]))
+    {"scan": scan, "climb": climb, "mirror": mirror, "alternatives": alternatives}[sys.argv[1]](int(sys.argv[2]))
