@@ -16,6 +16,11 @@ resources/experiments/tuned.experiment.json.
 TUNE_WORKERS (default 2) parallel runs of one thread each; TUNE_WORK a scratch folder, where
 state.json keeps the search's state after every iteration (a rerun continues from it). SAMUEL
 names the program (default build/dev/app/samuel; point it at a copy while rebuilding).
+
+TUNE_EXTENDED=1 adds the keys built since the first search — Thompson sampling (`explore`), the
+credit prior, the shift operator, SAMUEL-97's four phases, tie-breaks by episode — and starts the
+search from TUNE_BASE's settings (default the paper's) instead of SAMUEL-97's defaults; TUNE_OUT
+names the file written (default resources/experiments/tuned.experiment.json).
 """
 import concurrent.futures as cf, csv, json, math, os, random, shutil, statistics, subprocess, sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -23,7 +28,9 @@ SAM = os.environ.get("SAMUEL", os.path.join(ROOT, "build/dev/app/samuel"))
 WORK = os.environ.get("TUNE_WORK", "/tmp/tune-learner")
 WORKERS = int(os.environ.get("TUNE_WORKERS", "2"))
 PAPER = os.path.join(ROOT, "resources/experiments/paper.experiment.json")
-OUT = os.path.join(ROOT, "resources/experiments/tuned.experiment.json")
+BASE = os.path.abspath(os.environ.get("TUNE_BASE", PAPER))
+OUT = os.environ.get("TUNE_OUT", os.path.join(ROOT, "resources/experiments/tuned.experiment.json"))
+EXTENDED = os.environ.get("TUNE_EXTENDED") == "1"
 
 # key, kind, lo, hi: "log" and "lin" are numbers, "int" rounds, "bool" is x > 0.5.
 P = [("alpha", "log", 0.002, 0.3), ("elitism", "int", 0, 10), ("crossover_rate", "lin", 0, 1),
@@ -33,6 +40,10 @@ P = [("alpha", "log", 0.002, 0.3), ("elitism", "int", 0, 10), ("crossover_rate",
      ("merge", "log", 0.02, 5), ("baseline_rate", "log", 0.01, 0.5),
      ("ranking_pressure", "lin", 1.0, 2.0), ("specificity_bid", "lin", 0, 8),
      ("common_layouts", "bool", 0, 1), ("max_rules", "int", 16, 256)]
+if EXTENDED:  # "lin0": below a tenth of its range the key is off (0)
+    P += [("explore", "lin0", 0, 2), ("credit_prior", "lin0", 0, 40),
+          ("shift_chance", "lin0", 0, 1), ("four_phase", "bool", 0, 1),
+          ("episode_tie_break", "bool", 0, 1)]
 OPS = {"mutate", "creep", "specialize", "generalize", "cover", "avoid", "merge"}
 
 
@@ -45,14 +56,24 @@ def value(p, x):
         return int(round(lo + (hi - lo) * x))
     if kind == "bool":
         return x > 0.5
+    if kind == "lin0" and x < 0.1:
+        return 0
     return lo + (hi - lo) * x
 
 
+def load(path):
+    """An experiment file with its seed paths made absolute."""
+    e = json.load(open(path))
+    e["seeds"] = [os.path.normpath(os.path.join(os.path.dirname(path), s)) for s in e["seeds"]]
+    return e
+
+
 def experiment(xs, name):
-    e = json.load(open(PAPER))
+    e = load(BASE)
     e["name"] = name
-    e["seeds"] = [os.path.normpath(os.path.join(os.path.dirname(PAPER), s)) for s in e["seeds"]]
     ga = e.setdefault("ga", {})
+    for k in ("selection", "ranking_pressure"):  # the search decides them
+        ga.pop(k, None)
     rates = {}
     for p, x in zip(P, xs):
         v = value(p, x)
@@ -62,6 +83,10 @@ def experiment(xs, name):
             if v > 1.05:  # 1.0 would be no pressure: proportional selection instead
                 ga["selection"] = "ranking"
                 ga["ranking_pressure"] = round(v, 3)
+        elif p[0] == "four_phase":
+            ga["generation_mode"] = "four_phase" if v else "single"
+        elif p[0] == "episode_tie_break":
+            ga["tie_break"] = "episode" if v else "step"
         else:
             ga[p[0]] = round(v, 5) if isinstance(v, float) else v
     ga["operator_rates"] = rates
@@ -100,10 +125,20 @@ def main():
     seeds = list(range(1, nseeds + 1))
     rng = random.Random(1)
     os.makedirs(WORK, exist_ok=True)
-    # Start around the paper's defaults (SAMUEL-97), wide.
+    # Start around the paper's defaults (SAMUEL-97), or TUNE_BASE's settings, wide.
     defaults = {"alpha": 0.01, "elitism": 0, "crossover_rate": 1, "new_rules_per_generation": 2,
                 "operator_chance": 1, "baseline_rate": 0.1, "ranking_pressure": 1.0,
-                "specificity_bid": 0, "common_layouts": 0, "max_rules": 256}
+                "specificity_bid": 0, "common_layouts": 0, "max_rules": 256, "explore": 0,
+                "credit_prior": 0, "shift_chance": 0, "four_phase": 0, "episode_tie_break": 0}
+    ga = json.load(open(BASE)).get("ga", {})
+    for key in defaults:
+        if key in ga:
+            defaults[key] = ga[key]
+    defaults.update(ga.get("operator_rates", {}))
+    if ga.get("selection") == "ranking":
+        defaults["ranking_pressure"] = ga.get("ranking_pressure", 1.5)
+    defaults["four_phase"] = ga.get("generation_mode") == "four_phase"
+    defaults["episode_tie_break"] = ga.get("tie_break") == "episode"
     mu = []
     for key, kind, lo, hi in P:
         v = defaults.get(key, 1.0)
@@ -111,6 +146,8 @@ def main():
             mu.append(math.log(v / lo) / math.log(hi / lo))
         elif kind == "bool":
             mu.append(0.25 + 0.5 * float(v))
+        elif kind == "lin0" and v == 0:
+            mu.append(0.0)
         else:
             mu.append((v - lo) / (hi - lo))
     sd = [0.3] * len(P)
@@ -143,11 +180,9 @@ def main():
         # The search mean and the best single candidate, against the defaults, on new seeds.
         held = list(range(101, 111))
         report = {}
-        for name, x in (("paper defaults", None), ("search mean", mu), ("best candidate", best[1])):
-            e = json.load(open(PAPER)) if x is None else experiment(x, "tuned")
-            if x is None:
-                e["seeds"] = [os.path.normpath(os.path.join(os.path.dirname(PAPER), s))
-                              for s in e["seeds"]]
+        rows = [("paper defaults", None)] + ([("base", None)] if BASE != PAPER else [])
+        for name, x in rows + [("search mean", mu), ("best candidate", best[1])]:
+            e = experiment(x, "tuned") if x else load(PAPER if name == "paper defaults" else BASE)
             _, res = score(pool, e, held, "held-" + name.replace(" ", "-"))
             g0 = statistics.median(p[0] for p, _ in res)
             g25 = statistics.median(p[25] for p, _ in res)
@@ -159,6 +194,10 @@ def main():
                   f"gen 25 {100 * g25:.1f} %, gen 50 {100 * g50:.1f} %, champions fresh "
                   f"{100 * fr:.1f} %", flush=True)
     name = max(("search mean", "best candidate"), key=lambda n: report[n][3])
+    if "base" in report and report["base"][3] >= report[name][3]:
+        print(f"the base holds: {BASE} ahead of the search's {name} on master seeds 101-110; "
+              "nothing written")
+        return
     e = report[name][0]
     e["name"] = "tuned"
     e["seeds"] = [os.path.relpath(s, os.path.dirname(OUT)) for s in e["seeds"]]
