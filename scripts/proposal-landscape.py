@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""How much can one rule change do? Two probes of the landscape the rule operators search.
+"""How much can one rule change do? Probes of the landscape the rule operators search.
 
   scan N      N random exceptions of the base rule set (a rule's conditions plus one more,
               with a new action) are each added to it, and the gain in success over the base is
@@ -10,8 +10,7 @@
               10 %): each candidate and the current rule set play the same TRIALS fresh layouts,
               and the candidate is kept when it wins by more than MARGIN successes. Every 50
               steps the current rule set is tested on 1000 fresh trials (samuel test --seed 1).
-
-  mirror N   each rule's mirror image (left and right swapped, bearing and turn negated) is
+  mirror N    each rule's mirror image (left and right swapped, bearing and turn negated) is
               added on its own, and again narrowed to one side of the goal (bearing > 0, > 30,
               < 0), as an operator that makes a rule's mirrored twin would; gains over the base
               on N trials (the base's rules DEFAULT, as in scan).
@@ -26,6 +25,7 @@
   python3 scripts/proposal-landscape.py scan 2000
   python3 scripts/proposal-landscape.py climb 800
   python3 scripts/proposal-landscape.py mirror 1000
+  python3 scripts/proposal-landscape.py alternatives 3000
 
 BASE names the base rule file (default the best seed, dodge-and-seek); SAMUEL the program
 (default build/dev/app/samuel); TRIALS (300), MARGIN (0) and SEED (1) the climb's settings.
@@ -198,4 +198,5 @@ def alternatives(n):
 
 
 if __name__ == "__main__":
-    {"scan": scan, "climb": climb, "mirror": mirror, "alternatives": alternatives}[sys.argv[1]](int(sys.argv[2]))
+    probes = {"scan": scan, "climb": climb, "mirror": mirror, "alternatives": alternatives}
+    probes[sys.argv[1]](int(sys.argv[2]))
