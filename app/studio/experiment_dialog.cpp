@@ -27,6 +27,26 @@ QSpinBox* spin(int lo, int hi, int value, const QString& tip) {
     return s;
 }
 
+/// A number with a unit; `scale` shows a fraction as a percentage (100) or a length as is (1).
+QDoubleSpinBox* dspin(double lo, double hi, double value, double scale, const QString& suffix,
+                      const QString& name, const QString& tip) {
+    auto* s = new QDoubleSpinBox;
+    s->setRange(lo * scale, hi * scale);
+    s->setDecimals(1);
+    s->setSuffix(suffix);
+    s->setValue(value * scale);
+    s->setProperty("shown", s->value());  // as rounded for display
+    s->setObjectName(name);
+    s->setToolTip(tip);
+    return s;
+}
+
+/// Writes a dspin's value to `key` only when it was edited, so that display rounding never
+/// changes a value the user did not touch.
+void putIfEdited(nlohmann::json& j, const char* key, const QDoubleSpinBox* s, double scale) {
+    if (s->value() != s->property("shown").toDouble()) j[key] = s->value() / scale;
+}
+
 /// The shipped profiles (resources/profiles/*.json) and the experiment's own.
 QComboBox* profileBox(const std::string& current) {
     auto* c = new QComboBox;
@@ -76,6 +96,15 @@ ExperimentDialog::ExperimentDialog(const core::Experiment& e, std::filesystem::p
         spin(0, 10, e.task.obstacles.minPerRegion, "Fewest boxes in each of the five regions");
     maxBoxes_ =
         spin(0, 10, e.task.obstacles.maxPerRegion, "Most boxes in each of the five regions");
+    // The room's choices of spec section 4, which docs/results.md measures the learner against.
+    const core::ObstacleSpec& o = e.task.obstacles;
+    centre_ = dspin(0.05, 1, o.centreFraction, 100, " %", "centreFraction",
+                    "The centre region's share of the room's length and width (spec: 40 %)");
+    overlap_ = dspin(0, 0.5, o.quarterOverlap, 100, " %", "quarterOverlap",
+                     "How far the four quarter regions reach past the middle lines, as a share "
+                     "of the room's side (spec: 5 %)");
+    clearance_ = dspin(0, 1000, o.clearance, 1, " in", "clearance",
+                       "Free space kept around the start and the goal (spec: one robot diameter)");
     every_ = spin(1, 100000, e.protocol.every, "A Figure-2 point every this many generations");
     every_->setSuffix(" generations");
     finalTrials_ = spin(1, 1000000, e.protocol.finalTrials,
@@ -100,7 +129,10 @@ ExperimentDialog::ExperimentDialog(const core::Experiment& e, std::filesystem::p
                                            {"Decision steps", maxSteps_},
                                            {"Goal radius", goalRadius_},
                                            {"Boxes per region, from", minBoxes_},
-                                           {"to", maxBoxes_}}));
+                                           {"to", maxBoxes_},
+                                           {"Centre region", centre_},
+                                           {"Quarters overlap", overlap_},
+                                           {"Clearance at start and goal", clearance_}}));
     layout->addWidget(group("Figure 2", {{"Point every", every_}, {"Test trials", finalTrials_}}));
     errors_ = new QLabel;
     errors_->setObjectName("experimentErrors");
@@ -134,6 +166,9 @@ bool ExperimentDialog::apply() {
     j["task"]["goal_radius_in"] = goalRadius_->value();
     j["task"]["obstacles"]["min_per_region"] = minBoxes_->value();
     j["task"]["obstacles"]["max_per_region"] = maxBoxes_->value();
+    putIfEdited(j["task"]["obstacles"], "centre_fraction", centre_, 100);
+    putIfEdited(j["task"]["obstacles"], "quarter_overlap", overlap_, 100);
+    putIfEdited(j["task"]["obstacles"], "clearance_in", clearance_, 1);
     j["protocol"]["every"] = every_->value();
     j["protocol"]["final_trials"] = finalTrials_->value();
     core::ConfigErrors errors;

@@ -54,6 +54,9 @@ private:
     QDoubleSpinBox* goalRadius_;
     QSpinBox* minBoxes_;
     QSpinBox* maxBoxes_;
+    QDoubleSpinBox* centre_;
+    QDoubleSpinBox* overlap_;
+    QDoubleSpinBox* clearance_;
     QSpinBox* every_;
     QSpinBox* finalTrials_;
     QLabel* errors_;

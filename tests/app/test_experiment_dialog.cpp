@@ -1,6 +1,7 @@
 // The experiment panel: edits reach the experiment, and what the reader refuses is refused
 // here with the reader's own message (key and reason); nothing changes until it is valid.
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QLabel>
 #include <QSpinBox>
 #include <QtTest>
@@ -40,6 +41,28 @@ private slots:
             QVERIFY(QTest::qWaitForWindowExposed(&d));
             QVERIFY(d.grab().save(QString(dir) + "/experiment-dialog.png"));
         }
+    }
+
+    void theRoomsChoicesAreEditedAndUntouchedOnesStayExact() {
+        core::Experiment e = test::smallExperiment(10, 4, 3);
+        e.task.obstacles.quarterOverlap = 0.0512;  // finer than the panel shows
+        app::ExperimentDialog d(e, ".");
+        auto* centre = d.findChild<QDoubleSpinBox*>("centreFraction");
+        auto* overlap = d.findChild<QDoubleSpinBox*>("quarterOverlap");
+        auto* clearance = d.findChild<QDoubleSpinBox*>("clearance");
+        QVERIFY(centre && overlap && clearance);
+        QCOMPARE(centre->value(), 40.0);  // shown as a percentage of the side
+        QVERIFY(d.apply());
+        QCOMPARE(d.experiment().task.obstacles.quarterOverlap, 0.0512);  // not rounded away
+        centre->setValue(20);
+        clearance->setValue(37);
+        QVERIFY2(d.apply(), qPrintable(d.errors()));
+        QCOMPARE(d.experiment().task.obstacles.centreFraction, 0.2);
+        QCOMPARE(d.experiment().task.obstacles.clearance, 37.0);
+        QCOMPARE(d.experiment().task.obstacles.quarterOverlap, 0.0512);
+        overlap->setValue(10);
+        QVERIFY(d.apply());
+        QCOMPARE(d.experiment().task.obstacles.quarterOverlap, 0.1);
     }
 
     void anUnknownProfileNamesTheKey() {
