@@ -52,12 +52,15 @@ int runLoop(L& learner, core::RunDirectory& dir, const Opts& o, int last, Start 
     interrupted = false;
     std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
+    // A resumed run counts its time on from what the log says it had taken.
+    const double before =
+        o.resume ? RunDirectory::loggedElapsed(o.out, learner.generation() - 1) : 0.0;
     if (o.resume) {
         dir.log("resumed at generation " + std::to_string(learner.generation()));
         // A kill between the checkpoint and the files written after it (curve, champion) left
         // those a generation behind, with nothing left to run when it was the last: write them
         // again from the checkpoint.
-        if (!learner.curve().empty()) record(learner.curve().back(), 0.0);
+        if (!learner.curve().empty()) record(learner.curve().back(), before);
     } else {
         const auto baselines = start();
         if (!o.quiet) {
@@ -81,13 +84,14 @@ int runLoop(L& learner, core::RunDirectory& dir, const Opts& o, int last, Start 
                       << " are saved; go on with samuel learn --out " << o.out << " --resume\n";
             return 130;
         }
-        const double elapsed =
+        const double session =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double elapsed = before + session;
         record(*rec, elapsed);
         if (rec->checkpoint) lastPoint = rec->test200SuccessRate;
         if (!o.quiet) {
             const int done = rec->generation - first + 1;
-            const double left = elapsed / done * (last - rec->generation);
+            const double left = session / done * (last - rec->generation);
             char line[256];
             std::snprintf(
                 line, sizeof line,

@@ -38,6 +38,40 @@ RuleSet parseOrThrow(const std::string& text, const std::string& what) {
     return std::move(r.ruleSet);
 }
 
+// The population as last evaluated, so a run opened from its checkpoint shows what the
+// generation scored (the population above is already the next, unevaluated one).
+nlohmann::json summariesToJson(const std::vector<MemberSummary>& summaries) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const MemberSummary& m : summaries)
+        out.push_back({{"name", m.name},
+                       {"origin", m.origin},
+                       {"born", m.born},
+                       {"mean_rule_age", m.meanRuleAge},
+                       {"fitness", m.fitness},
+                       {"successes", m.successes},
+                       {"trials", m.trials},
+                       {"rules", printRuleSet(m.ruleSet)}});
+    return out;
+}
+
+std::vector<MemberSummary> summariesFromJson(const nlohmann::json& j) {
+    std::vector<MemberSummary> out;
+    for (const auto& m : j) {
+        MemberSummary s;
+        s.name = m.at("name");
+        s.origin = m.at("origin");
+        s.born = m.at("born");
+        s.meanRuleAge = m.at("mean_rule_age");
+        s.fitness = m.at("fitness");
+        s.successes = m.at("successes");
+        s.trials = m.at("trials");
+        s.ruleSet = parseOrThrow(m.at("rules"), "summaries");
+        s.rules = int(s.ruleSet.rules.size());
+        out.push_back(std::move(s));
+    }
+    return out;
+}
+
 }  // namespace
 
 nlohmann::json Learner::checkpointJson() const {
@@ -62,6 +96,7 @@ nlohmann::json Learner::checkpointJson() const {
             {"interventions", interventionsToJson(interventions_)},
             {"population", pop},
             {"curve", curveToJson(curve_)},
+            {"summaries", summariesToJson(state_.summaries)},
             {"episodes", state_.episodes},
             {"champion",
              {{"generation", state_.champion.generation},
@@ -74,6 +109,10 @@ Experiment checkpointExperiment(const nlohmann::json& checkpoint, const std::str
     if (checkpoint.value("format", "") != format) throw std::runtime_error(notThis);
     ConfigErrors errors;
     Experiment e = experimentFromJson(checkpoint.at("experiment"), ".", errors);
+    // A run carries its population: seed files moved or deleted since do not stop it from
+    // being read or resumed.
+    std::erase_if(errors.messages,
+                  [](const std::string& m) { return m.starts_with("key 'seeds': rule file '"); });
     if (!errors.empty()) throw std::runtime_error(errors.join("experiment"));
     return e;
 }
@@ -108,6 +147,8 @@ Learner Learner::fromCheckpoint(const nlohmann::json& j, int threads) {
             l.state_.population.push_back(std::move(mem));
         }
         l.curve_ = curveFromJson(j.at("curve"));
+        // Checkpoints written before summaries were kept read without them.
+        if (j.contains("summaries")) l.state_.summaries = summariesFromJson(j.at("summaries"));
         l.state_.episodes = j.value("episodes", l.curve_.empty() ? 0LL : l.curve_.back().episodes);
         const auto& c = j.at("champion");
         l.state_.champion.generation = c.at("generation");

@@ -223,7 +223,9 @@ void readSeeds(ConfigReader& r, const std::filesystem::path& baseDir, Experiment
         }
         if (!std::filesystem::exists(p))
             errors.messages.push_back("key 'seeds': rule file '" + s + "' not found");
-        e.seedFiles.push_back(p.lexically_normal().string());
+        // Absolute: a run directory's experiment.json and checkpoint must name the same files
+        // from wherever they are read later.
+        e.seedFiles.push_back(std::filesystem::absolute(p).lexically_normal().string());
     }
     r.numbers("seed_weights", e.seedWeights, 0, 1e6);
     if (!e.seedWeights.empty()) {
@@ -279,14 +281,6 @@ nlohmann::json experimentToJson(const Experiment& e) {
         j["reference"] = writeKeys(kReferenceKeys, e.reference);
     }
     return j;
-}
-
-Experiment loadExperiment(const std::filesystem::path& path) {
-    const nlohmann::json j = readJsonFile(path);
-    ConfigErrors errors;
-    Experiment e = experimentFromJson(j, path.parent_path(), errors);
-    if (!errors.empty()) throw std::runtime_error(errors.join(path.string()));
-    return e;
 }
 
 }  // namespace samuel::core

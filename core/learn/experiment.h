@@ -16,6 +16,9 @@ Experiment experimentFromJson(const nlohmann::json& j, const std::filesystem::pa
                               ConfigErrors& errors);
 /// The fully resolved experiment as JSON (every key, profiles inline).
 nlohmann::json experimentToJson(const Experiment& e);
+/// experimentToJson() for a file in folder `dir`: seed paths relative to it, so the file and
+/// its seeds move together (experimentFromJson() reads them relative to the file).
+nlohmann::json experimentToJson(const Experiment& e, const std::filesystem::path& dir);
 /// Loads an experiment file; throws std::runtime_error naming the file and every bad key.
 Experiment loadExperiment(const std::filesystem::path& path);
 

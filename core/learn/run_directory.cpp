@@ -192,6 +192,24 @@ void RunDirectory::logGeneration(const GenerationRecord& rec, double elapsed) {
     log(line);
 }
 
+double RunDirectory::loggedElapsed(const std::filesystem::path& dir, int generation) {
+    std::ifstream f(dir / "run.log");
+    const std::string tag = "  generation " + std::to_string(generation) + ": ";
+    double elapsed = 0;
+    for (std::string line; std::getline(f, line);) {
+        const auto at = line.find(tag);
+        const auto e = line.rfind(" elapsed ");
+        // The line logGeneration() wrote; a later line for the same generation (computed
+        // again after a crash) wins.
+        if (at == std::string::npos || e == std::string::npos || !line.ends_with(" s")) continue;
+        try {
+            elapsed = std::stod(line.substr(e + 9));
+        } catch (const std::exception&) {
+        }
+    }
+    return elapsed;
+}
+
 void RunDirectory::record(const Learner& learner, const GenerationRecord& rec, double elapsed) {
     unsaved_ = true;
     const std::chrono::duration<double> since = std::chrono::steady_clock::now() - lastSave_;

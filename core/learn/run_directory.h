@@ -70,6 +70,9 @@ public:
 
     /// Resumes the learner from dir/checkpoint.json.
     static Learner resume(const std::filesystem::path& dir, int threads);
+    /// The run time (seconds, pauses excluded) logged in dir/run.log when `generation` was
+    /// recorded (its last such line), or 0 when none was: a resumed run counts on from it.
+    static double loggedElapsed(const std::filesystem::path& dir, int generation);
 
     const std::filesystem::path& path() const { return dir_; }
 
