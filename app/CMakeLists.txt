@@ -12,7 +12,7 @@ add_executable(samuel
 target_include_directories(samuel PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(samuel PRIVATE samuel_core CLI11::CLI11 samuel_warnings)
 # The version, from project(), only where it is printed (a global define would rebuild all).
-set_source_files_properties(cli/main.cpp studio/main_window_menus.cpp
+set_source_files_properties(cli/main.cpp studio/main_window_menus.cpp studio/main.cpp
                             PROPERTIES COMPILE_DEFINITIONS SAMUEL_VERSION="${PROJECT_VERSION}")
 install(TARGETS samuel RUNTIME DESTINATION bin)
 
@@ -21,6 +21,7 @@ if(SAMUEL_WITH_QT)
   add_library(samuel_app STATIC
     studio/learner_controller.cpp
     studio/learning_curve_chart.cpp
+    studio/learning_curve_chart_references.cpp
     studio/chart_export.cpp
     studio/export_size_dialog.cpp
     studio/compare_learners_window.cpp
@@ -40,6 +41,9 @@ if(SAMUEL_WITH_QT)
     studio/main_window_menus.cpp
     studio/main_window_files.cpp
     studio/main_window_run.cpp
+    studio/main_window_robot.cpp
+    studio/past_run.cpp
+    studio/expectation.cpp
   )
   target_include_directories(samuel_app PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(samuel_app

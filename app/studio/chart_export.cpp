@@ -1,6 +1,8 @@
 // Chart export shared by the learning curve and the learner comparison.
 #include "app/studio/chart_export.h"
 
+#include <QCoreApplication>
+#include <QEvent>
 #include <QPainter>
 #include <QPixmap>
 #include <QSvgGenerator>
@@ -13,7 +15,12 @@ bool exportWidgetImage(QWidget* w, const QString& path, const QString& title, QS
     // A visible widget gets its resize event at once, so it is laid out at the export size
     // for the render and then given its own size back.
     const QSize onScreen = w->size();
-    if (size.isValid() && !size.isEmpty() && size != onScreen) w->resize(size);
+    if (size.isValid() && !size.isEmpty() && size != onScreen) {
+        w->resize(size);
+        // A chart lays itself out on a posted request: do it now, so the render has the
+        // export's layout (its legend's full names at a wide size), not the screen's.
+        QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+    }
     bool ok = false;
     if (path.endsWith(".svg", Qt::CaseInsensitive)) {
         QSvgGenerator svg;
@@ -34,7 +41,10 @@ bool exportWidgetImage(QWidget* w, const QString& path, const QString& title, QS
         p.end();
         ok = pixmap.save(path);
     }
-    if (w->size() != onScreen) w->resize(onScreen);
+    if (w->size() != onScreen) {
+        w->resize(onScreen);
+        QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+    }
     return ok;
 }
 

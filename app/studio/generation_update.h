@@ -14,8 +14,11 @@ struct GenerationUpdate {
     core::GenerationRecord record;
     std::vector<core::MemberSummary> population;  ///< best first, with their rule sets
     core::Champion champion;
-    int generations = 0;  ///< total generations of the run
-    double elapsedSeconds = 0;
+    int generations = 0;        ///< total generations of the run
+    double elapsedSeconds = 0;  ///< run time, earlier sessions of a resumed run included
+    /// This session's time since it began, pauses excluded but waits for the watched episode
+    /// included: what the next generations will take, for the time-left estimate.
+    double sessionSeconds = 0;
     std::vector<core::LedgerRow> operatorTotals;  ///< the operator ledger summed over the run
     std::vector<core::LineageEntry> lineage;      ///< the champion's ancestors, oldest first
     std::vector<core::StrengthRow> strengths;     ///< the strength check, one row a generation
@@ -29,6 +32,7 @@ struct ResumedRun {
     std::vector<int> interventionGenerations;
     int generation = 0;  ///< the next generation to evaluate
     bool finished = false;
+    double elapsedSeconds = 0;  ///< run time of the run so far (run.log)
 };
 
 }  // namespace samuel::app

@@ -90,6 +90,7 @@ protected:
         } ran{ran_};
         auto t0 = std::chrono::steady_clock::now();
         std::chrono::steady_clock::duration pausedFor{};  // not counted as run time
+        std::chrono::steady_clock::duration pacedFor{};   // waiting for the watched episode
         try {
             if (!resumeDir_.empty()) {
                 readCheckpoint();
@@ -117,9 +118,9 @@ protected:
                 }
                 const auto rec = learner_->step(&cancel_);
                 if (!rec) return dir_->flush(*learner_);  // stopped mid-generation: unchanged
-                const double elapsed =
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0 - pausedFor)
-                        .count();
+                using Seconds = std::chrono::duration<double>;
+                const auto wall = std::chrono::steady_clock::now() - t0 - pausedFor;
+                const double elapsed = before_ + Seconds(wall - pacedFor).count();
                 dir_->record(*learner_, *rec, elapsed);
                 GenerationUpdate u;
                 u.record = *rec;
@@ -127,6 +128,7 @@ protected:
                 u.champion = learner_->champion();
                 u.generations = learner_->experiment().ga.generations;
                 u.elapsedSeconds = elapsed;
+                u.sessionSeconds = Seconds(wall).count();
                 u.operatorTotals = learner_->ledger().totals();
                 u.lineage = learner_->ledger().lineage(u.champion.rules.name);
                 u.strengths = learner_->ledger().strengths();
@@ -139,7 +141,7 @@ protected:
                 const auto paceStart = std::chrono::steady_clock::now();
                 while (paced_ && !paceReleased_ && !paused_ && !stop_ && !learner_->finished())
                     wake_.wait(&mutex_);
-                pausedFor += std::chrono::steady_clock::now() - paceStart;
+                pacedFor += std::chrono::steady_clock::now() - paceStart;
             }
             const core::TrialSummary fresh = dir_->finish(*learner_);
             emit completed(
@@ -167,12 +169,15 @@ private:
             r.interventionGenerations.push_back(iv.generation);
         r.generation = learner_->generation();
         r.finished = learner_->finished();
+        before_ = core::RunDirectory::loggedElapsed(resumeDir_, r.generation - 1);
+        r.elapsedSeconds = before_;
         emit resumed(r);
     }
 
     std::unique_ptr<core::Learner> learner_;
     std::unique_ptr<core::RunDirectory> dir_;
     const bool fresh_;
+    double before_ = 0;  // run time of the sessions before a resume
     const std::string resumeDir_;
     const int resumeThreads_ = 0;
     QMutex mutex_;

@@ -1,61 +1,71 @@
 // The Figure-2 chart: points, fitness lines, overlays, baselines, export.
 #include "app/studio/learning_curve_chart.h"
 
+#include <QAreaSeries>
 #include <QFile>
 #include <QFontMetrics>
+#include <QGraphicsRectItem>
+#include <QGraphicsSimpleTextItem>
 #include <QLegendMarker>
 #include <QLineSeries>
 #include <QPainter>
 #include <QScatterSeries>
 #include <QToolTip>
 #include <QValueAxis>
+#include <algorithm>
 
 #include "app/studio/chart_export.h"
+#include "app/studio/chart_lines.h"
 #include "core/learn/run_directory.h"
 
 namespace samuel::app {
 
 namespace {
-QLineSeries* line(const QString& name, const QColor& c, qreal width,
-                  Qt::PenStyle style = Qt::SolidLine) {
-    auto* s = new QLineSeries;
-    s->setName(name);
-    QPen pen(c, width, style);
-    pen.setCapStyle(Qt::RoundCap);
-    s->setPen(pen);
-    return s;
-}
+const char* kPaperTip =
+    "Schultz & Grefenstette's Figure 2: one learning curve of SAMUEL in NRL's Nomad 200 "
+    "simulator, 72.5 % at generation 0 and 93.5 % at generation 50. The shaded band, when "
+    "shown, is this experiment measured here over ten master seeds.";
 }  // namespace
 
 LearningCurveChart::LearningCurveChart(QWidget* parent) : QChartView(parent) {
     auto* chart = new QChart;
     chart->setTitle("Learning curve (Figure 2)");
+    chart->setToolTip(kPaperTip);
     chart->setMargins(QMargins(4, 4, 4, 4));
     chart->legend()->setAlignment(Qt::AlignBottom);
     // Short legend names: the chart shares the window's width with the population table.
-    fig2_ = line("Figure 2: success (%)", QColor(30, 90, 200), 2.6);
+    fig2_ = chartLine("Figure 2: success (%)", QColor(30, 90, 200), 2.6);
     fig2_->setProperty("shortName", "Fig. 2 %");
     fig2Points_ = new QScatterSeries;
     fig2Points_->setMarkerSize(8);
     fig2Points_->setColor(QColor(30, 90, 200));
     fig2Points_->setBorderColor(Qt::white);
-    best_ = line("Best fitness", QColor(220, 120, 30), 1.6);
+    best_ = chartLine("Best fitness", QColor(220, 120, 30), 1.6);
     best_->setProperty("shortName", "Best");
-    mean_ = line("Mean fitness", QColor(140, 140, 140), 1.4);
+    mean_ = chartLine("Mean fitness", QColor(140, 140, 140), 1.4);
     mean_->setProperty("shortName", "Mean");
-    paperStart_ = line("Paper 72.5 %", QColor(30, 90, 200, 110), 1.2, Qt::DashLine);
-    paperStart_->setProperty("shortName", "72.5");
-    paperBest_ = line("Paper 93.5 %", QColor(30, 150, 60, 140), 1.2, Qt::DashLine);
-    paperBest_->setProperty("shortName", "93.5");
+    paperStart_ = chartLine("Paper 72.5 %", QColor(30, 90, 200, 150), 1.3, Qt::DashLine);
+    paperBest_ = chartLine("Paper 93.5 %", QColor(30, 150, 60, 170), 1.3, Qt::DashLine);
+    // What this experiment does here, over master seeds: the median and the quartiles.
+    expectedLow_ = new QLineSeries(this);
+    expectedHigh_ = new QLineSeries(this);
+    expectedBand_ = new QAreaSeries(expectedHigh_, expectedLow_);
+    expectedBand_->setName("Measured here: median and IQR");
+    expectedBand_->setProperty("shortName", "Measured");
+    expectedBand_->setColor(QColor(30, 90, 200, 60));
+    expectedBand_->setBorderColor(QColor(30, 90, 200, 90));
+    expectedMedian_ = chartLine("Measured median", QColor(30, 90, 200, 120), 1.2, Qt::DotLine);
     // Generations where a person put an edited rule set into the run: a mark on the top edge.
     edits_ = new QScatterSeries;
     edits_->setName("Edited by hand");
+    edits_->setProperty("shortName", "Edited");
     edits_->setMarkerShape(QScatterSeries::MarkerShapeRectangle);
     edits_->setMarkerSize(9);
     edits_->setColor(QColor(200, 40, 120));
     edits_->setBorderColor(Qt::white);
-    for (QAbstractSeries* s : std::initializer_list<QAbstractSeries*>{
-             fig2_, fig2Points_, best_, mean_, paperStart_, paperBest_, edits_})
+    for (QAbstractSeries* s :
+         std::initializer_list<QAbstractSeries*>{expectedBand_, expectedMedian_, fig2_, fig2Points_,
+                                                 best_, mean_, paperStart_, paperBest_, edits_})
         chart->addSeries(s);
     x_ = new QValueAxis;
     x_->setTitleText("Generation");
@@ -71,7 +81,7 @@ LearningCurveChart::LearningCurveChart(QWidget* parent) : QChartView(parent) {
     chart->addAxis(yPercent_, Qt::AlignLeft);
     chart->addAxis(yFitness_, Qt::AlignRight);
     for (QAbstractSeries* s : std::initializer_list<QAbstractSeries*>{
-             fig2_, fig2Points_, paperStart_, paperBest_, edits_}) {
+             expectedBand_, expectedMedian_, fig2_, fig2Points_, paperStart_, paperBest_, edits_}) {
         s->attachAxis(x_);
         s->attachAxis(yPercent_);
     }
@@ -82,6 +92,15 @@ LearningCurveChart::LearningCurveChart(QWidget* parent) : QChartView(parent) {
     // The scatter duplicates the line's legend entry.
     chart->legend()->markers(fig2Points_).first()->setVisible(false);
     chart->legend()->markers(edits_).first()->setVisible(false);
+    // Reference lines are named where they are drawn, not in the legend.
+    for (QAbstractSeries* s :
+         std::initializer_list<QAbstractSeries*>{paperStart_, paperBest_, expectedMedian_})
+        chart->legend()->markers(s).first()->setVisible(false);
+    referenceLabels_.push_back(
+        {paperBest_, referenceLabel(chart, paperBest_, "paper, gen. 50: 93.5 %", kPaperTip)});
+    referenceLabels_.push_back(
+        {paperStart_, referenceLabel(chart, paperStart_, "paper, gen. 0: 72.5 %", kPaperTip)});
+    connect(chart, &QChart::plotAreaChanged, this, [this] { placeReferenceLabels(); });
     setChart(chart);
     setRenderHint(QPainter::Antialiasing);
     setMinimumSize(320, 180);
@@ -102,6 +121,12 @@ LearningCurveChart::LearningCurveChart(QWidget* parent) : QChartView(parent) {
     connect(fig2_, &QLineSeries::hovered, this, hover("success %"));
     connect(best_, &QLineSeries::hovered, this, hover("best fitness"));
     connect(mean_, &QLineSeries::hovered, this, hover("mean fitness"));
+    connect(expectedBand_, &QAreaSeries::hovered, this, [this](const QPointF&, bool state) {
+        if (state)
+            QToolTip::showText(QCursor::pos(), expectedBand_->property("tip").toString());
+        else
+            QToolTip::hideText();
+    });
 
     batch_.setSingleShot(true);
     batch_.setInterval(40);
@@ -120,49 +145,6 @@ void LearningCurveChart::addRecord(const core::GenerationRecord& r, int generati
     curve_.push_back(r);
     generations_ = generations;
     if (!batch_.isActive()) batch_.start();
-}
-
-void LearningCurveChart::setBaselines(const std::vector<core::BaselineScore>& baselines) {
-    baselines_ = baselines;
-    for (QLineSeries* s : baselineLines_) {
-        chart()->removeSeries(s);
-        delete s;
-    }
-    baselineLines_.clear();
-    const QColor colours[] = {QColor(130, 60, 170, 170), QColor(0, 140, 140, 170)};
-    for (std::size_t i = 0; i < baselines_.size(); ++i) {
-        const auto& b = baselines_[i];
-        const double rate = 100 * b.summary.successRate();
-        const QString name = b.name == "gap"          ? "Gap seeker"
-                             : b.name == "side-aware" ? "Side-aware"
-                                                      : QString::fromStdString(b.name);
-        const QString sees = b.name == "gap" ? "reads the whole sonar ring"
-                                             : "reads the virtual sensors, like rules";
-        auto* s = line(QString("%1 %2 %").arg(name).arg(rate, 0, 'f', 1), colours[i % 2], 1.4,
-                       Qt::DotLine);
-        s->setProperty(
-            "shortName",
-            QString("%1 %2").arg(name.section(' ', 0, 0).section('-', 0, 0)).arg(rate, 0, 'f', 0));
-        const int trials = b.summary.trials;
-        const QString id = QString::fromStdString(b.name);
-        connect(s, &QLineSeries::hovered, this, [=](const QPointF&, bool state) {
-            if (state)
-                QToolTip::showText(QCursor::pos(),
-                                   QString("Hand-coded baseline '%1' (%2):\n%3 % success on "
-                                           "the %4 test trials of the Figure-2 points")
-                                       .arg(id, sees)
-                                       .arg(rate, 0, 'f', 1)
-                                       .arg(trials));
-            else
-                QToolTip::hideText();
-        });
-        chart()->addSeries(s);
-        s->attachAxis(x_);
-        s->attachAxis(yPercent_);
-        baselineLines_.push_back(s);
-        updateLegendNames();
-    }
-    redraw();
 }
 
 void LearningCurveChart::setBaselinesShown(bool on) {
@@ -186,18 +168,21 @@ void LearningCurveChart::resizeEvent(QResizeEvent* e) {
 
 void LearningCurveChart::updateLegendNames() {
     // Full names when the legend's row holds them all, else short ones (full on hover).
+    // The legend gives its entries equal widths: the widest decides. Its entries are the
+    // run's own series (reference lines are named where they are drawn).
     const QFontMetrics fm(chart()->legend()->font());
-    int needed = 0;
-    for (QAbstractSeries* s : chart()->series()) {
+    std::vector<QAbstractSeries*> entries{fig2_, best_, mean_};
+    if (!editGenerations_.empty()) entries.push_back(edits_);
+    if (expectation_) entries.push_back(expectedBand_);
+    for (QAbstractSeries* s : chart()->series())
         if (s->property("shortName").isValid() && !s->property("fullName").isValid())
             s->setProperty("fullName", s->name());
-        const auto markers = chart()->legend()->markers(s);
-        if (markers.isEmpty() || !markers.front()->isVisible()) continue;
-        const QString full =
-            s->property("fullName").isValid() ? s->property("fullName").toString() : s->name();
-        needed += fm.horizontalAdvance(full) + 3 * fm.height();  // marker and spacing
+    int widest = 0;
+    for (QAbstractSeries* s : entries) {
+        widest = std::max(widest, fm.horizontalAdvance(s->property("fullName").toString()) +
+                                      3 * fm.height());  // the marker and the spacing
     }
-    const bool narrow = needed > width() - 24;
+    const bool narrow = int(entries.size()) * widest > width() - 24;
     // The axis titles run along the chart's height: short ones when the full ones do not fit.
     const bool low = fm.horizontalAdvance("Fitness (mean payoff)") > height() - 120;
     if (yPercent_ && yFitness_) {
@@ -243,16 +228,14 @@ void LearningCurveChart::redraw() {
     paperBest_->replace(overlay_ ? QList<QPointF>{{0, 93.5}, {gx, 93.5}} : QList<QPointF>{});
     paperStart_->setVisible(overlay_);
     paperBest_->setVisible(overlay_);
-    for (auto* s : {paperStart_, paperBest_})
-        for (auto* m : chart()->legend()->markers(s)) m->setVisible(overlay_);
     for (std::size_t i = 0; i < baselineLines_.size(); ++i) {
         const double y = 100 * baselines_[i].summary.successRate();
         baselineLines_[i]->replace(showBaselines_ ? QList<QPointF>{{0, y}, {gx, y}}
                                                   : QList<QPointF>{});
         baselineLines_[i]->setVisible(showBaselines_);
-        for (auto* m : chart()->legend()->markers(baselineLines_[i])) m->setVisible(showBaselines_);
     }
     updateLegendNames();
+    placeReferenceLabels();
 }
 
 bool LearningCurveChart::exportImage(const QString& path, QSize size, double scale) {

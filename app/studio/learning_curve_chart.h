@@ -5,10 +5,14 @@
 
 #include <QChartView>
 #include <QTimer>
+#include <optional>
 #include <vector>
 
+#include "app/studio/expectation.h"
 #include "core/learn/learner.h"
 
+class QAreaSeries;
+class QGraphicsSimpleTextItem;
 class QLineSeries;
 class QScatterSeries;
 class QValueAxis;
@@ -34,6 +38,13 @@ public:
     /// Shows or hides the baseline lines.
     void setBaselinesShown(bool on);
     bool baselinesShown() const { return showBaselines_; }
+    /// What this experiment is measured to do (the median and interquartile band over master
+    /// seeds, expectation.h), drawn behind the run's points; none hides it.
+    void setExpectation(const std::optional<Expectation>& x);
+    const std::optional<Expectation>& expectation() const { return expectation_; }
+    /// The reference lines' labels as drawn (paper, baselines), for tests: text and whether
+    /// each is visible.
+    QStringList referenceLabels() const;
 
     const std::vector<core::GenerationRecord>& curve() const { return curve_; }
     /// Number of Figure-2 points currently plotted.
@@ -55,6 +66,9 @@ protected:
 private:
     void redraw();
     void updateLegendNames();
+    // The reference lines carry their names at their right ends, pushed apart so that lines a
+    // few points apart stay readable; the legend keeps the run's own series.
+    void placeReferenceLabels();
 
     std::vector<core::GenerationRecord> curve_;
     int generations_ = 50;
@@ -71,6 +85,12 @@ private:
     QLineSeries* paperStart_ = nullptr;
     QLineSeries* paperBest_ = nullptr;
     std::vector<QLineSeries*> baselineLines_;
+    std::optional<Expectation> expectation_;
+    QLineSeries* expectedMedian_ = nullptr;
+    QLineSeries* expectedLow_ = nullptr;
+    QLineSeries* expectedHigh_ = nullptr;
+    QAreaSeries* expectedBand_ = nullptr;
+    std::vector<std::pair<QLineSeries*, QGraphicsSimpleTextItem*>> referenceLabels_;
     QValueAxis* x_ = nullptr;
     QValueAxis* yPercent_ = nullptr;
     QValueAxis* yFitness_ = nullptr;

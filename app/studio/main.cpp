@@ -1,8 +1,10 @@
 // samuel-studio: the desktop application.
-//   samuel-studio [EXPERIMENT] [--run EXPERIMENT] [--out DIR] [--exit-when-done]
+//   samuel-studio [EXPERIMENT] [--run EXPERIMENT] [--out DIR] [--exit-when-done] [--paused]
+//                 [--open RUNDIR]
 //                 [--threads N] [--watch WHAT] [--tab population|instruments|seeds|text|table]
 //                 [--screenshot FILE [--screenshot-at GEN [--screenshot-delay MS]]]
 //                 [--edit FILE.rules [--drive N] | FILE.rules]
+#include <QAction>
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QIcon>
@@ -10,6 +12,8 @@
 #include <QTabWidget>
 #include <QTimer>
 #include <cstdio>
+#include <memory>
+#include <string>
 
 #include "app/studio/compare_learners_window.h"
 #include "app/studio/learning_curve_chart.h"
@@ -18,24 +22,52 @@
 #include "app/studio/test_drive_panel.h"
 #include "core/allocator.h"
 
+namespace {
+// --help and --version need no display: answered before the GUI application exists.
+bool asksForUsage(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--help" || a == "-h" || a == "-?" || a == "--help-all" || a == "--version" ||
+            a == "-v")
+            return true;
+    }
+    return false;
+}
+}  // namespace
+
 int main(int argc, char** argv) {
     samuel::core::keepFreedMemory();  // before any thread: episodes reuse freed pages
-    QApplication app(argc, argv);
+    std::unique_ptr<QCoreApplication> usageApp;
+    if (asksForUsage(argc, argv)) usageApp = std::make_unique<QCoreApplication>(argc, argv);
+    std::unique_ptr<QApplication> guiApp;
+    if (!usageApp) guiApp = std::make_unique<QApplication>(argc, argv);
+    QCoreApplication& app = usageApp ? *usageApp : *guiApp;
     QApplication::setApplicationName("samuel-studio");
     QApplication::setOrganizationName("SamuelStudio");
     QApplication::setApplicationDisplayName("Samuel Studio");
     // The desktop entry's name, so a desktop matches the window to its entry and icon.
     QGuiApplication::setDesktopFileName("org.samuelstudio.Studio");
-    QApplication::setWindowIcon(QIcon::fromTheme("org.samuelstudio.Studio"));
+    if (guiApp) QApplication::setWindowIcon(QIcon::fromTheme("org.samuelstudio.Studio"));
 
     QCommandLineParser cli;
     cli.setApplicationDescription(
         "Samuel Studio: learn robot behaviours with SAMUEL's genetic algorithm");
     cli.addHelpOption();
+    cli.addVersionOption();
+    QCoreApplication::setApplicationVersion(SAMUEL_VERSION);
     cli.addPositionalArgument("experiment", "Experiment file to open");
     QCommandLineOption run("run", "Start a run of EXPERIMENT at once.", "experiment");
     QCommandLineOption out("out", "Run directory for --run.", "dir");
-    QCommandLineOption exitWhenDone("exit-when-done", "Quit when the run finishes.");
+    QCommandLineOption exitWhenDone(
+        "exit-when-done",
+        "Quit when the run finishes; the run never waits for a person (no start paused, no "
+        "waiting for the watched episode).");
+    QCommandLineOption paused("paused",
+                              "With --run: wait before generation 0 (Run → Start paused for "
+                              "this run; the remembered setting does not apply to --run).");
+    QCommandLineOption robot("robot", "Show the robot connection panel.");
+    QCommandLineOption openRun(
+        "open", "Show a past run directory, read-only (with --screenshot: save and exit).", "dir");
     QCommandLineOption threads("threads", "Worker threads (0 = all cores).", "n", "0");
     QCommandLineOption shot(
         "screenshot",
@@ -69,13 +101,42 @@ int main(int argc, char** argv) {
                                "dir");
     QCommandLineOption compareAxis(
         "compare-axis", "Compare learners' x axis: episodes or generations.", "axis", "episodes");
-    cli.addOptions({run, out, exitWhenDone, threads, watch, shot, shotAt, shotDelay, tab, edit,
-                    drive, policy, compare, compareAxis});
+    cli.addOptions({run, out, exitWhenDone, paused, openRun, robot, threads, watch, shot, shotAt,
+                    shotDelay, tab, edit, drive, policy, compare, compareAxis});
     cli.process(app);
+    if (cli.isSet(paused) && cli.isSet(exitWhenDone)) {
+        std::fprintf(stderr,
+                     "samuel-studio: --paused waits for a person; --exit-when-done "
+                     "never does: choose one\n");
+        return 2;
+    }
+    if (cli.isSet(openRun) && cli.isSet(run)) {
+        std::fprintf(stderr,
+                     "samuel-studio: --open shows a past run, --run starts one: choose "
+                     "one\n");
+        return 2;
+    }
 
     samuel::app::MainWindow w;
     if (cli.isSet(threads))
         w.controller()->setThreads(cli.value(threads).toInt());  // else the saved setting
+    if (cli.isSet(run)) {
+        // Flags win over remembered toggles: a run from the command line starts paused only
+        // when asked, and one that exits when done never waits to be watched. The menu shows
+        // what holds for this run; the remembered settings stay for the next session.
+        auto force = [&w](const char* name, bool on) {
+            if (auto* a = w.findChild<QAction*>(name)) {
+                const QSignalBlocker quiet(a);
+                a->setChecked(on);
+            }
+        };
+        force("startPausedAction", cli.isSet(paused));
+        w.controller()->setStartPaused(cli.isSet(paused));
+        if (cli.isSet(exitWhenDone)) {
+            force("pacedAction", false);
+            w.controller()->setPaced(false);
+        }
+    }
     // A .rules argument opens the editor on it; anything else is an experiment.
     QString positional = cli.positionalArguments().value(0);
     QString rulesFile = cli.value(edit);
@@ -84,6 +145,7 @@ int main(int argc, char** argv) {
     const QString experiment = cli.isSet(run) ? cli.value(run) : positional;
     if (!experiment.isEmpty() && !w.openExperiment(experiment)) return 1;
     w.show();
+    if (cli.isSet(robot)) w.showRobotPanel();
     if (!rulesFile.isEmpty()) {
         samuel::app::RuleEditorWindow* ed = w.openRuleEditor(rulesFile);
         if (!ed) {
@@ -177,7 +239,7 @@ int main(int argc, char** argv) {
     const int shotWait = cli.value(shotDelay).toInt();
     auto takeShot = [&w, shotFile]() {
         if (shotFile.isEmpty()) return;
-        w.grab().save(shotFile);
+        w.snapshot().save(shotFile);
         std::fprintf(stderr, "screenshot saved to %s\n", qPrintable(shotFile));
     };
     QObject::connect(w.controller(), &samuel::app::LearnerController::generationFinished, &w,
@@ -198,7 +260,20 @@ int main(int argc, char** argv) {
                          if (cli.isSet(exitWhenDone)) QApplication::exit(1);
                      });
     if (cli.isSet(run) && !w.startRun(cli.value(out))) return 1;
-    if (!cli.isSet(run) && !shotFile.isEmpty() && shotGen < 0)
+    if (cli.isSet(openRun)) {
+        if (!shotFile.isEmpty())
+            QObject::connect(&w, &samuel::app::MainWindow::runShown, &w, [&] {
+                QTimer::singleShot(800 + shotWait, &w, [&] {
+                    takeShot();
+                    QApplication::quit();
+                });
+            });
+        QObject::connect(&w, &samuel::app::MainWindow::runOpenFailed, &w, [](const QString& why) {
+            std::fprintf(stderr, "samuel-studio: --open: %s\n", qPrintable(why));
+            QApplication::exit(1);
+        });
+        if (!w.openRun(cli.value(openRun), false, true)) return 1;
+    } else if (!cli.isSet(run) && !shotFile.isEmpty() && shotGen < 0)
         // Nothing to wait for but drawing (and the seeds' measurements): shoot, then exit.
         QTimer::singleShot(800 + shotWait, &w, [&] {
             takeShot();

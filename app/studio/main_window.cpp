@@ -64,12 +64,25 @@ MainWindow::MainWindow(QWidget* parent)
     connect(player_, &EpisodePlayer::episodeEnded, controller_, &LearnerController::episodeShown);
     connect(controller_, &LearnerController::resumed, this, &MainWindow::onResumed);
     connect(controller_, &LearnerController::stateChanged, this, [this] {
+        // A run that ends (stopped, finished, failed) stays on show as a past run.
+        const bool active = controller_->isActive();
+        if (wasActive_ && !active) {
+            pastRun_ = true;
+            pastFinished_ = controller_->state() == LearnerController::State::Finished;
+        }
+        if (active) failed_ = false;
+        wasActive_ = active;
         updateActions();
+        showEndedState();
         composer_->setEditable(!controller_->isActive());
         player_->setAutoPlay(controller_->isActive());
     });
-    connect(controller_, &LearnerController::failed, this,
-            [this](const QString& m) { QMessageBox::critical(this, "Run failed", m); });
+    connect(controller_, &LearnerController::failed, this, [this](const QString& m) {
+        failed_ = true;
+        showEndedState();
+        updateActions();
+        QMessageBox::critical(this, "Run failed", m);
+    });
     connect(controller_, &LearnerController::runFinished, this, [this](const QString& line) {
         statusBar()->showMessage(
             "Run finished — " + line + " — results in " + controller_->runDirectory(), 0);
@@ -217,8 +230,18 @@ void MainWindow::buildLayout() {
     dock->setWidget(robot_);
     addDockWidget(Qt::RightDockWidgetArea, dock);
     dock->hide();  // View → Robot connection shows it
-    robotDockAct_ = dock->toggleViewAction();
-    robotDockAct_->setText("&Robot connection");
+    robotDock_ = dock;
+    // Not the dock's own toggle action: where the panel goes (docked, or a window of its own
+    // on a small screen) is decided before it shows, so it never pushes the window wider.
+    robotDockAct_ = new QAction("&Robot connection", this);
+    robotDockAct_->setObjectName("robotPanelAction");
+    robotDockAct_->setCheckable(true);
+    connect(robotDockAct_, &QAction::triggered, this, [this](bool on) {
+        if (on) placeRobotPanel();
+        robotDock_->setVisible(on);
+    });
+    connect(dock, &QDockWidget::visibilityChanged, this,
+            [this](bool) { robotDockAct_->setChecked(robotDock_->isVisible()); });
     if (viewMenu_) viewMenu_->addAction(robotDockAct_);
 
     generationLabel_ = new QLabel("Ready");

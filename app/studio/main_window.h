@@ -27,6 +27,7 @@ class InstrumentsPanel;
 class RobotPanel;
 class SeedComposer;
 class RuleEditorWindow;
+struct PastRun;
 
 /// The application window. GUI thread only.
 class MainWindow : public QMainWindow {
@@ -42,6 +43,15 @@ public:
     bool startRun(const QString& outDir = {});
     /// Continues the run in dir.
     bool resumeRun(const QString& dir);
+    /// Shows the run in dir as it stands, read-only, without running it: the curve, the last
+    /// evaluated population with its statistics, the instruments, the interventions and the
+    /// champion (watch, edit, deploy). The files are read off the GUI thread; runShown()
+    /// follows, or a message saying what is wrong. `thenContinue`: go on running it after
+    /// (Run → Continue this run), when it is not finished.
+    /// `quiet`: no message box when it cannot be read (runOpenFailed() says why).
+    bool openRun(const QString& dir, bool thenContinue = false, bool quiet = false);
+    /// True while a past run (opened, stopped or finished) is on show and nothing runs.
+    bool showingPastRun() const { return pastRun_ && !controller_->isActive(); }
     /// Shows the champion, the best of the last generation, the population row chosen or a
     /// baseline in the room view.
     void watch(const WatchTarget& what);
@@ -61,6 +71,14 @@ public:
     /// Replaces the experiment's seeds and their weights (the seed composer's edits).
     void setSeeds(const QStringList& files, const std::vector<double>& weights);
     SeedComposer* seedComposer() const { return composer_; }
+    /// Shows the robot connection panel (View → Robot connection): docked beside the room
+    /// when the window is wide enough, else in a window of its own.
+    void showRobotPanel();
+    /// The robot panel's dock (floating on a small screen).
+    QDockWidget* robotDock() const { return robotDock_; }
+    /// The window as a person sees it: with the robot panel's own window, when it has one,
+    /// where it stands beside it.
+    QImage snapshot();
     /// Runs a rule set from the editor for one trial on the connected robot.
     void deployFromEditor(const core::RuleSet& rs, const QString& name);
     /// Saves a member's or the champion's rules (statistics included) as a .rules file; asks
@@ -88,6 +106,12 @@ public:
     /// Remembers file's folder for the next dialog of this kind.
     static void rememberDialogDir(const QString& kind, const QString& file);
 
+signals:
+    /// A run opened with openRun() is on show.
+    void runShown(const QString& dir);
+    /// openRun() could not read the run: why.
+    void runOpenFailed(const QString& why);
+
 protected:
     void closeEvent(QCloseEvent* e) override;
 
@@ -103,6 +127,14 @@ private:
     void setExperiment(const core::Experiment& e, const QString& path);
     void updateActions();
     void onGeneration(const GenerationUpdate& u);
+    // What a generation's news changes beside the chart: population, instruments, the
+    // champion (the robot panel's, the room view's).
+    void showGeneration(const GenerationUpdate& u);
+    void showPastRun(const PastRun& p, bool thenContinue);
+    // The status bar's state once nothing runs: stopped, finished or failed, honestly.
+    void showEndedState();
+    // The robot panel's rule set to deploy: the champion on show, or nothing.
+    void updateDeployable();
     void onResumed(const ResumedRun& r);
     void addRecent(const QString& path);
     void rebuildRecentMenu();
@@ -128,6 +160,10 @@ private:
     RobotPanel* robot_ = nullptr;
     int lastDeployedChampion_ = -1;  // generation of the champion last offered to the robot
     QAction* robotDockAct_ = nullptr;
+    class QDockWidget* robotDock_ = nullptr;
+    // Docks the robot panel when the window leaves the room view, chart and population
+    // their width beside it, else gives it a window of its own (a small screen).
+    void placeRobotPanel();
     QMenu* viewMenu_ = nullptr;
     QStringList seedProblems_;  // errors in the experiment's seed files; Start is off while any
     QTableView* populationView_;
@@ -148,6 +184,14 @@ private:
     CompareLearnersWindow* compare_ = nullptr;
     QLabel* runLink_ = nullptr;     // the run directory, a link that opens it
     BackgroundThread baselineJob_;  // measures the experiment's baselines for the chart
+    BackgroundThread openJob_;      // reads a past run's files
+    bool pastRun_ = false;          // the run on show is not running (opened, stopped, ended)
+    bool pastFinished_ = false;     // … and it has run all its generations
+    bool wasActive_ = false;        // the controller was running or paused
+    bool failed_ = false;           // the last run ended with an error
+    QAction* openRunAct_ = nullptr;
+    bool quietOpen_ = false;
+    QAction* continueAct_ = nullptr;
     QString runDir_;
     bool watchingBaseline_ = false;
     int firstGeneration_ = 0;  // of this session's updates, for the time-left estimate

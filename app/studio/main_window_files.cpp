@@ -17,6 +17,7 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPainter>
 #include <QProgressBar>
 #include <QScreen>
 #include <QSettings>
@@ -36,6 +37,7 @@
 #include "app/robot/robot_client.h"
 #include "app/studio/compare_learners_window.h"
 #include "app/studio/episode_player.h"
+#include "app/studio/expectation.h"
 #include "app/studio/experiment_dialog.h"
 #include "app/studio/export_size_dialog.h"
 #include "app/studio/instruments_panel.h"
@@ -50,15 +52,6 @@
 #include "simview/room_view.h"
 
 namespace samuel::app {
-
-void MainWindow::deployFromEditor(const core::RuleSet& rs, const QString& name) {
-    robotDockAct_->setChecked(true);  // show the panel
-    if (!robot_->client()->isConnected()) {
-        statusBar()->showMessage("Connect to a robot first (View → Robot connection)", 6000);
-        return;
-    }
-    robot_->deployRuleSet(rs, name, 1);
-}
 
 void MainWindow::addSeed(const QString& path) {
     if (controller_->isActive()) {
@@ -193,6 +186,7 @@ void MainWindow::setExperiment(const core::Experiment& e, const QString& path) {
     setWindowTitle(QString::fromStdString(e.name) + "[*]");
     setWindowModified(false);
     chart_->setCurve({}, e.ga.generations);
+    chart_->setExpectation(findExpectation(e));
     composer_->setExperiment(e);
     // The same for every run of e, measured off the GUI thread (hundreds of episodes); the
     // chart gains its baseline lines when they are in. A newer experiment cancels the job.
@@ -260,7 +254,11 @@ void MainWindow::saveExperimentAs() {
     p = experimentFileName(p);
     rememberDialogDir("experiments", p);
     try {
-        core::writeFileAtomic(p.toStdString(), core::experimentToJson(experiment_).dump(2) + "\n");
+        core::writeFileAtomic(p.toStdString(),
+                              core::experimentToJson(
+                                  experiment_, std::filesystem::path(p.toStdString()).parent_path())
+                                      .dump(2) +
+                                  "\n");
         experimentPath_ = p;
         setWindowModified(false);
         addRecent(p);

@@ -111,9 +111,22 @@ void MainWindow::buildActions() {
     });
     file->addSeparator();
     seedsAct_ = file->addAction("Add &seed rule sets…", this, &MainWindow::chooseSeeds);
+    openRunAct_ = file->addAction("Open r&un…", this, [this] {
+        const QString d = QFileDialog::getExistingDirectory(this, "Open run (read-only)",
+                                                            dialogDir("runs", defaultRunDir()));
+        if (d.isEmpty()) return;
+        rememberDialogDir("runs", d);  // its parent: where runs are
+        openRun(d);
+    });
+    openRunAct_->setObjectName("openRunAction");
+    openRunAct_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
+    openRunAct_->setToolTip("Show a run directory as it stands, without running it");
     resumeDirAct_ = file->addAction("Resume a run &directory…", this, [this] {
-        const QString d = QFileDialog::getExistingDirectory(this, "Resume run", defaultRunDir());
-        if (!d.isEmpty()) resumeRun(d);
+        const QString d = QFileDialog::getExistingDirectory(this, "Resume run",
+                                                            dialogDir("runs", defaultRunDir()));
+        if (d.isEmpty()) return;
+        rememberDialogDir("runs", d);  // its parent: where runs are
+        openRun(d, true);              // a finished run only opens
     });
     file->addSeparator();
     file->addAction("Watch a reference &policy…", this, [this] {
@@ -164,6 +177,13 @@ void MainWindow::buildActions() {
                               &LearnerController::stepOne);
     stopAct_ = run->addAction("S&top", QKeySequence(Qt::SHIFT | Qt::Key_F5), controller_,
                               &LearnerController::stop);
+    run->addSeparator();
+    continueAct_ = run->addAction("&Continue this run", this, [this] {
+        if (showingPastRun() && !pastFinished_) resumeRun(runDir_);
+    });
+    continueAct_->setObjectName("continueRunAction");
+    continueAct_->setToolTip(
+        "Go on running the stopped or opened run from its checkpoint, in its own directory");
 
     QMenu* view = menuBar()->addMenu("&View");
     overlayAct_ = view->addAction("Paper's reference figures on the chart");

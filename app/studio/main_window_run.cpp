@@ -40,6 +40,7 @@
 #include "app/studio/export_size_dialog.h"
 #include "app/studio/instruments_panel.h"
 #include "app/studio/learning_curve_chart.h"
+#include "app/studio/past_run.h"
 #include "app/studio/population_model.h"
 #include "app/studio/robot_panel.h"
 #include "app/studio/rule_editor_window.h"
@@ -76,6 +77,12 @@ bool MainWindow::startRun(const QString& outDir) {
     QString error;
     chart_->setCurve({}, experiment_.ga.generations);
     chart_->setInterventions({});
+    // Nothing of a run on show before stays: no population, no champion to deploy.
+    haveUpdate_ = false;
+    pastRun_ = pastFinished_ = failed_ = false;
+    population_->setPopulation({}, 0);
+    instruments_->clear();
+    updateDeployable();
     if (!controller_->start(experiment_, dir, &error)) {
         QMessageBox::warning(this, "Cannot start the run", error);
         return false;
@@ -83,6 +90,86 @@ bool MainWindow::startRun(const QString& outDir) {
     showRunDir(dir);
     statusBar()->showMessage("Running into " + dir, 5000);
     return true;
+}
+
+bool MainWindow::openRun(const QString& dir, bool thenContinue, bool quiet) {
+    quietOpen_ = quiet;
+    if (controller_->isActive()) {
+        statusBar()->showMessage("Stop the run first: one run is on show at a time", 6000);
+        return false;
+    }
+    generationLabel_->setText("Reading the run…");
+    openJob_.start([this, dir, thenContinue](const std::atomic<bool>& cancel) {
+        std::optional<PastRun> p;
+        QString error;
+        try {
+            p = readPastRun(dir);
+        } catch (const std::exception& e) {
+            error = QString::fromUtf8(e.what());
+        }
+        if (cancel) return;
+        QMetaObject::invokeMethod(
+            this,
+            [this, p = std::move(p), error, thenContinue] {
+                if (p) return showPastRun(*p, thenContinue);
+                generationLabel_->setText("Ready");
+                emit runOpenFailed(error);
+                if (!quietOpen_) QMessageBox::warning(this, "Cannot open the run", error);
+            },
+            Qt::QueuedConnection);
+    });
+    return true;
+}
+
+void MainWindow::showPastRun(const PastRun& p, bool thenContinue) {
+    if (controller_->isActive()) return;  // a run started while the files were read
+    setExperiment(p.run.experiment, {});
+    chart_->setCurve(p.run.curve, p.run.experiment.ga.generations);
+    chart_->setInterventions(p.run.interventionGenerations);
+    if (p.last) {
+        last_ = *p.last;
+        haveUpdate_ = true;
+        showGeneration(last_);
+        watch(WatchTarget{});  // the champion, as a live run would show it
+    }
+    pastRun_ = true;
+    pastFinished_ = p.run.finished;
+    failed_ = false;
+    progress_->setRange(0, p.run.experiment.ga.generations + 1);
+    progress_->setValue(p.run.generation);
+    showRunDir(p.dir);
+    showEndedState();
+    timeLabel_->setText(
+        p.run.elapsedSeconds > 0 ? QString("ran %1").arg(clock(p.run.elapsedSeconds)) : QString());
+    statusBar()->showMessage(
+        p.championLine.isEmpty()
+            ? QString("Opened %1 read-only%2")
+                  .arg(p.dir, p.run.finished ? "" : ": Run → Continue this run goes on with it")
+            : "Opened read-only — " + p.championLine,
+        0);
+    updateActions();
+    emit runShown(p.dir);
+    if (thenContinue && !p.run.finished) resumeRun(p.dir);
+}
+
+void MainWindow::updateDeployable() {
+    // Wired to the robot panel's rule set to deploy (below, with the panel's API).
+}
+
+void MainWindow::showEndedState() {
+    if (controller_->isActive() || !haveUpdate_) return;
+    const int g = last_.record.generation, of = last_.generations;
+    QString text;
+    if (failed_)
+        text = QString("Failed after generation %1 / %2").arg(g).arg(of);
+    else if (pastFinished_)
+        text = QString("Finished: %1 generations").arg(of);
+    else
+        text = QString("Stopped at generation %1 / %2").arg(g).arg(of);
+    generationLabel_->setText(text);
+    // No estimate of a time left: nothing runs.
+    if (timeLabel_->text().contains("left"))
+        timeLabel_->setText(QString("ran %1").arg(clock(last_.elapsedSeconds)));
 }
 
 bool MainWindow::resumeRun(const QString& dir) {
@@ -108,13 +195,19 @@ void MainWindow::onResumed(const ResumedRun& r) {
     showRunDir(dir);
 }
 
-void MainWindow::onGeneration(const GenerationUpdate& u) {
-    const bool first = !haveUpdate_;
-    last_ = u;
-    haveUpdate_ = true;
-    chart_->addRecord(u.record, u.generations);
+void MainWindow::showGeneration(const GenerationUpdate& u) {
     population_->setPopulation(u.population, u.record.generation);
     instruments_->setUpdate(u);
+    updateDeployable();
+}
+
+void MainWindow::onGeneration(const GenerationUpdate& u) {
+    const bool first = !haveUpdate_ || pastRun_;
+    last_ = u;
+    haveUpdate_ = true;
+    pastRun_ = false;  // it runs
+    chart_->addRecord(u.record, u.generations);
+    showGeneration(u);
     if (u.champion.generation >= 0 && u.champion.generation != lastDeployedChampion_) {
         lastDeployedChampion_ = u.champion.generation;
         robot_->championChanged(u.champion.rules, u.champion.generation);
@@ -124,8 +217,10 @@ void MainWindow::onGeneration(const GenerationUpdate& u) {
     progress_->setRange(0, u.generations + 1);
     progress_->setValue(u.record.generation + 1);
     if (first) firstGeneration_ = u.record.generation;
+    // This session's pace (waits for the watched episode included, pauses not) times what
+    // is left.
     const int done = u.record.generation - firstGeneration_ + 1;
-    const double left = u.elapsedSeconds / done * (u.generations - u.record.generation);
+    const double left = u.sessionSeconds / done * (u.generations - u.record.generation);
     timeLabel_->setText(
         QString("elapsed %1, about %2 left").arg(clock(u.elapsedSeconds), clock(left)));
     // Follow the champion when it changes, unless the user is watching a chosen member;
@@ -222,11 +317,18 @@ void MainWindow::updateActions() {
     resumeAct_->setEnabled(s == S::Paused);
     stepAct_->setEnabled(s == S::Paused);
     stopAct_->setEnabled(active);
-    for (QAction* a : {newAct_, openAct_, settingsAct_, seedsAct_, resumeDirAct_})
+    for (QAction* a : {newAct_, openAct_, settingsAct_, seedsAct_, resumeDirAct_, openRunAct_})
         a->setEnabled(!active);
+    continueAct_->setEnabled(!active && pastRun_ && !pastFinished_ && !runDir_.isEmpty());
     recentMenu_->setEnabled(!active);
     static const char* names[] = {"Ready", "Running", "Paused", "Finished"};
-    if (!haveUpdate_ || s == S::Paused) generationLabel_->setText(names[int(s)]);
+    if (s == S::Paused)
+        generationLabel_->setText(haveUpdate_ ? QString("Paused after generation %1 / %2")
+                                                    .arg(last_.record.generation)
+                                                    .arg(last_.generations)
+                                              : QString("Paused before generation 0"));
+    else if (!haveUpdate_)
+        generationLabel_->setText(names[int(s)]);
     static const QString pausedText = "Paused between generations";
     if (s == S::Paused)
         statusBar()->showMessage(pausedText, 0);

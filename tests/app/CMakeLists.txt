@@ -9,3 +9,9 @@ samuel_add_test(test_studio_resume test_studio_resume.cpp samuel_app)
 samuel_add_test(test_studio_status test_studio_status.cpp samuel_app)
 samuel_add_test(test_learner_controller test_learner_controller.cpp samuel_app)
 samuel_add_test(test_playback_bar test_playback_bar.cpp samuel_app)
+samuel_add_test(test_studio_truth test_studio_truth.cpp samuel_app)
+# It runs the studio itself too: flags against remembered settings, --help without a display.
+target_compile_definitions(test_studio_truth PRIVATE
+                           SAMUEL_STUDIO_BIN="$<TARGET_FILE:samuel-studio>")
+add_dependencies(test_studio_truth samuel-studio)
+set_tests_properties(test_studio_truth PROPERTIES TIMEOUT 400)

@@ -1,6 +1,7 @@
 // The chart: points per checkpoint, the paper overlay, baselines, PNG/SVG/CSV export.
 #include <QLegendMarker>
 #include <QLineSeries>
+#include <QTemporaryDir>
 #include <QtTest>
 
 #include "app/studio/learning_curve_chart.h"
@@ -62,7 +63,7 @@ private slots:
         auto baselineSeries = [&] {
             QList<QLineSeries*> out;
             for (QAbstractSeries* s : chart.chart()->series())
-                if (full(s).startsWith("Gap seeker") || full(s).startsWith("Side-aware"))
+                if (full(s).startsWith("gap seeker") || full(s).startsWith("side-aware"))
                     out.append(static_cast<QLineSeries*>(s));
             return out;
         };
@@ -73,14 +74,22 @@ private slots:
         chart.setBaselines({gap, side});
         auto lines = baselineSeries();
         QCOMPARE(lines.size(), 2);
-        QCOMPARE(full(lines[0]), QString("Gap seeker 88.5 %"));
-        QCOMPARE(full(lines[1]), QString("Side-aware 80.0 %"));
-        // A chart too narrow for the full names in one legend row uses the short ones.
+        QCOMPARE(full(lines[0]), QString("gap seeker 88.5 %"));
         chart.show();
         QVERIFY(QTest::qWaitForWindowExposed(&chart));
         chart.resize(420, 220);
-        QCOMPARE(lines[0]->name(), QString("Gap 89"));
-        QCOMPARE(lines[1]->name(), QString("Side 80"));
+        // Named where they are drawn, in distinct dashes, not in the legend.
+        QVERIFY(lines[0]->pen().style() != lines[1]->pen().style());
+        QVERIFY(!chart.chart()->legend()->markers(lines[0]).first()->isVisible());
+        QTRY_VERIFY(chart.referenceLabels().contains("gap seeker: 88.5 %"));
+        QVERIFY(chart.referenceLabels().contains("side-aware: 80.0 %"));
+        QVERIFY(chart.referenceLabels().contains("paper, gen. 50: 93.5 %"));
+        // A chart too narrow for the full names in one legend row uses the short ones.
+        QAbstractSeries* fig2 = nullptr;
+        for (QAbstractSeries* s : chart.chart()->series())
+            if (full(s) == "Figure 2: success (%)") fig2 = s;
+        QVERIFY(fig2);
+        QCOMPARE(fig2->name(), QString("Fig. 2 %"));
         auto axisTitles = [&] {
             QStringList t;
             for (QAbstractAxis* a : chart.chart()->axes(Qt::Vertical)) t << a->titleText();
@@ -88,20 +97,40 @@ private slots:
         };
         QVERIFY2(axisTitles().contains("Success (%)"), qPrintable(axisTitles().join(", ")));
         chart.resize(1600, 500);
-        QCOMPARE(lines[0]->name(), QString("Gap seeker 88.5 %"));
+        QCOMPARE(fig2->name(), QString("Figure 2: success (%)"));
         QVERIFY2(axisTitles().contains("Success rate (%)"), qPrintable(axisTitles().join(", ")));
         chart.resize(420, 220);
         QCOMPARE(lines[1]->count(), 2);
         QCOMPARE(lines[1]->at(0).y(), 80.0);
-        // Setting them again replaces rather than adds.
+        // Setting them again replaces rather than adds, labels included.
         chart.setBaselines({side});
         QCOMPARE(baselineSeries().size(), 1);
+        QTRY_VERIFY(!chart.referenceLabels().contains("gap seeker: 88.5 %"));
         chart.setBaselinesShown(false);
         lines = baselineSeries();
         QVERIFY(!lines[0]->isVisible());
-        QVERIFY(!chart.chart()->legend()->markers(lines[0]).first()->isVisible());
+        QVERIFY(!chart.referenceLabels().contains("side-aware: 80.0 %"));
         chart.setBaselinesShown(true);
         QVERIFY(lines[0]->isVisible());
+    }
+
+    void exportsAtAWideSizeUseTheFullNames() {
+        app::LearningCurveChart chart;
+        chart.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&chart));
+        chart.resize(420, 220);
+        QAbstractSeries* fig2 = chart.chart()->series().value(2);
+        QVERIFY(fig2 && full(fig2) == "Figure 2: success (%)");
+        QCOMPARE(fig2->name(), QString("Fig. 2 %"));
+        // During the export the chart is laid out at the export's size: the full names.
+        QString during;
+        connect(fig2, &QAbstractSeries::nameChanged, this, [&] {
+            if (chart.width() == 1200) during = fig2->name();
+        });
+        QTemporaryDir tmp;
+        QVERIFY(chart.exportImage(tmp.filePath("c.png"), QSize(1200, 500)));
+        QCOMPARE(during, QString("Figure 2: success (%)"));
+        QCOMPARE(fig2->name(), QString("Fig. 2 %"));  // and the screen's again after
     }
 };
 
