@@ -44,7 +44,7 @@ QVariant RuleSetModel::data(const QModelIndex& index, int role) const {
     if (role == Qt::DisplayRole) {
         switch (index.column()) {
             case Index:
-                return index.row();
+                return index.row() + 1;  // people count rules from 1, as the editor does
             case Text:
                 return texts_[index.row()];
             case Strength:

@@ -12,6 +12,7 @@ namespace samuel::editor {
 class RuleSetModel : public QAbstractTableModel {
     Q_OBJECT
 public:
+    /// Columns; Index shows the rule's number counted from 1, as the editor's table does.
     enum Column { Index, Text, Strength, Fires, Origin, ColumnCount };
 
     explicit RuleSetModel(QObject* parent = nullptr);

@@ -168,7 +168,7 @@ void TestDrivePanel::onResult(int drive, int t, const core::EpisodeResult& r) {
         table_->setItem(row, c, item);
     };
     const auto name = core::outcomeName(r.outcome);
-    cell(0, QString::number(t));
+    cell(0, QString::number(t + 1));  // counted from 1, as trials are everywhere else
     cell(1, QString::fromUtf8(name.data(), qsizetype(name.size())));
     cell(2, QString::number(r.steps));
     cell(3, QString::number(r.payoff, 'f', 3));

@@ -1,9 +1,12 @@
 // The rule-set editor window: open, edit, save (atomically) and read back, revert, markers.
 #include <QAction>
 #include <QDoubleSpinBox>
+#include <QMenu>
+#include <QMenuBar>
 #include <QPlainTextEdit>
 #include <QSignalSpy>
 #include <QTableView>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
@@ -89,6 +92,20 @@ private slots:
         emit w2->useAsSeed(mine);  // once only
         QCOMPARE(mw.experiment().seedFiles.size(), before + 1);
         w2->close();
+    }
+
+    void testDriveNumbersTrialsFromOne() {
+        app::RuleEditorWindow w;
+        w.setAskBeforeDiscarding(false);
+        QVERIFY(w.openFile(QString::fromStdString(core::resourcePath("seeds/dodge-and-seek.rules")),
+                           true));
+        QSignalSpy finished(w.testDrivePanel(), &app::TestDrivePanel::finished);
+        QVERIFY(w.testDrive(2));
+        QVERIFY(finished.wait(30000));
+        auto* trials = w.testDrivePanel()->findChild<QTableWidget*>("driveTrials");
+        QVERIFY(trials);
+        QCOMPARE(trials->item(0, 0)->text(), QString("1"));
+        QCOMPARE(trials->item(1, 0)->text(), QString("2"));
     }
 
     void ruleReferenceComesFromTheAttributeTable() {

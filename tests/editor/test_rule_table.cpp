@@ -109,6 +109,19 @@ private slots:
         QVERIFY(m.flags(m.index(0, col(core::Attr::Range))) & Qt::ItemIsEditable);
     }
 
+    void rulesAreNumberedFromOne() {
+        // People count rules from 1: the main window's list as the editor's table.
+        editor::RuleSetModel ro;
+        ro.setRuleSet(core::parseRuleSet(kText).ruleSet);
+        QCOMPARE(ro.data(ro.index(0, editor::RuleSetModel::Index), Qt::DisplayRole).toInt(), 1);
+        QCOMPARE(ro.data(ro.index(2, editor::RuleSetModel::Index), Qt::DisplayRole).toInt(), 3);
+        editor::RuleSetDocument doc;
+        doc.load(kText);
+        RuleTableModel m(&doc);
+        QCOMPARE(m.data(m.index(0, 0), Qt::DisplayRole).toInt(), 1);
+        QCOMPARE(m.headerData(2, Qt::Vertical, Qt::DisplayRole).toInt(), 3);
+    }
+
     void everyKindOfEditUndoesAndRedoesExactly() {
         editor::RuleSetDocument doc;
         doc.load(kText);
