@@ -2,6 +2,7 @@
 #include "editor/rule_set_document.h"
 
 #include <QPlainTextDocumentLayout>
+#include <QRegularExpression>
 #include <QTextCursor>
 #include <QTextDocument>
 #include <QUndoCommand>
@@ -176,12 +177,45 @@ RuleRange wholeLines(const QString& t, RuleRange r) {
     return r;
 }
 
+/// The attributes a rule's text tests, in the order written (up to THEN; comments skipped).
+std::vector<core::Attr> writtenOrder(const QString& ruleText) {
+    static const QRegularExpression word("#[^\n]*|[A-Za-z_][A-Za-z0-9_]*");
+    std::vector<core::Attr> order;
+    for (auto it = word.globalMatch(ruleText); it.hasNext();) {
+        const QString w = it.next().captured();
+        if (w.startsWith('#')) continue;
+        if (w.compare("THEN", Qt::CaseInsensitive) == 0) break;
+        if (auto a = core::defaultAttributes().findAttr(w.toStdString())) order.push_back(*a);
+    }
+    return order;
+}
+
+/// `rule` with its conditions in the order `written` gives (the rule as the text had it): the
+/// kept ones where they were, a new one before the first written one that the attribute table
+/// puts after it (so a rule written in table order stays in table order).
+core::Rule inWrittenOrder(core::Rule rule, const std::vector<core::Attr>& written) {
+    std::vector<core::Condition> out;
+    for (core::Attr a : written)
+        if (const core::Condition* c = rule.find(a)) out.push_back(*c);
+    for (const core::Condition& c : rule.conditions) {
+        if (std::find(written.begin(), written.end(), c.attr) != written.end()) continue;
+        auto at = std::find_if(out.begin(), out.end(),
+                               [&](const core::Condition& o) { return o.attr > c.attr; });
+        out.insert(at, c);
+    }
+    rule.conditions = std::move(out);
+    return rule;
+}
+
 }  // namespace
 
 bool RuleSetDocument::replaceRule(int row, const core::Rule& rule, const QString& label) {
     if (!editable(row)) return false;
     const RuleRange r = rangeOf(row);
-    replaceText(r.begin, r.end - r.begin, QString::fromStdString(core::printRule(rule)), label);
+    // Printed in the author's order of conditions, not the attribute table's.
+    const core::Rule ordered =
+        inWrittenOrder(rule, writtenOrder(shadow_.mid(r.begin, r.end - r.begin)));
+    replaceText(r.begin, r.end - r.begin, QString::fromStdString(core::printRule(ordered)), label);
     return true;
 }
 

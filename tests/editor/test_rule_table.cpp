@@ -122,6 +122,34 @@ private slots:
         QCOMPARE(m.headerData(2, Qt::Vertical, Qt::DisplayRole).toInt(), 3);
     }
 
+    void tableEditsKeepTheWrittenOrder() {
+        // Conditions stay in the order the author wrote them, not the attribute table's.
+        editor::RuleSetDocument doc;
+        const QString text =
+            "IF forward_ir >= 10 AND forward_sonar < 24 THEN speed = 5 AND turn = -20\n"
+            "IF bearing > 10 AND range <= 120 THEN turn = 25\n";
+        doc.load(text);
+        RuleTableModel m(&doc);
+        QVERIFY(m.setData(m.index(0, col(core::Attr::ForwardSonar)),
+                          interval(0, 36, false, false, true), Qt::EditRole));
+        QVERIFY2(doc.text().startsWith(
+                     "IF forward_ir >= 10 AND forward_sonar < 36 THEN speed = 5 AND turn = -20\n"),
+                 qPrintable(doc.text()));
+        QVERIFY(m.setData(m.index(1, col(core::Act::Turn)), 30.0, Qt::EditRole));
+        QVERIFY2(doc.text().contains("IF bearing > 10 AND range <= 120 THEN turn = 30\n"),
+                 qPrintable(doc.text()));
+        // A new condition goes before the first written one that the attribute table puts after
+        // it; the others keep their places.
+        QVERIFY(
+            m.setData(m.index(1, col(core::Attr::ForwardSonar)), interval(24, 240), Qt::EditRole));
+        QVERIFY2(doc.text().contains("IF forward_sonar >= 24 AND bearing > 10 AND range <= 120"),
+                 qPrintable(doc.text()));
+        QVERIFY(
+            m.setData(m.index(1, col(core::Attr::Bearing)), interval(0, 0, true), Qt::EditRole));
+        QVERIFY2(doc.text().contains("IF forward_sonar >= 24 AND range <= 120 THEN"),
+                 qPrintable(doc.text()));
+    }
+
     void everyKindOfEditUndoesAndRedoesExactly() {
         editor::RuleSetDocument doc;
         doc.load(kText);
