@@ -258,4 +258,30 @@ bool RuleSetDocument::moveRule(int from, int to, const QString& label) {
     return true;
 }
 
+QString roundStatistics(const QString& text) {
+    // Only the numbers after a WITH on its line and before any comment: the statistics.
+    static const QRegularExpression with("\\bWITH\\b[^#\\n]*");
+    static const QRegularExpression stat("\\b(mu|var|strength|activity)(\\s*=\\s*)([-+0-9.eE]+)");
+    QString out;
+    qsizetype done = 0;
+    for (auto w = with.globalMatch(text); w.hasNext();) {
+        const QRegularExpressionMatch m = w.next();
+        QString part = m.captured();
+        QString rounded;
+        qsizetype at = 0;
+        for (auto it = stat.globalMatch(part); it.hasNext();) {
+            const QRegularExpressionMatch n = it.next();
+            bool ok = false;
+            const double v = n.captured(3).toDouble(&ok);
+            rounded += part.mid(at, n.capturedStart() - at) + n.captured(1) + n.captured(2) +
+                       (ok ? QString::number(v, 'g', 3) : n.captured(3));
+            at = n.capturedEnd();
+        }
+        rounded += part.mid(at);
+        out += text.mid(done, m.capturedStart() - done) + rounded;
+        done = m.capturedEnd();
+    }
+    return out + text.mid(done);
+}
+
 }  // namespace samuel::editor

@@ -21,6 +21,11 @@ struct RuleRange {
     int end = 0;
 };
 
+/// `text` with the statistics after WITH (mu, var, strength, activity) rounded to three
+/// significant digits, as the table shows them; everything else is left as written. For reading
+/// rule sets the program printed exactly (a member of the population) in the editor.
+QString roundStatistics(const QString& text);
+
 /// The document of a rule-set editor. GUI thread only.
 class RuleSetDocument : public QObject {
     Q_OBJECT

@@ -185,7 +185,8 @@ bool RuleEditorWindow::openFile(const QString& path, bool quiet) {
 void RuleEditorWindow::setUnsavedText(const QString& text, const QString& name) {
     path_.clear();
     name_ = name;
-    editor_->setText(text);
+    // The program printed it with exact statistics (17 digits); a reader wants the table's.
+    editor_->setText(editor::roundStatistics(text));
     // Text that exists in no file counts as unsaved.
     unsavedOrigin_ = true;
     updateModified();

@@ -32,7 +32,8 @@ public:
     static QString newRuleSetText();
     /// Opens a file; false (with a message box unless quiet) when it cannot be read.
     bool openFile(const QString& path, bool quiet = false);
-    /// Shows text that has no file yet (e.g. a member of the population), named `name`.
+    /// Shows text that has no file yet (e.g. a member of the population), named `name`; its
+    /// statistics are rounded as the table shows them (editor::roundStatistics).
     void setUnsavedText(const QString& text, const QString& name);
     /// Saves to the current file (asks for one if there is none); false when not saved.
     bool save();

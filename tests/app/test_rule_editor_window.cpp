@@ -94,6 +94,22 @@ private slots:
         w2->close();
     }
 
+    void memberOpensWithRoundedStatistics() {
+        app::MainWindow mw;
+        core::RuleSet rs = core::loadRuleSet(core::resourcePath("seeds/dodge-and-seek.rules"));
+        rs.rules[0].stats[0].mu = 0.49986377997923764;
+        rs.rules[0].stats[0].strength = 0.51234567890123;
+        app::RuleEditorWindow* ed = mw.editRuleSet(rs, "g3-7");
+        ed->setAskBeforeDiscarding(false);
+        const QString text = ed->editor()->text();
+        QVERIFY2(text.contains("mu=0.5,") && text.contains("strength=0.512)"), qPrintable(text));
+        QVERIFY(!text.contains("0.4998637"));
+        QCOMPARE(ed->editor()->errorCount(), 0);
+        // Files the learner writes keep every digit.
+        QVERIFY(QString::fromStdString(core::printRuleSet(rs)).contains("0.49986377997923764"));
+        ed->close();
+    }
+
     void testDriveNumbersTrialsFromOne() {
         app::RuleEditorWindow w;
         w.setAskBeforeDiscarding(false);

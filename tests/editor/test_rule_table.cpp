@@ -109,6 +109,28 @@ private slots:
         QVERIFY(m.flags(m.index(0, col(core::Attr::Range))) & Qt::ItemIsEditable);
     }
 
+    void statisticsAreRoundedForReading() {
+        // A member's statistics read as the table shows them, not to 17 digits; the rest of
+        // the text (rules, comments, counts, names) stays as it is.
+        const QString exact =
+            "ruleset \"g3-7\"\n# mu=0.123456789 in a comment stays\n"
+            "IF forward_ir < 10 THEN speed = 0 AND turn = -40\n"
+            "    WITH speed(mu=0.49986377997923764, var=0.0012345678, strength=0.50012345) "
+            "turn(mu=1, var=0, strength=0.25) matches=3 fires=2 activity=0.33333333333333331 "
+            "born=2 op=\"creep\"\n";
+        const QString r = editor::roundStatistics(exact);
+        QVERIFY2(r.contains("WITH speed(mu=0.5, var=0.00123, strength=0.5) "
+                            "turn(mu=1, var=0, strength=0.25) matches=3 fires=2 activity=0.333 "
+                            "born=2 op=\"creep\""),
+                 qPrintable(r));
+        QVERIFY(r.contains("# mu=0.123456789 in a comment stays"));
+        QVERIFY(r.startsWith("ruleset \"g3-7\"\n"));
+        const core::ParseResult p = core::parseRuleSet(r.toStdString());
+        QVERIFY(p.ok());
+        QCOMPARE(p.ruleSet.rules[0].stats[0].mu, 0.5);
+        QCOMPARE(editor::roundStatistics(kText), QString(kText));
+    }
+
     void rulesAreNumberedFromOne() {
         // People count rules from 1: the main window's list as the editor's table.
         editor::RuleSetModel ro;
