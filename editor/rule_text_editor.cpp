@@ -35,6 +35,8 @@ QStringList vocabulary() {
     for (const auto& a : t.attrs) words << QString::fromUtf8(a.name.data(), int(a.name.size()));
     for (const auto& a : t.acts) words << QString::fromUtf8(a.name.data(), int(a.name.size()));
     words.sort(Qt::CaseInsensitive);
+    // "speed" is a sensor and an action: one entry (the word is the same either way).
+    words.removeDuplicates();
     return words;
 }
 
@@ -76,6 +78,10 @@ RuleTextEditor::RuleTextEditor(RuleSetDocument* doc, QWidget* parent)
     completer_->setCompletionMode(QCompleter::PopupCompletion);
     connect(completer_, qOverload<const QString&>(&QCompleter::activated), this,
             &RuleTextEditor::insertCompletion);
+    // While the popup is up it takes the keys and hands them to the text widget directly, past
+    // this editor's key filter: follow the cursor instead, so the popup closes (or narrows)
+    // whatever moved it - a space, a word that matches nothing, an arrow key, a click.
+    connect(edit_, &QPlainTextEdit::cursorPositionChanged, this, &RuleTextEditor::followCompletion);
 
     // Validation waits for a pause in typing, so the list does not flicker per keystroke.
     pause_ = new QTimer(this);
@@ -105,6 +111,12 @@ RuleTextEditor::RuleTextEditor(RuleSetDocument* doc, QWidget* parent)
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(split);
+}
+
+RuleTextEditor::~RuleTextEditor() {
+    // An open popup hands the focus back to the text widget as it dies, and the text widget
+    // then reads its document: let that happen now, while a document of our own is whole.
+    delete completer_;
 }
 
 void RuleTextEditor::setText(const QString& text) {
@@ -287,10 +299,36 @@ void RuleTextEditor::complete() {
         completer_->popup()->hide();
         return;
     }
+    wordBeforeCursor(&completionStart_);
     QRect r = edit_->cursorRect();
     r.setWidth(completer_->popup()->sizeHintForColumn(0) +
                completer_->popup()->verticalScrollBar()->sizeHint().width());
     completer_->complete(r);
+}
+
+QString RuleTextEditor::wordBeforeCursor(int* start) const {
+    const QTextCursor c = edit_->textCursor();
+    const QString line = c.block().text();
+    int b = c.positionInBlock();
+    while (b > 0 && (line[b - 1].isLetterOrNumber() || line[b - 1] == '_')) --b;
+    if (start) *start = c.block().position() + b;
+    return line.mid(b, c.positionInBlock() - b);
+}
+
+void RuleTextEditor::followCompletion() {
+    QAbstractItemView* popup = completer_->popup();
+    if (!popup->isVisible()) return;
+    int start = -1;
+    const QString prefix = wordBeforeCursor(&start);
+    // Still in the word the popup was opened for, with names that match it.
+    if (!prefix.isEmpty() && start == completionStart_) {
+        completer_->setCompletionPrefix(prefix);
+        if (completer_->completionCount() > 0) {
+            popup->setCurrentIndex(completer_->completionModel()->index(0, 0));
+            return;
+        }
+    }
+    popup->hide();
 }
 
 void RuleTextEditor::insertCompletion(const QString& word) {

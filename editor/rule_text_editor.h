@@ -25,6 +25,7 @@ class RuleTextEditor : public QWidget {
 public:
     /// Edits `doc` (shared with other views, e.g. the table), or a document of its own.
     explicit RuleTextEditor(RuleSetDocument* doc = nullptr, QWidget* parent = nullptr);
+    ~RuleTextEditor() override;
 
     RuleSetDocument* document() const { return doc_; }
     /// Replaces the text (and clears undo history) and validates it at once.
@@ -63,6 +64,11 @@ protected:
 private:
     void complete();
     void insertCompletion(const QString& word);
+    /// The popup follows the typing: narrowed to the word before the cursor, or closed.
+    void followCompletion();
+    /// The part of a word that stands before the cursor ("" after a space), and where that
+    /// word starts (a document position).
+    QString wordBeforeCursor(int* start = nullptr) const;
     /// Ctrl+Z and friends go to the document's undo stack, not the text widget's own.
     bool routeUndo(QEvent* event);
 
@@ -75,6 +81,7 @@ private:
     QCompleter* completer_;
     std::vector<core::Diagnostic> diagnostics_;
     int highlightBegin_ = -1;
+    int completionStart_ = -1;  // where the word being completed starts
 };
 
 }  // namespace samuel::editor

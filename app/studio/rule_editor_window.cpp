@@ -157,6 +157,9 @@ RuleEditorWindow::~RuleEditorWindow() {
     // The document outlives this object's own part of the destruction: cut its signals first.
     disconnect(doc_, nullptr, this, nullptr);
     disconnect(doc_->undoStack(), nullptr, this, nullptr);
+    // The views go before the document they show (it is the first child, so it would die
+    // first): a focused text widget or an open completion popup reads it on the way out.
+    delete views_;
 }
 
 QString RuleEditorWindow::newRuleSetText() {

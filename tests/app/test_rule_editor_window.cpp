@@ -1,5 +1,7 @@
 // The rule-set editor window: open, edit, save (atomically) and read back, revert, markers.
+#include <QAbstractItemView>
 #include <QAction>
+#include <QCompleter>
 #include <QDoubleSpinBox>
 #include <QMenu>
 #include <QMenuBar>
@@ -108,6 +110,19 @@ private slots:
         // Files the learner writes keep every digit.
         QVERIFY(QString::fromStdString(core::printRuleSet(rs)).contains("0.49986377997923764"));
         ed->close();
+    }
+
+    void destroyedWithTheCompletionOpen() {
+        // The views go before the document they show (it crashed on the way out).
+        auto* w = new app::RuleEditorWindow;
+        w->setAskBeforeDiscarding(false);
+        w->show();
+        QVERIFY(QTest::qWaitForWindowExposed(w));
+        w->editor()->textEdit()->setFocus();
+        QTest::keyClicks(w->editor()->textEdit(), "IF spe");
+        auto* completer = w->editor()->findChild<QCompleter*>();
+        QTRY_VERIFY(completer->popup()->isVisible());
+        delete w;
     }
 
     void testDriveNumbersTrialsFromOne() {

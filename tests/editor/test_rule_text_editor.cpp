@@ -1,4 +1,6 @@
 // The rule-set text editor: live validation at the right place, hover messages, jumps, undo.
+#include <QAbstractItemView>
+#include <QCompleter>
 #include <QListWidget>
 #include <QPlainTextEdit>
 #include <QSignalSpy>
@@ -85,6 +87,61 @@ private slots:
         const QTextCursor c = e.textEdit()->textCursor();
         QCOMPARE(c.blockNumber() + 1, 4);
         QCOMPARE(c.positionInBlock() + 1, 4);
+    }
+
+    void completionListsEachNameOnceAndCloses() {
+        editor::RuleTextEditor e;
+        e.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&e));
+        e.setText("");
+        e.textEdit()->setFocus();
+        auto* completer = e.findChild<QCompleter*>();
+        QVERIFY(completer);
+        QAbstractItemView* popup = completer->popup();
+        auto openOn = [&](const char* typed) {
+            e.setText("");
+            QTest::keyClicks(e.textEdit(), typed);
+            QTRY_VERIFY(popup->isVisible());
+        };
+        // "speed" is a sensor and an action: one entry.
+        openOn("IF spe");
+        int speeds = 0;
+        for (int r = 0; r < completer->completionModel()->rowCount(); ++r)
+            speeds += completer->completionModel()->index(r, 0).data().toString() == "speed";
+        QCOMPARE(speeds, 1);
+        // While the popup is up it has the keys: a space ends the word and closes it.
+        QTest::keyClick(popup, Qt::Key_Space);
+        QCOMPARE(e.text(), QString("IF spe "));
+        QTRY_VERIFY(!popup->isVisible());
+        // Typing on past every name closes it.
+        openOn("IF spe");
+        QTest::keyClicks(popup, "xq");
+        QCOMPARE(e.text(), QString("IF spexq"));
+        QTRY_VERIFY(!popup->isVisible());
+        // Typing on while names still match narrows it and keeps it open.
+        openOn("IF for");
+        QTest::keyClicks(popup, "ward_s");
+        QTRY_COMPARE(completer->completionPrefix(), QString("forward_s"));
+        QVERIFY(popup->isVisible());
+        // The cursor moving away closes it.
+        QTest::keyClick(popup, Qt::Key_Home);
+        QTRY_VERIFY(!popup->isVisible());
+        openOn("IF spe");
+        QTextCursor c = e.textEdit()->textCursor();
+        c.setPosition(1);
+        e.textEdit()->setTextCursor(c);
+        QTRY_VERIFY(!popup->isVisible());
+    }
+
+    void destroyedWithTheCompletionOpen() {
+        // The popup goes before the document the text widget shows (it crashed on the way out).
+        auto* e = new editor::RuleTextEditor;
+        e->show();
+        QVERIFY(QTest::qWaitForWindowExposed(e));
+        e->textEdit()->setFocus();
+        QTest::keyClicks(e->textEdit(), "IF spe");
+        QTRY_VERIFY(e->findChild<QCompleter*>()->popup()->isVisible());
+        delete e;
     }
 
     void validTextSaysSo() {
