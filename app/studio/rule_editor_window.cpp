@@ -9,6 +9,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPlainTextEdit>
+#include <QRegularExpression>
 #include <QSaveFile>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -57,13 +58,19 @@ RuleEditorWindow::RuleEditorWindow(QWidget* parent) : QMainWindow(parent) {
         if (!p.isEmpty()) openFile(p);
     });
     file->addAction("&Save", QKeySequence::Save, this, [this] { save(); });
-    file->addAction("Save &as…", QKeySequence::SaveAs, this, [this] {
+    QAction* saveAsAction = file->addAction("Save &as…", this, [this] {
         QString p =
             QFileDialog::getSaveFileName(this, "Save rule set", path_, "Rule sets (*.rules)");
         if (p.isEmpty()) return;
         if (!p.endsWith(".rules")) p += ".rules";
-        saveTo(p);
+        saveAs(p);
     });
+    // QKeySequence::SaveAs has no binding on some desktops (a bare X11 or Windows): Ctrl+Shift+S
+    // always, and the platform's own keys too.
+    QList<QKeySequence> saveAsKeys{QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)};
+    for (const QKeySequence& k : QKeySequence::keyBindings(QKeySequence::SaveAs))
+        if (!saveAsKeys.contains(k)) saveAsKeys << k;
+    saveAsAction->setShortcuts(saveAsKeys);
     file->addAction("&Revert to saved", this, &RuleEditorWindow::revert);
     file->addSeparator();
     file->addAction("Add to the experiment's &seeds", this, [this] {
@@ -136,10 +143,14 @@ RuleEditorWindow::RuleEditorWindow(QWidget* parent) : QMainWindow(parent) {
             [this] { testDrive(drive_->trialsWanted()); });
     connect(drive_, &TestDrivePanel::ruleFired, this, &RuleEditorWindow::highlightRule);
     runMenu
-        ->addAction("&Test drive", QKeySequence(Qt::Key_F5), this,
+        ->addAction("Run a &test drive", QKeySequence(Qt::Key_F5), this,
                     [this] { testDrive(drive_->trialsWanted()); })
         ->setToolTip("Run the rule set on test trials of the current experiment in the background");
-    runMenu->addAction(dock->toggleViewAction());
+    // The dock's own toggle would be a second "Test drive": it says what it does.
+    QAction* showPane = dock->toggleViewAction();
+    showPane->setText("Show the test-drive &pane");
+    showPane->setToolTip("Show or hide the test-drive pane and its trials");
+    runMenu->addAction(showPane);
     QMenu* view = menuBar()->addMenu("&View");
     QMenu* help = menuBar()->addMenu("&Help");
     help->addAction("&Rule language", QKeySequence::HelpContents, this, [this] {
@@ -160,6 +171,28 @@ RuleEditorWindow::~RuleEditorWindow() {
     // The views go before the document they show (it is the first child, so it would die
     // first): a focused text widget or an open completion popup reads it on the way out.
     delete views_;
+}
+
+QList<QPair<QString, QKeySequence>> RuleEditorWindow::shortcutList() {
+    const RuleEditorWindow w;
+    return w.shortcuts();
+}
+
+QList<QPair<QString, QKeySequence>> RuleEditorWindow::shortcuts() const {
+    QList<QPair<QString, QKeySequence>> out;
+    for (QAction* menuAction : menuBar()->actions()) {
+        const QMenu* m = menuAction->menu();
+        if (!m) continue;
+        for (QAction* a : m->actions())
+            if (!a->shortcut().isEmpty())
+                out.append({QString("Editor: %1 → %2")
+                                .arg(menuAction->text().remove('&'), a->text().remove('&')),
+                            a->shortcut()});
+    }
+    // Keys that belong to a view, not to a menu.
+    out.append({"Editor: Text → Complete a name", QKeySequence(Qt::CTRL | Qt::Key_Space)});
+    out.append({"Editor: Table → Edit the cell", QKeySequence(Qt::Key_F2)});
+    return out;
 }
 
 QString RuleEditorWindow::newRuleSetText() {
@@ -240,7 +273,7 @@ bool RuleEditorWindow::save() {
                                                  "Rule sets (*.rules)");
         if (p.isEmpty()) return false;
         if (!p.endsWith(".rules")) p += ".rules";
-        return saveTo(p);
+        return saveAs(p);  // a first save names the rule set after its file, as Save as does
     }
     return saveTo(path_);
 }
@@ -266,6 +299,31 @@ bool RuleEditorWindow::saveTo(const QString& path) {
                : QString("Saved %1").arg(path));
     emit saved(path);
     return true;
+}
+
+bool RuleEditorWindow::saveAs(const QString& path) {
+    // The copy is named after its file, so it and its original never show as the same name
+    // (in generation 0's seeds, say). One undoable step, taken back if the save fails.
+    static const QRegularExpression decl(
+        R"re(^([ \t]*ruleset[ \t]+)"((?:[^"\\\n]|\\.)*)")re",
+        QRegularExpression::MultilineOption | QRegularExpression::CaseInsensitiveOption);
+    const QString name = QFileInfo(path).completeBaseName();
+    QString quoted = name;
+    quoted.replace('\\', "\\\\").replace('"', "\\\"");
+    quoted = '"' + quoted + '"';
+    const QRegularExpressionMatch m = decl.match(doc_->text());
+    bool renamed = false;
+    if (!m.hasMatch()) {
+        doc_->replaceText(0, 0, "ruleset " + quoted + "\n", tr("Name the rule set after its file"));
+        renamed = true;
+    } else if (m.captured(2) != quoted.mid(1, quoted.size() - 2)) {
+        doc_->replaceText(int(m.capturedStart(2)) - 1, int(m.capturedLength(2)) + 2, quoted,
+                          tr("Name the rule set after its file"));
+        renamed = true;
+    }
+    if (saveTo(path)) return true;
+    if (renamed) doc_->undoStack()->undo();
+    return false;
 }
 
 void RuleEditorWindow::revert() {

@@ -3,7 +3,10 @@
 /// of the same document (one undo stack for both), File actions (New, Open, Save, Save As,
 /// Revert), a modified marker and a prompt before unsaved edits are lost.
 
+#include <QKeySequence>
+#include <QList>
 #include <QMainWindow>
+#include <QPair>
 #include <functional>
 
 #include "core/learn/experiment.h"
@@ -39,6 +42,9 @@ public:
     bool save();
     /// Saves to `path` and makes it the current file.
     bool saveTo(const QString& path);
+    /// Saves a copy under `path` (Save as): the rule set is renamed after the file first, so
+    /// the copy and the original never share a name; false when not saved.
+    bool saveAs(const QString& path);
     /// Reloads the file, dropping edits.
     void revert();
 
@@ -60,6 +66,12 @@ public:
     TestDrivePanel* testDrivePanel() const { return drive_; }
     /// Highlights rule `row` in the text and the table (-1: none).
     void highlightRule(int row);
+    /// The editor's keyboard shortcuts for Help → Keyboard shortcuts, e.g. ("Editor: File →
+    /// Save as…", Ctrl+Shift+S): read from the menus of a window made for the purpose, so the
+    /// list is never out of date, plus the keys no menu holds (Ctrl+Space, F2). GUI thread only.
+    static QList<QPair<QString, QKeySequence>> shortcutList();
+    /// The same list, read from this window's menus.
+    QList<QPair<QString, QKeySequence>> shortcuts() const;
     /// When true, closing with unsaved edits asks first (off in tests).
     void setAskBeforeDiscarding(bool ask) { ask_ = ask; }
 
