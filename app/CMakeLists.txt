@@ -31,6 +31,7 @@ if(SAMUEL_WITH_QT)
     studio/test_drive_panel.cpp
     studio/seed_composer.cpp
     studio/rule_reference_dialog.cpp
+    studio/user_guide_window.cpp
     studio/episode_player.cpp
     studio/watch_target.cpp
     studio/sensor_panel.cpp
