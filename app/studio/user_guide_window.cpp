@@ -140,6 +140,7 @@ UserGuideWindow::UserGuideWindow(QWidget* parent)
     shortcut(QKeySequence(Qt::ALT | Qt::Key_Right), [this] { browser_->forward(); });
     shortcut(QKeySequence::Close, [this] { close(); });
     say({}, false);
+    browser_->setFocus();  // the page scrolls with the keys from the start
     resize(920, 680);
 }
 
@@ -256,7 +257,9 @@ void UserGuideWindow::fitImages() {
                 QImage framed(img.size() + QSize(2, 2), QImage::Format_RGB32);
                 framed.fill(QColor(0x9a, 0x9a, 0x9a));
                 QPainter(&framed).drawImage(1, 1, img);
-                doc->addResource(QTextDocument::ImageResource, QUrl(fmt.name()), framed);
+                // resource() looks names up resolved against the page, addResource() does not.
+                doc->addResource(QTextDocument::ImageResource,
+                                 doc->baseUrl().resolved(QUrl(fmt.name())), framed);
                 framed_.insert(fmt.name());
                 img = framed;
             }

@@ -38,7 +38,7 @@ private slots:
         else
             img.loadFromData(image.toByteArray());
         QVERIFY2(!img.isNull(), image.typeName());
-        QCOMPARE(img.width(), 900);
+        QCOMPARE(img.width(), 900 + 2);  // the screenshot, framed
         // A window narrower than the screenshots shows them scaled to the page, not cut.
         w.resize(1024, 700);
         w.show();
@@ -76,6 +76,13 @@ private slots:
         QVERIFY(w.browser()->isBackwardAvailable());
         w.browser()->backward();
         QCOMPARE(w.browser()->source(), guide);
+        // Back on the guide, its screenshots have one frame (1 px each side), not two.
+        QTRY_COMPARE(w.browser()
+                         ->document()
+                         ->resource(QTextDocument::ImageResource, QUrl("images/rule-editor.png"))
+                         .value<QImage>()
+                         .width(),
+                     902);
         w.browser()->forward();
         QVERIFY(w.browser()->source().toLocalFile().endsWith("instruments.md"));
         // A link to nothing says so and stays.
