@@ -1,2 +1,3 @@
 samuel_add_test(test_rule_text_editor test_rule_text_editor.cpp samuel_editor)
 samuel_add_test(test_rule_table test_rule_table.cpp samuel_editor)
+samuel_add_test(test_rule_set_document test_rule_set_document.cpp samuel_editor)

@@ -109,28 +109,6 @@ private slots:
         QVERIFY(m.flags(m.index(0, col(core::Attr::Range))) & Qt::ItemIsEditable);
     }
 
-    void statisticsAreRoundedForReading() {
-        // A member's statistics read as the table shows them, not to 17 digits; the rest of
-        // the text (rules, comments, counts, names) stays as it is.
-        const QString exact =
-            "ruleset \"g3-7\"\n# mu=0.123456789 in a comment stays\n"
-            "IF forward_ir < 10 THEN speed = 0 AND turn = -40\n"
-            "    WITH speed(mu=0.49986377997923764, var=0.0012345678, strength=0.50012345) "
-            "turn(mu=1, var=0, strength=0.25) matches=3 fires=2 activity=0.33333333333333331 "
-            "born=2 op=\"creep\"\n";
-        const QString r = editor::roundStatistics(exact);
-        QVERIFY2(r.contains("WITH speed(mu=0.5, var=0.00123, strength=0.5) "
-                            "turn(mu=1, var=0, strength=0.25) matches=3 fires=2 activity=0.333 "
-                            "born=2 op=\"creep\""),
-                 qPrintable(r));
-        QVERIFY(r.contains("# mu=0.123456789 in a comment stays"));
-        QVERIFY(r.startsWith("ruleset \"g3-7\"\n"));
-        const core::ParseResult p = core::parseRuleSet(r.toStdString());
-        QVERIFY(p.ok());
-        QCOMPARE(p.ruleSet.rules[0].stats[0].mu, 0.5);
-        QCOMPARE(editor::roundStatistics(kText), QString(kText));
-    }
-
     void rulesAreNumberedFromOne() {
         // People count rules from 1: the main window's list as the editor's table.
         editor::RuleSetModel ro;
@@ -142,34 +120,6 @@ private slots:
         RuleTableModel m(&doc);
         QCOMPARE(m.data(m.index(0, 0), Qt::DisplayRole).toInt(), 1);
         QCOMPARE(m.headerData(2, Qt::Vertical, Qt::DisplayRole).toInt(), 3);
-    }
-
-    void tableEditsKeepTheWrittenOrder() {
-        // Conditions stay in the order the author wrote them, not the attribute table's.
-        editor::RuleSetDocument doc;
-        const QString text =
-            "IF forward_ir >= 10 AND forward_sonar < 24 THEN speed = 5 AND turn = -20\n"
-            "IF bearing > 10 AND range <= 120 THEN turn = 25\n";
-        doc.load(text);
-        RuleTableModel m(&doc);
-        QVERIFY(m.setData(m.index(0, col(core::Attr::ForwardSonar)),
-                          interval(0, 36, false, false, true), Qt::EditRole));
-        QVERIFY2(doc.text().startsWith(
-                     "IF forward_ir >= 10 AND forward_sonar < 36 THEN speed = 5 AND turn = -20\n"),
-                 qPrintable(doc.text()));
-        QVERIFY(m.setData(m.index(1, col(core::Act::Turn)), 30.0, Qt::EditRole));
-        QVERIFY2(doc.text().contains("IF bearing > 10 AND range <= 120 THEN turn = 30\n"),
-                 qPrintable(doc.text()));
-        // A new condition goes before the first written one that the attribute table puts after
-        // it; the others keep their places.
-        QVERIFY(
-            m.setData(m.index(1, col(core::Attr::ForwardSonar)), interval(24, 240), Qt::EditRole));
-        QVERIFY2(doc.text().contains("IF forward_sonar >= 24 AND bearing > 10 AND range <= 120"),
-                 qPrintable(doc.text()));
-        QVERIFY(
-            m.setData(m.index(1, col(core::Attr::Bearing)), interval(0, 0, true), Qt::EditRole));
-        QVERIFY2(doc.text().contains("IF forward_sonar >= 24 AND range <= 120 THEN"),
-                 qPrintable(doc.text()));
     }
 
     void everyKindOfEditUndoesAndRedoesExactly() {
