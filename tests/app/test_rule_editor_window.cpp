@@ -1,9 +1,12 @@
 // The rule-set editor window: open, edit, save (atomically) and read back, revert, markers.
+#include <QAbstractItemView>
 #include <QAction>
+#include <QCompleter>
 #include <QDoubleSpinBox>
 #include <QPlainTextEdit>
 #include <QSignalSpy>
 #include <QTableView>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
@@ -89,6 +92,36 @@ private slots:
         emit w2->useAsSeed(mine);  // once only
         QCOMPARE(mw.experiment().seedFiles.size(), before + 1);
         w2->close();
+    }
+
+    void memberOpensWithRoundedStatistics() {
+        app::MainWindow mw;
+        core::RuleSet rs = core::loadRuleSet(core::resourcePath("seeds/dodge-and-seek.rules"));
+        rs.rules[0].stats[0].mu = 0.49986377997923764;
+        rs.rules[0].stats[0].strength = 0.51234567890123;
+        app::RuleEditorWindow* ed = mw.editRuleSet(rs, "g3-7");
+        ed->setAskBeforeDiscarding(false);
+        const QString text = ed->editor()->text();
+        QVERIFY2(text.contains("mu=0.5,") && text.contains("strength=0.512)"), qPrintable(text));
+        QVERIFY(!text.contains("0.4998637"));
+        QCOMPARE(ed->editor()->errorCount(), 0);
+        // Files the learner writes keep every digit.
+        QVERIFY(QString::fromStdString(core::printRuleSet(rs)).contains("0.49986377997923764"));
+        ed->close();
+    }
+
+    void testDriveNumbersTrialsFromOne() {
+        app::RuleEditorWindow w;
+        w.setAskBeforeDiscarding(false);
+        QVERIFY(w.openFile(QString::fromStdString(core::resourcePath("seeds/dodge-and-seek.rules")),
+                           true));
+        QSignalSpy finished(w.testDrivePanel(), &app::TestDrivePanel::finished);
+        QVERIFY(w.testDrive(2));
+        QVERIFY(finished.wait(30000));
+        auto* trials = w.testDrivePanel()->findChild<QTableWidget*>("driveTrials");
+        QVERIFY(trials);
+        QCOMPARE(trials->item(0, 0)->text(), QString("1"));
+        QCOMPARE(trials->item(1, 0)->text(), QString("2"));
     }
 
     void ruleReferenceComesFromTheAttributeTable() {
