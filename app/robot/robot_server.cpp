@@ -5,6 +5,7 @@
 #include <QPointer>
 #include <QWebSocket>
 #include <QWebSocketServer>
+#include <cmath>
 #include <cstdlib>
 
 #include "app/robot/rosauth.h"
@@ -54,6 +55,11 @@ bool RobotServer::listen(const QHostAddress& address, quint16 port, QString* err
     }
     timer_.start(kTickMs);
     return true;
+}
+
+void RobotServer::setFreeDriveLayout(std::uint64_t layoutSeed) {
+    freeLayout_ = layoutSeed;
+    robot_.startFreeDrive(layoutSeed);
 }
 
 quint16 RobotServer::port() const {
@@ -165,9 +171,15 @@ void RobotServer::onText(QWebSocket* client, const QString& text) {
             }
             robot_.startTrial(seed);
             sinceSensors_ = 0;
+            sinceOdom_ = 0;
             emit logLine(QString("trial started on layout %1").arg(seed));
-            answer(client, f, true, {{"layout_seed", seed}});
-            publishSensors();
+            // The start's stamp: a host tells this trial's readings from ones still on the wire.
+            json started = {{"layout_seed", seed}};
+            core::robot::setStamp(started, clock_);
+            started["stamp"] = started["header"]["stamp"];
+            started.erase("header");
+            answer(client, f, true, started);
+            publishSensors(true);
         } else if (f.service == "/samuel/trial_status") {
             const core::robot::TrialStatus s = robot_.status();
             answer(client, f, true,
@@ -175,7 +187,8 @@ void RobotServer::onText(QWebSocket* client, const QString& text) {
                     {"outcome", s.running ? "running" : outcomeText(s.outcome)},
                     {"elapsed", s.elapsed},
                     {"distance_m", s.distance * 0.0254},
-                    {"layout_seed", s.layoutSeed}});
+                    {"layout_seed", s.layoutSeed},
+                    {"steps", s.steps}});
         } else if (f.service == "/samuel/clear_estop") {
             robot_.clearEstop();
             emit logLine("e-stop cleared");
@@ -215,33 +228,61 @@ bool RobotServer::authenticate(const nlohmann::json& j) {
 }
 
 void RobotServer::tick() {
-    const double dt = timeScale_ * kTickMs / 1000.0;
     const bool wasRunning = robot_.status().running;
-    robot_.advance(dt);
-    sinceSensors_ += dt;
-    if (sinceSensors_ >= task_.decisionPeriod) {
-        sinceSensors_ -= task_.decisionPeriod;
-        publishSensors();
+    // Simulated time advances to each decision boundary exactly, so the readings a host
+    // decides on are taken at the whole periods an episode decides at, whatever the tick.
+    double left = timeScale_ * kTickMs / 1000.0;
+    bool odomSent = false;
+    while (left > 1e-12) {
+        const double step = std::min(left, task_.decisionPeriod - sinceSensors_);
+        robot_.advance(step);
+        clock_ += step;
+        sinceSensors_ += step;
+        left -= step;
+        if (sinceSensors_ >= task_.decisionPeriod - 1e-9) {
+            sinceSensors_ = 0;
+            publishSensors(true);
+            odomSent = true;
+        }
+    }
+    sinceOdom_ += timeScale_ * kTickMs / 1000.0;
+    if (odomRate_ > 0 && sinceOdom_ >= 1.0 / odomRate_ - 1e-9) {
+        sinceOdom_ = std::fmod(sinceOdom_ + 1e-9, 1.0 / odomRate_);
+        if (!odomSent) publishOdometry();
     }
     if (wasRunning && !robot_.status().running)
-        emit logLine(QString("trial ended: %1").arg(outcomeText(robot_.status().outcome)));
+        emit logLine(QString("trial ended: %1 after %2 steps")
+                         .arg(outcomeText(robot_.status().outcome))
+                         .arg(robot_.status().steps));
 }
 
-void RobotServer::publishSensors() {
+void RobotServer::publishSensors(bool withOdometry) {
     const core::RawSensors raw = robot_.sense();
-    const std::pair<std::string, json> messages[] = {
-        {topics_.sonar,
-         core::robot::ringMessage(raw.sonar, core::kSonarMin, core::kSonarMax, "sonar")},
-        {topics_.ir, core::robot::ringMessage(raw.ir, 0, core::kIrMax, "ir")},
-        {topics_.bumper, core::robot::uint32Message(raw.tactile)},
-        {topics_.odom, core::robot::odometryMessage(robot_.odometry())},
-        {topics_.estop, core::robot::boolMessage(robot_.estopped())}};
+    std::vector<std::pair<std::string, json>> messages;
+    if (withOdometry)
+        messages.emplace_back(topics_.odom, core::robot::odometryMessage(robot_.odometry()));
+    messages.emplace_back(topics_.estop, core::robot::boolMessage(robot_.estopped()));
+    messages.emplace_back(topics_.bumper, core::robot::uint32Message(raw.tactile));
+    messages.emplace_back(topics_.ir, core::robot::ringMessage(raw.ir, 0, core::kIrMax, "ir"));
+    messages.emplace_back(topics_.sonar, core::robot::ringMessage(raw.sonar, core::kSonarMin,
+                                                                  core::kSonarMax, "sonar"));
+    publish(messages);
+}
+
+void RobotServer::publishOdometry() {
+    publish({{topics_.odom, core::robot::odometryMessage(robot_.odometry())}});
+}
+
+void RobotServer::publish(const std::vector<std::pair<std::string, json>>& messages) {
+    // One delay for the whole burst, so its order holds on the wire.
     const int ms = linkDelayMs();
     for (auto& [client, topics] : subscriptions_)
-        for (const auto& [topic, msg] : messages)
+        for (const auto& [topic, m] : messages)
             if (topics.contains(QString::fromStdString(topic))) {
                 if (lost()) continue;
-                const json frame = core::robot::publishFrame(topic, msg);
+                json msg = m;
+                if (msg.contains("header")) core::robot::setStamp(msg, clock_);
+                const json frame = core::robot::publishFrame(topic, std::move(msg));
                 if (ms <= 0) {
                     send(client, frame);
                 } else {

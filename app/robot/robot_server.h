@@ -1,7 +1,9 @@
 #pragma once
 /// The rosbridge v2 server of `samuel-robotd`: serves a core::robot::StandIn over WebSocket
-/// (docs/robot-protocol.md). Publishes the rings, bumper and odometry at the decision rate to
-/// subscribers, applies /cmd_vel and /estop, and offers the trial services. Everything runs on
+/// (docs/robot-protocol.md). Publishes the rings and bumper at the decision rate and the
+/// odometry at its own rate (10 Hz by default) to subscribers, each stamped with the robot's
+/// simulated clock, applies /cmd_vel (in trials and outside them) and /estop, and offers the
+/// trial services. Everything runs on
 /// the thread that owns it (Qt's asynchronous sockets); simulated time advances on a timer,
 /// `timeScale` times faster than real time.
 
@@ -38,6 +40,12 @@ public:
     const core::robot::Topics& topics() const { return topics_; }
     /// The topic names it serves (`--topic`); set before clients connect.
     void setTopics(const core::robot::Topics& topics) { topics_ = topics; }
+    /// Odometry messages per simulated second (`--odom-rate`, default 10); at most one per tick.
+    void setOdometryRate(double hz) { odomRate_ = hz; }
+    double odometryRate() const { return odomRate_; }
+    /// The layout `/cmd_vel` drives on outside trials (`--layout`), robot at the start.
+    void setFreeDriveLayout(std::uint64_t layoutSeed);
+    std::uint64_t freeDriveLayout() const { return freeLayout_; }
 
 signals:
     /// A line for the log (stderr in samuel-robotd): connections, refusals, trials.
@@ -47,7 +55,11 @@ private:
     void onConnection();
     void onText(QWebSocket* client, const QString& text);
     void tick();
-    void publishSensors();
+    // The rings and the bumper (one burst, the sonar last: it closes the burst); with the
+    // odometry too when `withOdometry`.
+    void publishSensors(bool withOdometry);
+    void publishOdometry();
+    void publish(const std::vector<std::pair<std::string, nlohmann::json>>& messages);
     void send(QWebSocket* client, const nlohmann::json& frame);
     void answer(QWebSocket* client, const core::robot::Frame& f, bool ok,
                 const nlohmann::json& values);
@@ -64,6 +76,10 @@ private:
     core::robot::Topics topics_;
     double timeScale_;
     double sinceSensors_ = 0;
+    double sinceOdom_ = 0;
+    double odomRate_ = 10;
+    double clock_ = 0;  // simulated seconds since the server started: the readings' stamps
+    std::uint64_t freeLayout_ = 0;
     QWebSocketServer* server_;
     QTimer timer_;
     // Checks an `auth` frame's fields (Frame::args) against the secret.

@@ -1,6 +1,6 @@
 // samuel-robotd: the robot stand-in, a rosbridge v2 server over a simulated Nomad 200.
 //   samuel-robotd [--port P] [--secret S] [--time-scale K] [--profile NAME|FILE]
-//                 [--topic KEY=NAME]...
+//                 [--topic KEY=NAME]... [--odom-rate HZ] [--layout SEED]
 #include <QCommandLineParser>
 #include <QCoreApplication>
 #include <csignal>
@@ -29,11 +29,29 @@ int main(int argc, char** argv) {
                              "Serve a topic under another name, e.g. cmd_vel=/robot1/cmd_vel "
                              "(keys: cmd_vel, sonar, ir, bumper, odom, estop); repeatable.",
                              "key=name");
-    cli.addOptions({port, scale, profile, secret, topic});
+    QCommandLineOption odomRate("odom-rate",
+                                "Odometry messages per simulated second (the rings and bumper "
+                                "come once per decision).",
+                                "hz", "10");
+    QCommandLineOption layout("layout",
+                              "The layout /cmd_vel drives on outside trials (as samuel layout "
+                              "--seed).",
+                              "seed", "1");
+    cli.addOptions({port, scale, profile, secret, topic, odomRate, layout});
     cli.process(app);
-    bool okPort = false, okScale = false;
+    bool okPort = false, okScale = false, okOdom = false, okLayout = false;
     const int p = cli.value(port).toInt(&okPort);
     const double k = cli.value(scale).toDouble(&okScale);
+    const double hz = cli.value(odomRate).toDouble(&okOdom);
+    const qulonglong freeLayout = cli.value(layout).toULongLong(&okLayout);
+    if (!okOdom || !(hz > 0 && hz <= 1000)) {
+        std::fprintf(stderr, "samuel-robotd: --odom-rate: expected a number in (0, 1000]\n");
+        return 2;
+    }
+    if (!okLayout) {
+        std::fprintf(stderr, "samuel-robotd: --layout: expected a whole number >= 0\n");
+        return 2;
+    }
     if (!okPort || p < 0 || p > 65535) {
         std::fprintf(stderr, "samuel-robotd: --port: expected 0..65535\n");
         return 2;
@@ -58,6 +76,8 @@ int main(int argc, char** argv) {
         }
     samuel::app::RobotServer server(samuel::core::Task{}, prof, k);
     server.setTopics(topics);
+    server.setOdometryRate(hz);
+    server.setFreeDriveLayout(freeLayout);
     QObject::connect(&server, &samuel::app::RobotServer::logLine, [](const QString& l) {
         std::fprintf(stderr, "samuel-robotd: %s\n", qPrintable(l));
     });
@@ -68,8 +88,10 @@ int main(int argc, char** argv) {
                      qPrintable(error));
         return 1;
     }
-    std::fprintf(stderr, "samuel-robotd: listening on ws://127.0.0.1:%d (profile %s, time x%g)\n",
-                 int(server.port()), prof.name.c_str(), k);
+    std::fprintf(stderr,
+                 "samuel-robotd: listening on ws://127.0.0.1:%d (profile %s, time x%g, odometry "
+                 "%g Hz; outside trials /cmd_vel drives on layout %llu)\n",
+                 int(server.port()), prof.name.c_str(), k, hz, freeLayout);
     // SIGINT and SIGTERM end the event loop cleanly.
     for (int sig : {SIGINT, SIGTERM}) std::signal(sig, [](int) { QCoreApplication::quit(); });
     return app.exec();

@@ -76,7 +76,7 @@ Decoded<Frame> decodeFrame(std::string_view text_, std::size_t maxBytes) {
             return fail<Frame>("publish needs an object 'msg'");
         f.msg = std::move(j["msg"]);  // moved, not copied: a copy recurses on nesting
     }
-    if (f.op == "auth") {
+    if (f.op == "auth" || f.op == "status") {
         f.args = std::move(j);  // its fields are the whole frame
         return {std::move(f), {}};
     }
@@ -237,6 +237,31 @@ json boolMessage(bool v) {
     return {{"data", v}};
 }
 
+void setStamp(json& msg, double seconds) {
+    const double whole = std::floor(seconds);
+    msg["header"]["stamp"] = {{"sec", std::int64_t(whole)},
+                              {"nanosec", std::int64_t(std::llround((seconds - whole) * 1e9))}};
+}
+
+std::optional<double> stampOf(const json& msg) {
+    if (!msg.is_object() || !msg.contains("header") || !msg.at("header").is_object())
+        return std::nullopt;
+    const json& h = msg.at("header");
+    if (!h.contains("stamp") || !h.at("stamp").is_object()) return std::nullopt;
+    const json& st = h.at("stamp");
+    auto part = [&](const char* ros2, const char* ros1) -> std::optional<double> {
+        for (const char* k : {ros2, ros1})
+            if (st.contains(k) && st.at(k).is_number()) {
+                const double v = st.at(k).get<double>();
+                if (std::isfinite(v)) return v;
+            }
+        return std::nullopt;
+    };
+    const auto sec = part("sec", "secs"), nsec = part("nanosec", "nsecs");
+    if (!sec) return std::nullopt;
+    return *sec + (nsec ? *nsec / 1e9 : 0.0);
+}
+
 json publishFrame(std::string_view topic, json msg) {
     return {{"op", "publish"}, {"topic", topic}, {"msg", std::move(msg)}};
 }
@@ -319,6 +344,7 @@ std::string applyMessage(RobotState& s, const Topics& topics, const std::string&
         if (!r.ok()) return topic + ": " + r.error;
         s.raw.sonar = *r.value;
         s.haveSonar = true;
+        s.sonarStamp = stampOf(msg);
     } else if (topic == topics.ir) {
         auto r = decodeRing(msg, 0.0, kIrMax);
         if (!r.ok()) return topic + ": " + r.error;

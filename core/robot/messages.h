@@ -54,7 +54,7 @@ struct Frame {          // NOLINT(bugprone-exception-escape): std::string member
     std::string service;    ///< call_service, service_response
     std::string id;         ///< the frame's id, when given
     nlohmann::json msg;     ///< publish: the message
-    nlohmann::json args;    ///< call_service: the arguments; auth: the frame's fields
+    nlohmann::json args;    ///< call_service: the arguments; auth, status: the frame's fields
     nlohmann::json values;  ///< service_response: the values
     bool result = true;     ///< service_response: success
 };
@@ -97,6 +97,11 @@ nlohmann::json ringMessage(const std::array<double, kRangeSensors>& rangesIn, do
 nlohmann::json odometryMessage(const Odometry& o);
 /// std_msgs/UInt32 and std_msgs/Bool.
 nlohmann::json uint32Message(std::uint32_t v);
+/// Sets a message's `header.stamp` (ROS 2 `{sec, nanosec}`) to `seconds` of the robot's clock.
+void setStamp(nlohmann::json& msg, double seconds);
+/// A message's `header.stamp` in seconds (ROS 2 `sec`/`nanosec` or ROS 1 `secs`/`nsecs`), or
+/// nothing when it has none or a malformed one: a stamp is optional on the link.
+std::optional<double> stampOf(const nlohmann::json& msg);
 nlohmann::json boolMessage(bool v);
 
 /// rosbridge v2 frames.
@@ -111,6 +116,8 @@ struct RobotState {
     Odometry odom;
     bool estop = false;
     bool haveSonar = false, haveIr = false, haveOdom = false;
+    /// The last sonar ring's stamp (s, the robot's clock), when the robot stamps its readings.
+    std::optional<double> sonarStamp;
     /// True once every ring and the odometry have arrived: the rules may decide.
     bool complete() const { return haveSonar && haveIr && haveOdom; }
 };

@@ -12,7 +12,11 @@ constexpr double kSubStep = 0.1;  // s: fine enough for the profile's contacts a
 
 StandIn::StandIn(const Task& task, const Profile& profile, std::uint64_t noiseSeed)
     : task_(task), profile_(profile), noise_(noiseSeed) {
-    startTrial(0);
+    startFreeDrive(0);
+}
+
+void StandIn::startFreeDrive(std::uint64_t layoutSeed) {
+    startTrial(layoutSeed);
     status_.running = false;  // nothing runs until a trial is asked for
 }
 
@@ -26,6 +30,7 @@ void StandIn::startTrial(std::uint64_t layoutSeed) {
     command_ = {};
     sinceCommand_ = 1e9;
     tactile_ = 0;
+    held_ = false;
     status_ = {};
     status_.running = true;
     status_.layoutSeed = layoutSeed;
@@ -35,6 +40,10 @@ void StandIn::startTrial(std::uint64_t layoutSeed) {
 void StandIn::command(const Action& a) {
     if (estop_) return;
     if (!std::isfinite(a.speed) || !std::isfinite(a.turn)) return;
+    const double pause = sinceArrival_;
+    sinceArrival_ = 0;
+    if (held_ && pause <= watchdogTimeout) return;
+    held_ = false;
     command_.speed = std::clamp(a.speed, task_.minSpeed, task_.maxSpeed);
     command_.turn = std::clamp(a.turn, -task_.maxTurn, task_.maxTurn);
     sinceCommand_ = 0;
@@ -50,21 +59,43 @@ void StandIn::clearEstop() {
 }
 
 Action StandIn::applied() const {
-    if (estop_ || !status_.running || sinceCommand_ > watchdogTimeout) return {};
+    if (estop_ || held_ || sinceCommand_ > watchdogTimeout) return {};
     return command_;
 }
 
+TrialStatus StandIn::status() const {
+    TrialStatus s = status_;
+    const double periods = s.elapsed / task_.decisionPeriod;
+    s.steps = s.running ? std::min(task_.maxSteps, int(std::floor(periods + 1e-9)) + 1)
+                        : std::max(1, int(std::ceil(periods - 1e-9)));
+    return s;
+}
+
 void StandIn::advance(double seconds) {
-    while (seconds > 1e-12 && status_.running) {
-        // The watchdog is checked every sub-step, so the wheels stop within one of them.
-        const double dt = std::min({seconds, kSubStep,
-                                    sinceCommand_ <= watchdogTimeout
-                                        ? std::max(watchdogTimeout - sinceCommand_, 1e-3)
-                                        : kSubStep});
+    const double limit = task_.maxSteps * task_.decisionPeriod;
+    while (seconds > 1e-12) {
+        // The watchdog is checked every sub-step, so the wheels stop within one of them; a
+        // trial's sub-step ends exactly at its time limit, so a timeout lasts maxSteps periods.
+        double dt = std::min({seconds, kSubStep,
+                              sinceCommand_ <= watchdogTimeout
+                                  ? std::max(watchdogTimeout - sinceCommand_, 1e-3)
+                                  : kSubStep});
+        if (status_.running) dt = std::min(dt, std::max(limit - status_.elapsed, 1e-9));
         const Action a = applied();
-        const Contact c = world_->drive(a.speed, a.turn, dt);
+        // A base standing still outside a trial needs no physics.
+        const bool still = !status_.running && a.speed == 0 && a.turn == 0;
+        const Contact c = still ? Contact{} : world_->drive(a.speed, a.turn, dt);
         sinceCommand_ += dt;
+        sinceArrival_ += dt;
         seconds -= dt;
+        if (!status_.running) {
+            // Outside a trial a contact is a bumper stop, not an outcome.
+            if (c.segments) {
+                tactile_ = c.segments;
+                command_ = {};
+            }
+            continue;
+        }
         status_.elapsed += dt;
         const Pose p = world_->pose();
         status_.distance = std::hypot(task_.goalX - p.x, task_.goalY - p.y);
@@ -75,9 +106,13 @@ void StandIn::advance(double seconds) {
         } else if (status_.distance <= task_.goalRadius) {
             status_.running = false;
             status_.outcome = Outcome::Success;
-        } else if (status_.elapsed >= task_.maxSteps * task_.decisionPeriod - 1e-9) {
+        } else if (status_.elapsed >= limit - 1e-9) {
             status_.running = false;
             status_.outcome = Outcome::Timeout;
+        }
+        if (!status_.running) {
+            held_ = true;
+            command_ = {};
         }
     }
 }

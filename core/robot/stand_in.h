@@ -2,7 +2,9 @@
 /// The simulated Nomad 200 behind `samuel-robotd`: a room, the robot and its rings, driven by
 /// velocity commands in simulated time, with the safety a real base has: commands clamped to
 /// the task's limits, a watchdog that stops the wheels when commands stop coming, and an
-/// e-stop that latches until cleared. No sockets and no clock: the caller advances time.
+/// e-stop that latches until cleared. Outside trials `/cmd_vel` drives the base too, on the
+/// layout of startFreeDrive(), as a teleop node expects. No sockets and no clock: the caller
+/// advances time.
 
 #include <cstdint>
 #include <memory>
@@ -23,6 +25,9 @@ struct TrialStatus {
     double elapsed = 0;                  ///< simulated seconds since the trial started
     double distance = 0;                 ///< in, robot centre to goal
     std::uint64_t layoutSeed = 0;
+    /// Decision periods the trial has begun (running) or lasted (ended), as an episode's steps:
+    /// a timeout is exactly the task's maxSteps.
+    int steps = 0;
 };
 
 /// The robot stand-in. Not thread-safe: one owner.
@@ -33,6 +38,9 @@ public:
 
     /// A new trial in the room of `layoutSeed` (as `samuel layout --seed`), robot at the start.
     void startTrial(std::uint64_t layoutSeed);
+    /// No trial: the robot at the start of the room of `layoutSeed`, driven by commands alone
+    /// (a contact stops the wheels until the next command). The state before the first trial.
+    void startFreeDrive(std::uint64_t layoutSeed);
     /// A velocity command (in/s, °/s), clamped to the task's limits; it feeds the watchdog.
     void command(const Action& a);
     /// Engages the e-stop (latched: commands are ignored until clearEstop()).
@@ -47,7 +55,7 @@ public:
     RawSensors sense();
     /// Pose and the forward speed actually applied.
     Odometry odometry() const;
-    TrialStatus status() const { return status_; }
+    TrialStatus status() const;
     /// The command the wheels follow now (after clamping, watchdog and e-stop).
     Action applied() const;
 
@@ -63,6 +71,10 @@ private:
     std::unique_ptr<SensorArray> sensors_;
     Action command_;
     double sinceCommand_ = 1e9;
+    // After a trial ends the wheels hold still until commands pause for the watchdog's time, so
+    // a deploying host's last repeated command cannot drive on past the trial's end.
+    bool held_ = false;
+    double sinceArrival_ = 1e9;  // since the last command arrived, taken or not
     bool estop_ = false;
     std::uint32_t tactile_ = 0;
     TrialStatus status_;

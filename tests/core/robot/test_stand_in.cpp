@@ -86,11 +86,92 @@ private slots:
         r.advance(81);
         QCOMPARE(r.status().outcome, Outcome::Timeout);
         QVERIFY(std::fabs(r.status().elapsed - 80) < 1e-6);
-        // Once a trial is over the wheels do not move.
+        QCOMPARE(r.status().steps, task.maxSteps);
+    }
+
+    // A timeout lasts exactly the task's decision periods, whatever the caller's time steps
+    // (the server's tick is 0.4 s at --time-scale 20: 0.4 does not divide 80 in binary).
+    void timeoutIsExactlyTheTasksSteps() {
+        const Task task;
+        for (double dt : {0.4, 0.3, 0.7, 1.0}) {
+            StandIn r(task, paper(), 1);
+            r.startTrial(12345);
+            int ticks = 0;
+            while (r.status().running && ticks < 1000) {
+                QVERIFY(r.status().steps <= task.maxSteps);
+                r.advance(dt);
+                ++ticks;
+            }
+            QCOMPARE(r.status().outcome, Outcome::Timeout);
+            QCOMPARE(r.status().elapsed, double(task.maxSteps) * task.decisionPeriod);
+            QCOMPARE(r.status().steps, task.maxSteps);
+        }
+        // Steps count begun periods while running, as an episode's steps do.
+        StandIn r(task, paper(), 1);
+        r.startTrial(12345);
+        QCOMPARE(r.status().steps, 1);
+        r.advance(1.0);
+        QCOMPARE(r.status().steps, 2);
+        r.advance(0.5);
+        QCOMPARE(r.status().steps, 2);
+    }
+
+    // Once a trial is over the wheels hold still while the deploying host's commands still
+    // arrive; after a pause of the watchdog's time, /cmd_vel drives the base again.
+    void heldAfterATrialThenFreeDrive() {
+        const Task task;
+        StandIn r(task, paper(), 1);
+        r.startTrial(12345);
+        for (int k = 0; k < 85 * 5 && r.status().running; ++k) {
+            r.command({0, 0});
+            r.advance(0.2);
+        }
+        QCOMPARE(r.status().outcome, Outcome::Timeout);
         const double x = r.odometry().pose.x;
-        r.command({5, 0});
-        r.advance(1);
+        for (int k = 0; k < 10; ++k) {
+            r.command({5, 0});  // the host's repeats, until it hears the trial ended
+            r.advance(0.1);
+        }
         QCOMPARE(r.odometry().pose.x, x);
+        r.advance(1.0);  // commands pause
+        r.command({5, 0});
+        r.advance(0.4);
+        QVERIFY(r.odometry().pose.x > x + 1);
+        QVERIFY(!r.status().running);
+        QCOMPARE(r.status().outcome, Outcome::Timeout);
+    }
+
+    // Before any trial the base drives on the free-drive layout, watchdog and e-stop as ever;
+    // a contact is a bumper stop, not an outcome.
+    void freeDriveOutsideTrials() {
+        const Task task;
+        StandIn r(task, paper(), 1);
+        r.startFreeDrive(7);
+        QVERIFY(!r.status().running);
+        const double x0 = r.odometry().pose.x;
+        for (int k = 0; k < 8; ++k) {
+            r.command({5, 0});
+            r.advance(0.25);
+        }
+        const double x1 = r.odometry().pose.x;
+        QVERIFY2(std::fabs(x1 - x0 - 10) < 0.5, qPrintable(QString::number(x1 - x0)));
+        QCOMPARE(r.odometry().speed, 5.0);
+        r.advance(2.0);  // the watchdog
+        QCOMPARE(r.applied().speed, 0.0);
+        QVERIFY(r.odometry().pose.x - x1 <= 0.5 * 5 + 0.3);
+        r.engageEstop();
+        const double x2 = r.odometry().pose.x;
+        r.command({5, 0});
+        r.advance(1.0);
+        QCOMPARE(r.odometry().pose.x, x2);
+        r.clearEstop();
+        // Straight on until something is touched: the wheels stop, the trial state stays idle.
+        for (int k = 0; k < 100 * 4 && r.sense().tactile == 0; ++k) {
+            r.command({5, 0});
+            r.advance(0.25);
+        }
+        QVERIFY(!r.status().running);
+        if (r.sense().tactile != 0) QCOMPARE(r.applied().speed, 0.0);
     }
 };
 
