@@ -47,7 +47,8 @@ if(SAMUEL_WITH_QT)
     PRIVATE samuel_warnings)
 
   # The robot link's transport and the robot stand-in (rosbridge v2 over Qt WebSockets).
-  add_library(samuel_robotlink STATIC robot/robot_server.cpp robot/robot_client.cpp)
+  add_library(samuel_robotlink STATIC robot/robot_server.cpp robot/robot_client.cpp
+              robot/deploy_record.cpp)
   target_include_directories(samuel_robotlink PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(samuel_robotlink PUBLIC samuel_core Qt6::Core Qt6::WebSockets
                         PRIVATE samuel_warnings)

@@ -6,12 +6,17 @@
 #include <QDateTime>
 #include <QRandomGenerator>
 #include <QWebSocket>
+#include <algorithm>
+#include <cmath>
 
 namespace samuel::app {
 
 namespace {
 using nlohmann::json;
 constexpr int kRepeatMs = 20;  // command repeat: keeps a 0.5 s watchdog fed up to 25x time
+bool mentionsAuth(const QString& s) {
+    return s.contains("auth", Qt::CaseInsensitive);
+}
 }  // namespace
 
 RobotClient::RobotClient(const core::Task& task, QObject* parent)
@@ -44,15 +49,22 @@ RobotClient::RobotClient(const core::Task& task, QObject* parent)
         emit connected();
     });
     connect(socket_, &QWebSocket::disconnected, this, [this] {
-        const bool was = connected_;
+        const bool was = connected_, wasRunning = running_;
+        // A server that refuses auth closes with a policy violation naming it (samuel-robotd).
+        if (socket_->closeCode() == QWebSocketProtocol::CloseCodePolicyViolated &&
+            mentionsAuth(socket_->closeReason()))
+            noteAuthRefused(socket_->closeReason());
         connected_ = false;
+        running_ = started_ = false;
         repeat_.stop();
-        // The connection first, then the trial it cut short.
+        // Nothing read over a link that is down is true any more.
+        state_ = {};
+        // The connection first, then the trial it cut short (neither success nor failure).
         if (was) emit disconnected();
-        if (running_) {
-            running_ = false;
-            trial_.outcome = "stopped";
-            emit trialFinished(trial_);
+        if (wasRunning) {
+            trial_.outcome = "interrupted";
+            trial_.decisions = made_;
+            emit trialInterrupted(trial_);
         }
     });
     connect(socket_, &QWebSocket::textMessageReceived, this, &RobotClient::onText);
@@ -65,6 +77,7 @@ RobotClient::RobotClient(const core::Task& task, QObject* parent)
 RobotClient::~RobotClient() = default;
 
 void RobotClient::connectTo(const QUrl& url) {
+    authRefused_ = false;
     socket_->open(url);
 }
 
@@ -89,21 +102,33 @@ void RobotClient::publishCommand() {
     send(core::robot::publishFrame(topics.cmdVel, core::robot::twistMessage(command_, task_)));
 }
 
-core::SensorState RobotClient::sensors() const {
-    return core::robot::virtualSensorsOf(state_, task_, trial_.decisions);
+void RobotClient::noteAuthRefused(const QString& why) {
+    if (authRefused_) return;
+    authRefused_ = true;
+    emit authenticationFailed(why);
 }
 
-void RobotClient::runTrial(const core::RuleSet& rs, std::uint64_t layoutSeed) {
+core::SensorState RobotClient::sensors() const {
+    return core::robot::virtualSensorsOf(state_, task_, std::max(step_, 0));
+}
+
+bool RobotClient::runTrial(const core::RuleSet& rs, std::uint64_t layoutSeed) {
+    if (!connected_ || running_) return false;
     rules_ = std::make_unique<core::RuleSet>(rs);
     interpreter_ = std::make_unique<core::Interpreter>(*rules_);
     interpreter_->beginEpisode(layoutSeed);
     trial_ = {};
     trial_.layoutSeed = layoutSeed;
     command_ = {};
+    made_ = 0;
+    decided_.clear();
+    step_ = -1;
+    startStamp_.reset();
     running_ = true;
     started_ = false;
     state_ = {};
     call("/samuel/start_trial", {{"layout_seed", layoutSeed}});
+    return true;
 }
 
 void RobotClient::stop() {
@@ -111,11 +136,25 @@ void RobotClient::stop() {
     publishCommand();
     send(core::robot::publishFrame(topics.estop, core::robot::boolMessage(true)));
     repeat_.stop();
-    if (running_) {
-        running_ = false;
-        trial_.outcome = "stopped";
-        emit trialFinished(trial_);
-    }
+    if (running_) finish("stopped", std::nullopt);
+}
+
+void RobotClient::finish(const std::string& outcome, std::optional<int> robotSteps) {
+    running_ = false;
+    command_ = {};
+    repeat_.stop();
+    publishCommand();
+    trial_.outcome = outcome;
+    // The robot's count of periods is the trial's length, as an episode's steps. A reading
+    // taken as the trial ended may have been decided on before the end was known: it does
+    // not count. Periods without a decision here had their reading lost; the last command
+    // held through them.
+    trial_.decisions = robotSteps ? *robotSteps : made_;
+    const int within = robotSteps ? int(std::count_if(decided_.begin(), decided_.end(),
+                                                      [&](int k) { return k < *robotSteps; }))
+                                  : made_;
+    trial_.missed = std::max(0, trial_.decisions - within);
+    emit trialFinished(trial_);
 }
 
 void RobotClient::clearEstop() {
@@ -128,6 +167,19 @@ void RobotClient::onText(const QString& text) {
         emit problem("refused a frame from the robot: " + QString::fromStdString(f.error));
         return;
     }
+    if (f.value->op == "status") {
+        // rosbridge's own word; a refused authentication is the one a secret fixes.
+        const json& all = f.value->args;
+        auto field = [&](const char* k) {
+            return all.contains(k) && all.at(k).is_string()
+                       ? QString::fromStdString(all.at(k).get<std::string>())
+                       : QString();
+        };
+        const QString level = field("level"), msg = field("msg");
+        if (level == "error" && mentionsAuth(msg)) noteAuthRefused(msg);
+        if (!msg.isEmpty()) emit problem("the robot says: " + msg);
+        return;
+    }
     if (f.value->op == "publish") {
         const std::string why =
             core::robot::applyMessage(state_, topics, f.value->topic, f.value->msg);
@@ -135,15 +187,13 @@ void RobotClient::onText(const QString& text) {
             emit problem("refused a message: " + QString::fromStdString(why));
             return;
         }
-        // The odometry closes each burst of readings: decide then.
-        if (f.value->topic == topics.odom) {
-            emit stateUpdated();
-            if (running_ && started_ && state_.complete()) decide();
-        }
+        if (f.value->topic == topics.odom || f.value->topic == topics.sonar) emit stateUpdated();
+        if (f.value->topic == topics.sonar && running_ && started_ && state_.complete())
+            onReading();
     } else if (f.value->op == "service_response") {
         latencyMs_ = double(callClock_.nsecsElapsed()) / 1e6;
         const json& v = f.value->values;
-        if (f.value->service == "/samuel/start_trial" && running_) {
+        if (f.value->service == "/samuel/start_trial" && running_ && !started_) {
             if (!f.value->result) {
                 running_ = false;
                 trial_.outcome = "refused";
@@ -151,29 +201,52 @@ void RobotClient::onText(const QString& text) {
                 emit trialFinished(trial_);
                 return;
             }
+            if (v.is_object() && v.contains("stamp"))
+                startStamp_ = core::robot::stampOf(json{{"header", {{"stamp", v.at("stamp")}}}});
             started_ = true;
+            // Readings from before the start are stale: wait for this trial's own.
+            if (!startStamp_) state_ = {};
             repeat_.start();
         } else if (f.value->service == "/samuel/trial_status" && running_ && started_ &&
                    f.value->id == statusId_ && v.is_object()) {
             // Only the answer to this trial's last question counts; a malformed one is ignored.
             if (!v.contains("running") || !v.at("running").is_boolean()) return;
             if (v.at("running").get<bool>()) return;
-            running_ = false;
-            command_ = {};
-            repeat_.stop();
-            publishCommand();
-            trial_.outcome = v.contains("outcome") && v.at("outcome").is_string()
-                                 ? v.at("outcome").get<std::string>()
-                                 : "timeout";
-            emit trialFinished(trial_);
+            std::optional<int> steps;
+            if (v.contains("steps") && v.at("steps").is_number_integer())
+                steps = v.at("steps").get<int>();
+            finish(v.contains("outcome") && v.at("outcome").is_string()
+                       ? v.at("outcome").get<std::string>()
+                       : "timeout",
+                   steps);
         }
     }
 }
 
-void RobotClient::decide() {
-    const core::Decision d = interpreter_->decide(sensors(), command_);
+void RobotClient::onReading() {
+    // The robot step this reading belongs to: from its stamp when the robot stamps readings
+    // (a reading still on the wire from before the start is not this trial's), else counted.
+    int step = made_;
+    if (startStamp_ && state_.sonarStamp) {
+        const double k = (*state_.sonarStamp - *startStamp_) / task_.decisionPeriod;
+        if (k < -0.25) return;
+        step = int(std::lround(std::max(k, 0.0)));
+    }
+    // One decision per step, and none past the task's last: a timeout is maxSteps decisions.
+    if (step > step_ && step < task_.maxSteps)
+        decide(step);
+    else
+        statusId_ = call("/samuel/trial_status", json::object());
+}
+
+void RobotClient::decide(int step) {
+    step_ = step;
+    const core::Decision d =
+        interpreter_->decide(core::robot::virtualSensorsOf(state_, task_, step), command_);
     command_ = d.action;
-    ++trial_.decisions;
+    ++made_;
+    decided_.push_back(step);
+    trial_.decisions = made_;
     publishCommand();
     statusId_ = call("/samuel/trial_status", json::object());
 }

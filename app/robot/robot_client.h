@@ -21,8 +21,15 @@ namespace samuel::app {
 /// How one trial on the robot ended, as the robot's trial service reports it.
 struct RobotTrial {
     std::uint64_t layoutSeed = 0;
-    std::string outcome;  ///< "success", "collision", "timeout", or "stopped"
+    /// "success", "collision", "timeout", "stopped" (STOP or the host's time limit),
+    /// "refused" (the robot would not start it) or "interrupted" (the link went down).
+    std::string outcome;
+    /// Decision periods the trial lasted: the robot's own step count when it reports one (a
+    /// timeout is then exactly the task's maxSteps, as in simulation), else the decisions made.
     int decisions = 0;
+    /// Of those, periods whose reading never arrived here (lost on the link): the last command
+    /// held through them.
+    int missed = 0;
 };
 
 /// One connection to one robot.
@@ -37,13 +44,19 @@ public:
     void connectTo(const QUrl& url);
     void disconnectFrom();
     bool isConnected() const { return connected_; }
-    /// Runs `rs` for one trial on the robot's layout `layoutSeed`.
-    void runTrial(const core::RuleSet& rs, std::uint64_t layoutSeed);
+    /// Runs `rs` for one trial on the robot's layout `layoutSeed`; false (and nothing sent)
+    /// when not connected or a trial already runs.
+    bool runTrial(const core::RuleSet& rs, std::uint64_t layoutSeed);
     bool trialRunning() const { return running_; }
+    /// The trial running now, or the last one.
+    const RobotTrial& currentTrial() const { return trial_; }
     /// Stops at once: zero velocity, the e-stop, and the trial (if any) ends as "stopped".
     void stop();
     /// Clears the robot's e-stop.
     void clearEstop();
+    /// True when the robot refused this client's authentication (or demanded one it lacked)
+    /// since the last connectTo(): the only case where a secret is the fix.
+    bool authenticationRefused() const { return authRefused_; }
 
     const core::robot::RobotState& state() const { return state_; }
     /// The virtual sensors of the robot's last complete reading.
@@ -54,7 +67,13 @@ public:
 
 signals:
     void connected();
+    /// The link is down (closed by either side, or lost); the state has been cleared.
     void disconnected();
+    /// The link went down while `trial` ran (emitted after disconnected()): it neither
+    /// succeeded nor failed, and trialFinished() does not follow.
+    void trialInterrupted(const samuel::app::RobotTrial& trial);
+    /// The robot refused authentication; the link closes.
+    void authenticationFailed(const QString& why);
     /// A refused message or a socket error, for the log.
     void problem(const QString& what);
     /// A new reading from the robot.
@@ -63,10 +82,15 @@ signals:
 
 private:
     void onText(const QString& text);
-    void decide();
+    // A fresh sonar ring (it closes each burst of readings): decide when it is this trial's
+    // next step, else only ask how the trial stands.
+    void onReading();
+    void decide(int step);
+    void finish(const std::string& outcome, std::optional<int> robotSteps);
     void send(const nlohmann::json& frame);
     std::string call(const std::string& service, nlohmann::json args);  // returns the id
     void publishCommand();
+    void noteAuthRefused(const QString& why);
 
     core::Task task_;
     QWebSocket* socket_;
@@ -77,6 +101,10 @@ private:
     bool running_ = false;
     bool started_ = false;  // start_trial answered
     RobotTrial trial_;
+    int made_ = 0;                      // decisions made in this trial
+    std::vector<int> decided_;          // the robot steps they were made at
+    int step_ = -1;                     // the robot step of the last decision
+    std::optional<double> startStamp_;  // the robot's clock at the trial's start
     core::Action command_;
     QTimer repeat_;  // the watchdog wants commands more often than decisions
     QElapsedTimer callClock_;
@@ -84,6 +112,7 @@ private:
     int nextId_ = 1;
     std::string statusId_;  // the trial_status call whose answer counts
     QString secret_;
+    bool authRefused_ = false;
 };
 
 }  // namespace samuel::app

@@ -2,6 +2,8 @@
 #include "app/studio/robot_panel.h"
 
 #include <QCheckBox>
+#include <QDir>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -19,18 +21,18 @@
 #include "app/robot/robot_client.h"
 #include "core/learn/trials.h"
 #include "core/robot/messages.h"
+#include "core/rules/rule_text.h"
 #include "core/sim/layout.h"
+#include "core/sim/profile.h"
 #include "simview/room_view.h"
 
 namespace samuel::app {
 
-RobotPanel::RobotPanel(const core::Task& task,
-                       std::function<std::pair<core::RuleSet, QString>()> ruleSetToDeploy,
-                       QWidget* parent)
+RobotPanel::RobotPanel(const core::Task& task, QWidget* parent)
     : QWidget(parent),
-      source_(std::move(ruleSetToDeploy)),
       client_(new RobotClient(task, this)),
-      task_(task) {
+      task_(task),
+      simProfile_(core::loadProfile("reality")) {
     url_ = new QLineEdit(QSettings().value("robot/url", "ws://127.0.0.1:9090").toString());
     url_->setToolTip("The robot's rosbridge WebSocket (samuel-robotd, or rosbridge on a robot)");
     secret_ = new QLineEdit(QSettings().value("robot/secret").toString());
@@ -39,19 +41,31 @@ RobotPanel::RobotPanel(const core::Task& task,
     secret_->setToolTip("The robot's rosbridge secret, when it requires authentication");
     connect_ = new QPushButton("Connect");
     state_ = new QLabel("Not connected");
+    state_->setWordWrap(true);
     sensors_ = new QLabel("—");
+    sensors_->setObjectName("sensors");
     sensors_->setWordWrap(true);
     sensors_->setTextFormat(Qt::RichText);
     trials_ = new QSpinBox;
     trials_->setRange(1, 1000);
     trials_->setValue(15);  // the paper's series
-    deploy_ = new QPushButton("Deploy champion");
+    sends_ = new QLabel;
+    sends_->setObjectName("deploySends");
+    sends_->setWordWrap(true);
+    deploy_ = new QPushButton("Deploy");
     deploy_->setToolTip(
-        "Runs the champion (or, before there is one, the best seed) on the robot, "
-        "decided here at 1 Hz, one trial per new layout");
+        "Runs the rule set named above on the robot, decided here at 1 Hz, one trial per new "
+        "layout");
+    resume_ = new QPushButton("Resume series");
+    resume_->setToolTip(
+        "Runs the trials the lost connection left, on the layouts they would have had");
+    resume_->setVisible(false);
     stop_ = new QPushButton("STOP (Esc)");
-    stop_->setStyleSheet("QPushButton { background: #c62828; color: white; font-weight: bold; }");
+    stop_->setStyleSheet(
+        "QPushButton { background: #c62828; color: white; font-weight: bold; }"
+        "QPushButton:disabled { background: #d9a0a0; color: #f4e4e4; }");
     log_ = new QListWidget;
+    log_->setWordWrap(true);  // a narrow dock still shows whole lines
     eachChampion_ = new QCheckBox("Deploy each new champion");
     eachChampion_->setToolTip(
         "While learning goes on, run one trial with every new champion "
@@ -62,6 +76,9 @@ RobotPanel::RobotPanel(const core::Task& task,
         "Write half the measured round trip into the training profile's link "
         "delay, so the next run learns with the delay the robot has");
     tally_ = new QLabel("No trials yet");
+    tally_->setObjectName("tally");
+    tally_->setWordWrap(true);
+    tally_->setTextFormat(Qt::RichText);
     room_ = new simview::RoomView;
     room_->setMinimumSize(240, 190);
     room_->setToolTip(
@@ -103,18 +120,18 @@ RobotPanel::RobotPanel(const core::Task& task,
     form->addRow("Secret", secret_);
     form->addRow(topicsToggle, topicsBox);
     form->addRow("State", state_);
+    form->addRow("Latency", latency_);
     form->addRow("Sensors", sensors_);
     auto* deployRow = new QHBoxLayout;
     deployRow->addWidget(new QLabel("Trials"));
     deployRow->addWidget(trials_);
     deployRow->addWidget(deploy_, 1);
+    deployRow->addWidget(resume_, 1);
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(form);
+    layout->addWidget(sends_);
     layout->addLayout(deployRow);
-    auto* extraRow = new QHBoxLayout;
-    extraRow->addWidget(eachChampion_, 1);
-    extraRow->addWidget(latency_);
-    layout->addLayout(extraRow);
+    layout->addWidget(eachChampion_);
     layout->addWidget(stop_);
     layout->addWidget(tally_);
     layout->addWidget(room_, 2);
@@ -131,20 +148,48 @@ RobotPanel::RobotPanel(const core::Task& task,
             connectToRobot();
     });
     connect(deploy_, &QPushButton::clicked, this, [this] { deploy(trials_->value()); });
+    connect(resume_, &QPushButton::clicked, this, &RobotPanel::resumeSeries);
     connect(latency_, &QPushButton::clicked, this, [this] {
         if (measuredDelay() < 0) return;
         emit useLatency(measuredDelay());
-        log_->addItem(
+        addLog(
             QString("Training profile's link delay set to %1 s").arg(measuredDelay(), 0, 'f', 3));
     });
-    connect(client_, &RobotClient::connected, this, &RobotPanel::updateState);
-    connect(client_, &RobotClient::disconnected, this, &RobotPanel::updateState);
-    connect(client_, &RobotClient::problem, this, [this](const QString& m) {
-        log_->addItem("⚠ " + m);
-        log_->scrollToBottom();
+    connect(client_, &RobotClient::connected, this, [this] {
+        addLog("Connected to " + url_->text());
         updateState();
     });
+    connect(client_, &RobotClient::disconnected, this, [this] {
+        addLog("Disconnected from " + url_->text());
+        updateState();
+    });
+    connect(client_, &RobotClient::problem, this, [this](const QString& m) {
+        addLog("⚠ " + m);
+        updateState();
+    });
+    connect(client_, &RobotClient::authenticationFailed, this, [this](const QString& m) {
+        addLog("⚠ The robot refused authentication (" + m + "): check the secret");
+    });
     connect(client_, &RobotClient::stateUpdated, this, [this] {
+        updateSensors();
+        updateRoom();
+        updateState();
+    });
+    connect(client_, &RobotClient::trialFinished, this, &RobotPanel::onTrial);
+    connect(client_, &RobotClient::trialInterrupted, this, &RobotPanel::onInterrupted);
+    setDeployable(std::nullopt);
+    updateState();
+}
+
+void RobotPanel::updateSensors() {
+    if (!client_->isConnected() || !client_->state().complete()) {
+        // Nothing live to show: no stale figures.
+        sensors_->setText("—");
+        sensors_->setEnabled(client_->isConnected());
+        return;
+    }
+    sensors_->setEnabled(true);
+    {
         const core::SensorState s = client_->sensors();
         auto v = [&](core::Attr a) { return QString::number(s[std::size_t(a)], 'f', 0); };
         sensors_->setText(QString("sonar F %1 L %2 R %3 B %4 in · IR F %5 L %6 R %7 in<br>"
@@ -156,11 +201,7 @@ RobotPanel::RobotPanel(const core::Task& task,
                                    v(core::Attr::Bearing))
                               .arg(client_->state().odom.speed, 0, 'f', 1)
                               .arg(client_->state().estop ? " · <b>E-STOP</b>" : ""));
-        updateRoom();
-        updateState();
-    });
-    connect(client_, &RobotClient::trialFinished, this, &RobotPanel::onTrial);
-    updateState();
+    }
 }
 
 RobotPanel::~RobotPanel() = default;
@@ -178,62 +219,189 @@ void RobotPanel::connectToRobot() {
     client_->connectTo(QUrl(url_->text()));
 }
 
+void RobotPanel::setDeployable(const std::optional<Deployable>& deployable) {
+    deployable_ = deployable;
+    sends_->setText(deployableText());
+    if (deployable_ && !deployable_->file.isEmpty()) sends_->setToolTip(deployable_->file);
+    updateState();
+}
+
+QString RobotPanel::deployableText() const {
+    if (!deployable_) return "Nothing to deploy yet: no champion";
+    const Deployable& d = *deployable_;
+    QString name = d.name;
+    if (name.isEmpty())
+        name = d.generation >= 0 ? QString("champion of generation %1").arg(d.generation)
+                                 : QString("a rule set");
+    QStringList about;
+    if (!d.file.isEmpty()) about << QFileInfo(d.file).fileName();
+    if (d.simulatedSuccess >= 0 && d.simulatedTrials > 0)
+        about << QString("%1 % on %2 simulated trials")
+                     .arg(d.simulatedSuccess * 100, 0, 'f', 1)
+                     .arg(d.simulatedTrials);
+    return "Deploy sends: " + name + (about.isEmpty() ? "" : " (" + about.join(", ") + ")");
+}
+
+void RobotPanel::setRunDirectory(const QString& dir) {
+    runDir_ = dir;
+}
+
 void RobotPanel::deploy(int trials) {
-    auto [rs, name] = source_();
-    deployRuleSet(rs, name, trials);
+    if (!deployable_) {
+        addLog("Nothing to deploy yet: no champion");
+        return;
+    }
+    const Deployable& d = *deployable_;
+    // The log names what goes: the panel's own line, without its prefix.
+    const QString what = deployableText().mid(QString("Deploy sends: ").size());
+    beginSeries(d.rules, what, d.file, d.generation, trials);
 }
 
 double RobotPanel::measuredDelay() const {
     return client_->latencyMs() < 0 ? -1 : client_->latencyMs() / 2000.0;
 }
 
-void RobotPanel::championChanged(const core::RuleSet& rs, int generation) {
-    if (!eachChampion_->isChecked() || !client_->isConnected() || client_->trialRunning()) return;
-    deployRuleSet(rs, QString("the new champion of generation %1").arg(generation), 1);
+void RobotPanel::championChanged(const Deployable& champion) {
+    setDeployable(champion);
+    if (!eachChampion_->isChecked() || !client_->isConnected() || client_->trialRunning() ||
+        active_)
+        return;
+    deploy(1);
 }
 
 void RobotPanel::deployRuleSet(const core::RuleSet& rs, const QString& name, int trials) {
-    if (!client_->isConnected() || client_->trialRunning()) return;
+    beginSeries(rs, name, {}, -1, trials);
+}
+
+void RobotPanel::beginSeries(const core::RuleSet& rs, const QString& name, const QString& file,
+                             int generation, int trials) {
+    if (!client_->isConnected() || client_->trialRunning() || active_) return;
     deploying_ = rs;
-    wanted_ = trials;
-    done_ = successes_ = 0;
-    log_->addItem(QString("Deploying %1 for %2 trial(s)").arg(name).arg(trials));
+    series_ = {};
+    series_.rulesText = core::printRuleSet(rs);
+    series_.name = name.toStdString();
+    series_.file = file.toStdString();
+    series_.generation = generation;
+    series_.url = url_->text().toStdString();
+    series_.simulationProfile = simProfile_.name;
+    series_.wanted = trials;
+    series_.started = QDateTime::currentDateTime();
+    lastFile_.clear();
+    active_ = true;
+    addLog(QString("Deploying %1 for %2 trial(s)").arg(name).arg(trials));
     client_->clearEstop();
     startTrial(0);
+    updateTally();
+    updateState();
+}
+
+bool RobotPanel::canResume() const {
+    return !active_ && !series_.trials.empty() && series_.trials.back().outcome == "interrupted";
+}
+
+void RobotPanel::resumeSeries() {
+    if (!canResume() || !client_->isConnected() || client_->trialRunning()) return;
+    const int from = series_.trials.back().index;
+    active_ = true;
+    addLog(QString("Resuming the series: trials %1–%2 of %2").arg(from + 1).arg(series_.wanted));
+    client_->clearEstop();
+    startTrial(from);
+    updateTally();
     updateState();
 }
 
 void RobotPanel::stopRobot() {
-    wanted_ = done_;  // no further trials
-    client_->stop();
-    log_->addItem("STOP: zero velocity and e-stop sent");
-    log_->scrollToBottom();
+    active_ = false;  // no further trials
+    client_->stop();  // a running trial ends "stopped" (onTrial); nothing running, nothing logged
+    addLog("STOP: zero velocity and e-stop sent");
     updateState();
 }
 
 void RobotPanel::onTrial(const RobotTrial& t) {
-    ++done_;
-    successes_ += t.outcome == "success";
-    log_->addItem(QString("Trial %1: %2 after %3 decisions (layout %4)")
-                      .arg(done_)
-                      .arg(QString::fromStdString(t.outcome))
-                      .arg(t.decisions)
-                      .arg(t.layoutSeed));
-    log_->scrollToBottom();
-    tally_->setText(QString("<b>%1</b> reached the goal").arg(tally()));
-    if (done_ < wanted_) {
-        startTrial(done_);
-    } else {
-        emit seriesFinished(successes_, done_);
-    }
+    DeployedTrial d;
+    d.index = next_ - 1;
+    d.layoutSeed = t.layoutSeed;
+    d.outcome = t.outcome;
+    d.decisions = t.decisions;
+    d.missed = t.missed;
+    const bool ended = t.outcome == "success" || t.outcome == "collision" || t.outcome == "timeout";
+    if (ended) simulateSameLayout(d, deploying_, task_, simProfile_, series_.masterSeed);
+    // A trial run again after an interruption takes the interrupted one's place.
+    if (!series_.trials.empty() && series_.trials.back().index == d.index)
+        series_.trials.back() = d;
+    else
+        series_.trials.push_back(d);
+    QString line = QString("Trial %1 of %2: %3 after %4 decisions (layout %5)")
+                       .arg(d.index + 1)
+                       .arg(series_.wanted)
+                       .arg(QString::fromStdString(t.outcome))
+                       .arg(t.decisions)
+                       .arg(t.layoutSeed);
+    if (t.missed > 0) line += QString(", %1 reading(s) lost on the link").arg(t.missed);
+    if (ended) line += " · simulation: " + QString::fromStdString(d.simulatedOutcome);
+    addLog(line);
+    if (t.outcome == "stopped" || t.outcome == "refused") active_ = false;
+    if (active_ && next_ < series_.wanted)
+        startTrial(next_);
+    else
+        endSeries();
+    updateTally();
     updateState();
+}
+
+void RobotPanel::onInterrupted(const RobotTrial& t) {
+    if (!active_) return;
+    DeployedTrial d;
+    d.index = next_ - 1;
+    d.layoutSeed = t.layoutSeed;
+    d.outcome = "interrupted";
+    d.decisions = t.decisions;
+    if (!series_.trials.empty() && series_.trials.back().index == d.index)
+        series_.trials.back() = d;
+    else
+        series_.trials.push_back(d);
+    ++series_.interruptions;
+    active_ = false;
+    addLog(QString("Connection lost during trial %1 of %2: series aborted")
+               .arg(d.index + 1)
+               .arg(series_.wanted));
+    saveSeries();
+    updateTally();
+    updateState();
+}
+
+void RobotPanel::endSeries() {
+    active_ = false;
+    saveSeries();
+    emit seriesFinished(series_.tally().successes, int(series_.trials.size()));
+}
+
+void RobotPanel::saveSeries() {
+    if (runDir_.isEmpty()) return;
+    QString error;
+    const QString path = saveDeployRecord(runDir_, series_, &error);
+    if (path.isEmpty()) {
+        addLog("⚠ Deploy not saved: " + error);
+        return;
+    }
+    if (path != lastFile_) addLog("Saved as " + QDir(runDir_).relativeFilePath(path));
+    lastFile_ = path;
+}
+
+void RobotPanel::addLog(const QString& line) {
+    log_->addItem(line);
+    log_->scrollToBottom();
 }
 
 void RobotPanel::startTrial(int index) {
     const std::uint64_t seed = layoutOf(index);
     boxes_ = core::generateLayout(task_, seed).boxes;
     path_.clear();
-    client_->runTrial(deploying_, seed);
+    next_ = index + 1;
+    if (!client_->runTrial(deploying_, seed)) {
+        active_ = false;
+        addLog(QString("Trial %1 not started: not connected").arg(index + 1));
+    }
     updateRoom();
 }
 
@@ -264,8 +432,7 @@ bool RobotPanel::applyTopics() {
             edit->text().trimmed().isEmpty() ? edit->placeholderText() : edit->text().trimmed();
         const std::string why = core::robot::setTopic(topics, key + "=" + name.toStdString());
         if (!why.empty()) {
-            log_->addItem("⚠ Topic " + QString::fromStdString(why));
-            log_->scrollToBottom();
+            addLog("⚠ Topic " + QString::fromStdString(why));
             state_->setText("Not connected · fix the topic names");
             edit->setFocus();
             return false;
@@ -281,7 +448,38 @@ std::uint64_t RobotPanel::layoutOf(int trial) {
 }
 
 QString RobotPanel::tally() const {
-    return QString("%1 / %2").arg(successes_).arg(done_);
+    const DeployTally t = series_.tally();
+    QString s = QString("%1 / %2").arg(t.successes).arg(t.completed);
+    if (!active_ && t.stopped == 0 && t.interrupted == 0 && t.notRun == 0) return s;
+    s += " completed";
+    if (t.interrupted) s += QString(", %1 interrupted").arg(t.interrupted);
+    if (t.stopped) s += QString(", %1 stopped").arg(t.stopped);
+    // While the series runs, the trial on the robot is neither done nor "not run".
+    const int pending = active_ ? std::max(0, series_.wanted - next_) : t.notRun;
+    if (pending) s += QString(active_ ? ", %1 to go" : ", %1 not run").arg(pending);
+    return s;
+}
+
+QString RobotPanel::simulatedTally() const {
+    const DeployTally t = series_.tally();
+    return QString("%1 / %2").arg(t.simulatedSuccesses).arg(t.completed);
+}
+
+void RobotPanel::updateTally() {
+    if (series_.wanted == 0) {
+        tally_->setText("No trials yet");
+        return;
+    }
+    const DeployTally t = series_.tally();
+    QString rest = tally();
+    rest = rest.indexOf(" completed") >= 0 ? rest.mid(rest.indexOf(" completed") + 11) : "";
+    tally_->setText(
+        QString("<b>Robot</b>: %1 reached the goal<br><b>Simulation</b> (%2 profile, same "
+                "layouts): %3<br><small>95 % Wilson intervals%4</small>")
+            .arg(tallyWithInterval(t.successes, t.completed))
+            .arg(QString::fromStdString(simProfile_.name))
+            .arg(tallyWithInterval(t.simulatedSuccesses, t.completed))
+            .arg(rest.isEmpty() ? "" : " · " + rest));
 }
 
 QString RobotPanel::stateText() const {
@@ -289,20 +487,32 @@ QString RobotPanel::stateText() const {
 }
 
 void RobotPanel::updateState() {
-    const bool on = client_->isConnected();
+    // Said from the client's own state: what runs is what the robot was asked and still does.
+    const bool on = client_->isConnected(), running = client_->trialRunning();
     connect_->setText(on ? "Disconnect" : "Connect");
     url_->setEnabled(!on);
     secret_->setEnabled(!on);
     for (auto& [key, edit] : topicFields_) edit->setEnabled(!on);
-    deploy_->setEnabled(on && !client_->trialRunning());
+    deploy_->setEnabled(on && !running && !active_ && deployable_.has_value());
+    deploy_->setToolTip(deployable_ ? "Runs " + deployableText().mid(14) +
+                                          " on the robot, decided here at 1 Hz, one trial "
+                                          "per new layout"
+                                    : "Nothing to deploy yet: no champion");
+    resume_->setVisible(canResume());
+    resume_->setEnabled(on && !running && canResume());
     latency_->setEnabled(on && client_->latencyMs() >= 0);
     stop_->setEnabled(on);
     QString s = on ? "Connected" : "Not connected";
     if (on && client_->latencyMs() >= 0)
         s += QString(" · round trip %1 ms").arg(client_->latencyMs(), 0, 'f', 1);
-    if (client_->trialRunning())
-        s += QString(" · trial %1 of %2 running").arg(done_ + 1).arg(wanted_);
+    if (running) s += QString(" · trial %1 of %2 running").arg(next_).arg(series_.wanted);
+    if (canResume())
+        s += QString(" · series cut at trial %1 of %2")
+                 .arg(series_.trials.back().index + 1)
+                 .arg(series_.wanted);
     state_->setText(s);
+    updateSensors();
+    if (!on) updateRoom();
 }
 
 }  // namespace samuel::app

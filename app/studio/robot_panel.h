@@ -1,10 +1,14 @@
 #pragma once
 /// The connection panel: connect to a robot over rosbridge, see its sensors live, deploy a
-/// rule set for one trial or a series with a running tally, and stop it at any moment.
+/// rule set for one trial or a series with a running tally beside the simulation's on the same
+/// layouts, stop it at any moment, and resume a series the link cut short.
 
+#include <QDateTime>
 #include <QWidget>
 #include <functional>
+#include <optional>
 
+#include "app/robot/deploy_record.h"
 #include "core/rules/rule_set.h"
 #include "core/sim/episode.h"
 #include "core/sim/task.h"
@@ -25,32 +29,71 @@ namespace samuel::app {
 class RobotClient;
 struct RobotTrial;
 
+/// What *Deploy* sends, and what the panel says about it.
+struct Deployable {
+    core::RuleSet rules;  ///< sent exactly as given
+    QString name;         ///< e.g. "champion of generation 35"; empty: said from generation
+    QString file;         ///< the file it was read from or saved as, if any
+    int generation = -1;  ///< the generation it is the champion of, or -1
+    double simulatedSuccess = -1;  ///< success rate in simulation (0–1), or -1: not measured
+    int simulatedTrials = 0;       ///< the trials that rate was measured on
+};
+
 /// A dock's content; GUI thread only.
 class RobotPanel : public QWidget {
     Q_OBJECT
 public:
-    /// `ruleSetToDeploy` gives the rule set (and its name) the Deploy button sends.
-    RobotPanel(const core::Task& task,
-               std::function<std::pair<core::RuleSet, QString>()> ruleSetToDeploy,
-               QWidget* parent = nullptr);
+    explicit RobotPanel(const core::Task& task, QWidget* parent = nullptr);
+    /// Transitional, until the main window calls setDeployable(): the source is ignored (it
+    /// fell back to a seed), so Deploy sends only what setDeployable() or championChanged()
+    /// named.
+    RobotPanel(const core::Task& task, const std::function<std::pair<core::RuleSet, QString>()>&,
+               QWidget* parent = nullptr)
+        : RobotPanel(task, parent) {}
     ~RobotPanel() override;
 
     void setUrl(const QString& url);
     void connectToRobot();
-    /// Runs the rule set on `trials` new layouts.
+
+    /// What Deploy sends from now on; nothing (the default) disables Deploy and says so.
+    void setDeployable(const std::optional<Deployable>& deployable);
+    const std::optional<Deployable>& deployable() const { return deployable_; }
+    /// The panel's line about it: "Deploy sends: champion of generation 35 (champion.rules,
+    /// 81.5 % on 200 simulated trials)", or "Nothing to deploy yet: no champion".
+    QString deployableText() const;
+    /// Where each deploy is saved, as DIR/deploys/YYYYMMDD-HHMMSS.json (the run directory);
+    /// empty: deploys are not saved.
+    void setRunDirectory(const QString& dir);
+    /// The file the last series was saved to (empty when none).
+    QString lastDeployFile() const { return lastFile_; }
+
+    /// Runs the deployable on `trials` new layouts; nothing when there is none.
     void deploy(int trials);
-    /// Runs a given rule set (e.g. the one open in the editor) on `trials` new layouts.
+    /// Runs a given rule set (e.g. the one open in the editor) on `trials` new layouts, named
+    /// as `name` in the log.
     void deployRuleSet(const core::RuleSet& rs, const QString& name, int trials);
-    /// A new champion exists: with "Deploy each new champion" on and the robot idle, one trial.
-    void championChanged(const core::RuleSet& rs, int generation);
+    /// A new champion: it becomes the deployable, and with "Deploy each new champion" on and
+    /// the robot idle it runs one trial.
+    void championChanged(const Deployable& champion);
+    /// Transitional form of championChanged(): the champion of `generation`, nothing more known.
+    void championChanged(const core::RuleSet& rs, int generation) {
+        championChanged(Deployable{rs, {}, {}, generation, -1, 0});
+    }
+    /// Runs the trials a lost link left of the last series, on the layouts they would have had.
+    void resumeSeries();
+    /// True when a series was cut short and trials of it remain.
+    bool canResume() const;
     /// One-way link delay in seconds from the measured round trip (-1 before a measurement).
     double measuredDelay() const;
     /// Zero velocity and the e-stop, now.
     void stopRobot();
 
     RobotClient* client() const { return client_; }
-    /// "successes / trials" of the current series.
+    /// The robot's tally of the current series: "successes / trials" when every trial ended on
+    /// its own, else "successes / completed completed, I interrupted, N not run" (and stopped).
     QString tally() const;
+    /// The simulation's tally on the completed trials' layouts, "successes / trials".
+    QString simulatedTally() const;
     QString stateText() const;
     /// The room view of the robot's reported pose and sensors on the current trial's layout.
     simview::RoomView* roomView() const { return room_; }
@@ -62,22 +105,31 @@ signals:
 
 private:
     void onTrial(const RobotTrial& t);
+    void onInterrupted(const RobotTrial& t);
     void updateState();
+    void updateSensors();
+    void updateTally();
     /// Starts trial `index` of the series on its layout, with a fresh path in the room view.
     void startTrial(int index);
+    void beginSeries(const core::RuleSet& rs, const QString& name, const QString& file,
+                     int generation, int trials);
+    void endSeries();
+    void saveSeries();
     void updateRoom();
+    void addLog(const QString& line);
     /// Reads the topic fields into the client's topics; false (and a log line) when refused.
     bool applyTopics();
 
-    std::function<std::pair<core::RuleSet, QString>()> source_;
     RobotClient* client_;
     QLineEdit* url_;
     QLineEdit* secret_;
     QPushButton* connect_;
     QLabel* state_;
     QLabel* sensors_;
+    QLabel* sends_;
     QSpinBox* trials_;
     QPushButton* deploy_;
+    QPushButton* resume_;
     QPushButton* stop_;
     QListWidget* log_;
     QPushButton* latency_;
@@ -88,8 +140,14 @@ private:
     core::Task task_;
     std::vector<core::Box> boxes_;  // the current trial's layout, as the robot was given it
     std::vector<core::Pose> path_;
+    std::optional<Deployable> deployable_;
+    core::Profile simProfile_;  // the simulation's verdict on the robot's layouts
+    QString runDir_, lastFile_;
+    // The series: what runs, its record so far, and where it stands.
     core::RuleSet deploying_;
-    int wanted_ = 0, done_ = 0, successes_ = 0;
+    DeployRecord series_;
+    bool active_ = false;  // trials of the series are still to run in this go
+    int next_ = 0;         // the index of the next trial to start
     // Trial t of a series runs on the layout `samuel test --seed 1` gives trial t.
     static std::uint64_t layoutOf(int trial);
 };

@@ -1,0 +1,106 @@
+// A deploy on disk, and the simulation's verdict on the same layouts.
+#include "app/robot/deploy_record.h"
+
+#include <QDir>
+#include <QFile>
+#include <QSaveFile>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "core/learn/trials.h"
+
+namespace samuel::app {
+
+namespace {
+// The Wilson score interval at 95 %: sound at small n and at 0 or n successes, where the
+// normal approximation is not. (Kept here: the panel and the CLI need nothing more.)
+std::pair<double, double> wilson95(int k, int n) {
+    if (n <= 0) return {0, 1};
+    const double z = 1.959963984540054, p = double(k) / n, z2n = z * z / n;
+    const double centre = (p + z2n / 2) / (1 + z2n);
+    const double half = z * std::sqrt(p * (1 - p) / n + z2n / (4.0 * n)) / (1 + z2n);
+    return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+}  // namespace
+
+DeployTally DeployRecord::tally() const {
+    DeployTally t;
+    for (const DeployedTrial& d : trials) {
+        if (d.outcome == "interrupted") {
+            ++t.interrupted;
+        } else if (d.outcome == "stopped" || d.outcome == "refused") {
+            ++t.stopped;
+        } else {
+            ++t.completed;
+            t.successes += d.outcome == "success";
+            t.simulatedSuccesses += d.simulatedOutcome == "success";
+        }
+    }
+    t.notRun = std::max(0, wanted - int(trials.size()));
+    return t;
+}
+
+void simulateSameLayout(DeployedTrial& trial, const core::RuleSet& rs, const core::Task& task,
+                        const core::Profile& profile, std::uint64_t masterSeed) {
+    const auto seeds =
+        core::trialSeeds(masterSeed, core::Stream::User, {std::uint64_t(trial.index)});
+    const auto sim = core::runTrial(rs, task, profile, seeds, {});
+    trial.simulatedOutcome = std::string(core::outcomeName(sim.result.outcome));
+    trial.simulatedSteps = sim.result.steps;
+}
+
+QString saveDeployRecord(const QString& dir, const DeployRecord& r, QString* error) {
+    QDir d(dir);
+    if (!d.mkpath("deploys")) {
+        if (error) *error = "cannot create " + d.filePath("deploys");
+        return {};
+    }
+    const QString path = d.filePath("deploys/" + r.started.toString("yyyyMMdd-HHmmss") + ".json");
+    using nlohmann::json;
+    const DeployTally t = r.tally();
+    json per = json::array();
+    for (const DeployedTrial& x : r.trials)
+        per.push_back({{"trial", x.index},
+                       {"layout_seed", x.layoutSeed},
+                       {"outcome", x.outcome},
+                       {"decisions", x.decisions},
+                       {"missed_readings", x.missed},
+                       {"simulated_outcome", x.simulatedOutcome},
+                       {"simulated_steps", x.simulatedSteps}});
+    const json j = {
+        {"started", r.started.toString(Qt::ISODate).toStdString()},
+        {"rules_name", r.name},
+        {"rules_file", r.file},
+        {"generation", r.generation},
+        {"rules", r.rulesText},
+        {"robot_url", r.url},
+        {"simulation_profile", r.simulationProfile},
+        {"master_seed", r.masterSeed},
+        {"trials_wanted", r.wanted},
+        {"interruptions", r.interruptions},
+        {"per_trial", per},
+        {"tally",
+         {{"successes", t.successes},
+          {"completed", t.completed},
+          {"stopped", t.stopped},
+          {"interrupted", t.interrupted},
+          {"not_run", t.notRun}}},
+        {"simulated_tally", {{"successes", t.simulatedSuccesses}, {"trials", t.completed}}}};
+    QSaveFile f(path);
+    const std::string text = j.dump(2) + "\n";
+    if (!f.open(QIODevice::WriteOnly) || f.write(text.data(), qint64(text.size())) < 0 ||
+        !f.commit()) {
+        if (error) *error = "cannot write " + path + ": " + f.errorString();
+        return {};
+    }
+    return path;
+}
+
+QString tallyWithInterval(int successes, int trials) {
+    const QString kn = QString("%1 / %2").arg(successes).arg(trials);
+    if (trials <= 0) return kn;
+    const auto [lo, hi] = wilson95(successes, trials);
+    return kn + QString(" (%1–%2 %)").arg(std::lround(lo * 100)).arg(std::lround(hi * 100));
+}
+
+}  // namespace samuel::app

@@ -1,0 +1,65 @@
+#pragma once
+/// One deploy as it is kept on disk (`deploys/YYYYMMDD-HHMMSS.json` in a run directory): the
+/// rule set, what it is, where it ran, each trial's layout, outcome and decisions beside the
+/// simulation's verdict on the same layout, and the tallies. Written by the connection panel
+/// and by `samuel deploy --out`.
+
+#include <QDateTime>
+#include <QString>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/rules/rule_set.h"
+#include "core/sim/profile.h"
+#include "core/sim/task.h"
+
+namespace samuel::app {
+
+/// One trial of a deploy.
+struct DeployedTrial {
+    int index = 0;  ///< trial t of the series (its layout is trial t's of the master seed)
+    std::uint64_t layoutSeed = 0;
+    std::string outcome;  ///< as RobotTrial::outcome
+    int decisions = 0;
+    int missed = 0;                ///< periods whose reading was lost on the link
+    std::string simulatedOutcome;  ///< the simulation's on the same layout
+    int simulatedSteps = 0;
+};
+
+/// Counts of a series; "completed" trials ended on their own (success, collision, timeout).
+struct DeployTally {
+    int successes = 0, completed = 0, stopped = 0, interrupted = 0, notRun = 0;
+    int simulatedSuccesses = 0;  ///< over the completed trials' layouts
+};
+
+/// A whole deploy.
+struct DeployRecord {
+    std::string rulesText;  ///< the rule set exactly as sent
+    std::string name;       ///< what it is ("champion of generation 35", "the seed …")
+    std::string file;       ///< the file it came from, when any
+    int generation = -1;
+    std::string url;  ///< the robot's rosbridge URL
+    std::string simulationProfile = "reality";
+    std::uint64_t masterSeed = 1;  ///< the layouts: trial t's of this seed (as samuel test)
+    int wanted = 0;
+    std::vector<DeployedTrial> trials;  ///< in series order; trials not run are absent
+    int interruptions = 0;              ///< times the link went down during the series
+    QDateTime started;
+    /// The tally; an interrupted trial not yet run again counts as interrupted.
+    DeployTally tally() const;
+};
+
+/// Trial t of a series on the simulator, on the layout the robot was given: the outcome and
+/// its steps go into `trial`.
+void simulateSameLayout(DeployedTrial& trial, const core::RuleSet& rs, const core::Task& task,
+                        const core::Profile& profile, std::uint64_t masterSeed);
+
+/// Writes `record` as DIR/deploys/YYYYMMDD-HHMMSS.json (the series' start, local time);
+/// returns the path, or empty with the reason in `error`.
+QString saveDeployRecord(const QString& dir, const DeployRecord& record, QString* error);
+
+/// "k / n" with its Wilson 95 % interval in percent, e.g. "3 / 4 (30–95 %)"; "0 / 0" alone.
+QString tallyWithInterval(int successes, int trials);
+
+}  // namespace samuel::app
