@@ -1,11 +1,14 @@
 // samuel deploy: a rule set on a robot over the rosbridge link, a series of trials, a tally.
 #include <QCoreApplication>
+#include <QDateTime>
 #include <QTimer>
 #include <QUrl>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "app/cli/commands.h"
+#include "app/robot/deploy_record.h"
 #include "app/robot/robot_client.h"
 #include "core/learn/trials.h"
 #include "core/rules/rule_text.h"
@@ -25,6 +28,7 @@ Action addDeploy(CLI::App& app) {
         double timeout = 600;
         bool json = false;
         std::vector<std::string> topics;
+        std::string out;
     };
     auto o = std::make_shared<Opts>();
     cmd->add_option("--rules", o->rules, "Rule file to deploy")->required();
@@ -38,6 +42,8 @@ Action addDeploy(CLI::App& app) {
     cmd->add_option("--topic", o->topics,
                     "A topic under another name, KEY=NAME (cmd_vel, sonar, ir, bumper, odom, "
                     "estop), e.g. cmd_vel=/robot1/cmd_vel; repeatable");
+    cmd->add_option("--out", o->out,
+                    "Save the deploy as DIR/deploys/YYYYMMDD-HHMMSS.json (e.g. the run directory)");
     cmd->add_flag("--json", o->json, "Print one JSON object");
     return [=]() {
         core::robot::Topics topics;
@@ -56,9 +62,11 @@ Action addDeploy(CLI::App& app) {
         client.topics = topics;
         std::vector<RobotTrial> done;
         std::string failure;
+        std::optional<RobotTrial> interrupted;  // the trial a lost link cut short
         QTimer guard;
         guard.setSingleShot(true);
-        bool broken = false;
+        bool broken = false, reached = false;
+        const QDateTime started = QDateTime::currentDateTime();
         auto next = [&] {
             if (broken) return;
             if (int(done.size()) == o->trials) return QCoreApplication::exit(0);
@@ -70,31 +78,45 @@ Action addDeploy(CLI::App& app) {
             client.clearEstop();
             client.runTrial(parsed.ruleSet, seeds.layout);
         };
-        QObject::connect(&client, &RobotClient::connected, &qapp, next);
+        QObject::connect(&client, &RobotClient::connected, &qapp, [&] {
+            reached = true;
+            next();
+        });
         QObject::connect(&client, &RobotClient::trialFinished, &qapp, [&](const RobotTrial& t) {
             guard.stop();
             if (broken) return;
             done.push_back(t);
-            if (!o->json)
+            if (!o->json) {
                 std::cerr << "trial " << done.size() << "/" << o->trials << ": layout "
                           << t.layoutSeed << " " << t.outcome << " after " << t.decisions
-                          << " decisions\n";
+                          << " decisions";
+                if (t.missed > 0) std::cerr << " (" << t.missed << " reading(s) lost)";
+                std::cerr << "\n";
+            }
             QTimer::singleShot(0, &qapp, next);
         });
         QObject::connect(&client, &RobotClient::problem, &qapp, [&](const QString& m) {
-            if (!client.isConnected()) {
+            if (!reached) {
                 failure = "cannot reach " + o->url + ": " + m.toStdString();
                 QCoreApplication::exit(1);
-            } else {
+            } else if (!o->json) {
                 std::cerr << "samuel deploy: " << m.toStdString() << "\n";
             }
         });
+        QObject::connect(&client, &RobotClient::trialInterrupted, &qapp,
+                         [&](const RobotTrial& t) { interrupted = t; });
         QObject::connect(&client, &RobotClient::disconnected, &qapp, [&] {
             if (int(done.size()) < o->trials) {
                 broken = true;
-                failure = "the robot closed the connection" +
-                          std::string(o->secret.empty() ? " (does it want --secret?)" : "");
-                QCoreApplication::exit(1);
+                guard.stop();
+                // Say the cause: a secret helps only when authentication was refused.
+                failure = client.authenticationRefused()
+                              ? "the robot refused authentication" +
+                                    std::string(o->secret.empty() ? " (does it want --secret?)"
+                                                                  : " (is the secret right?)")
+                              : "connection lost after trial " + std::to_string(done.size());
+                // Let a trialInterrupted emitted right after this reach us before leaving.
+                QTimer::singleShot(0, &qapp, [] { QCoreApplication::exit(3); });
             }
         });
         QObject::connect(&guard, &QTimer::timeout, &qapp, [&] {
@@ -102,36 +124,78 @@ Action addDeploy(CLI::App& app) {
         });
         client.connectTo(QUrl(QString::fromStdString(o->url)));
         const int rc = qapp.exec();
-        if (rc != 0) throw std::runtime_error(failure.empty() ? "deploy failed" : failure);
-        // The simulation's own verdict on the same layouts, in the robot stand-in's profile.
+        if (rc == 1 || (rc == 3 && client.authenticationRefused()))
+            throw std::runtime_error(failure.empty() ? "deploy failed" : failure);
+        // The simulation's own verdict on the same layouts, in the robot stand-in's profile;
+        // after a lost link, on the trials that ended.
         const core::Profile reality = core::loadProfile("reality");
-        int successes = 0, simSuccesses = 0;
-        nlohmann::json per = nlohmann::json::array();
+        DeployRecord record;
+        record.rulesText = core::printRuleSet(parsed.ruleSet);
+        record.name = parsed.ruleSet.name;
+        record.file = o->rules;
+        record.url = o->url;
+        record.simulationProfile = reality.name;
+        record.masterSeed = o->seed;
+        record.wanted = o->trials;
+        record.started = started;
         for (std::size_t t = 0; t < done.size(); ++t) {
-            const auto seeds = core::trialSeeds(o->seed, core::Stream::User, {t});
-            const auto sim = core::runTrial(parsed.ruleSet, task, reality, seeds, {});
-            const std::string simOutcome(core::outcomeName(sim.result.outcome));
-            successes += done[t].outcome == "success";
-            simSuccesses += sim.result.outcome == core::Outcome::Success;
-            per.push_back({{"trial", t},
-                           {"layout_seed", done[t].layoutSeed},
-                           {"outcome", done[t].outcome},
-                           {"decisions", done[t].decisions},
-                           {"simulated_outcome", simOutcome}});
+            DeployedTrial d{
+                int(t), done[t].layoutSeed, done[t].outcome, done[t].decisions, done[t].missed, {},
+                0};
+            simulateSameLayout(d, parsed.ruleSet, task, reality, o->seed);
+            record.trials.push_back(d);
+        }
+        if (interrupted) {
+            record.trials.push_back({int(done.size()),
+                                     interrupted->layoutSeed,
+                                     "interrupted",
+                                     interrupted->decisions,
+                                     0,
+                                     {},
+                                     0});
+            record.interruptions = 1;
+        }
+        const DeployTally tally = record.tally();
+        nlohmann::json per = nlohmann::json::array();
+        for (const DeployedTrial& d : record.trials)
+            per.push_back({{"trial", d.index},
+                           {"layout_seed", d.layoutSeed},
+                           {"outcome", d.outcome},
+                           {"decisions", d.decisions},
+                           {"missed_readings", d.missed},
+                           {"simulated_outcome", d.simulatedOutcome}});
+        QString saved;
+        if (!o->out.empty()) {
+            QString error;
+            saved = saveDeployRecord(QString::fromStdString(o->out), record, &error);
+            if (saved.isEmpty()) throw std::runtime_error(error.toStdString());
         }
         if (o->json) {
-            std::cout << nlohmann::json{{"rules", o->rules},
-                                        {"url", o->url},
-                                        {"trials", done.size()},
-                                        {"successes", successes},
-                                        {"simulated_successes", simSuccesses},
-                                        {"per_trial", per}}
-                             .dump(2)
-                      << "\n";
+            nlohmann::json j{{"rules", o->rules},
+                             {"url", o->url},
+                             {"trials", done.size()},
+                             {"trials_wanted", o->trials},
+                             {"successes", tally.successes},
+                             {"simulated_successes", tally.simulatedSuccesses},
+                             {"interrupted", tally.interrupted},
+                             {"not_run", tally.notRun},
+                             {"per_trial", per}};
+            if (rc != 0) j["error"] = failure;
+            if (!saved.isEmpty()) j["saved"] = saved.toStdString();
+            std::cout << j.dump(2) << "\n";
         } else {
-            std::cout << "robot: " << successes << " / " << done.size()
+            std::cout << "robot: " << tally.successes << " / " << done.size()
                       << " trials reached the goal (simulation, reality profile, same layouts: "
-                      << simSuccesses << " / " << done.size() << ")\n";
+                      << tally.simulatedSuccesses << " / " << done.size() << ")";
+            if (rc != 0)
+                std::cout << "; " << tally.interrupted << " interrupted, " << tally.notRun
+                          << " not run of " << o->trials;
+            std::cout << "\n";
+            if (!saved.isEmpty()) std::cerr << "saved " << saved.toStdString() << "\n";
+        }
+        if (rc != 0) {
+            std::cerr << "samuel deploy: " << failure << "\n";
+            return 1;
         }
         return 0;
     };

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # samuel deploy against samuel-robotd: two trials end to end, a JSON tally, a clean refusal
-# when no robot listens.  deploy_test.sh SAMUEL SAMUEL_ROBOTD RESOURCES
+# when no robot listens, a lost link said as such with the partial tally, --secret suggested
+# only when authentication was refused, the deploy saved with --out.
+#   deploy_test.sh SAMUEL SAMUEL_ROBOTD RESOURCES
 set -euo pipefail
 samuel="$1" robotd="$2" res="$3"
 port=$((9800 + $$ % 150))
@@ -27,7 +29,41 @@ for _ in $(seq 50); do (exec 3<>/dev/tcp/127.0.0.1/$port) 2>/dev/null && break; 
 if "$samuel" deploy --rules "$res/seeds/dodge-and-seek.rules" --url "ws://127.0.0.1:$port" --trials 1 2> err.txt > /dev/null; then
   echo "deploy without the secret should fail"; exit 1
 fi
+grep -q "refused authentication (does it want --secret?)" err.txt || { cat err.txt; exit 1; }
 kill $pid; wait $pid 2>/dev/null || true
+# The robot goes away during trial 2: said at once, the partial tally, saved, exit 1, and no
+# talk of secrets (nothing refused authentication).
+"$robotd" --port "$port" --time-scale 20 2> robotd.txt &
+pid=$!
+for _ in $(seq 50); do (exec 3<>/dev/tcp/127.0.0.1/$port) 2>/dev/null && break; sleep 0.1; done
+grep -q "outside trials /cmd_vel drives on layout 1" robotd.txt || { cat robotd.txt; exit 1; }
+grep -q "odometry 10 Hz" robotd.txt || { cat robotd.txt; exit 1; }
+outdir="$(mktemp -d)"
+"$samuel" deploy --rules "$res/seeds/dodge-and-seek.rules" --url "ws://127.0.0.1:$port" --trials 4 \
+  --out "$outdir" > out.txt 2> err.txt &
+deploy=$!
+for _ in $(seq 300); do [ "$(grep -c 'trial started' robotd.txt)" -ge 2 ] && break; sleep 0.05; done
+sleep 0.3
+kill $pid; wait $pid 2>/dev/null || true
+if wait $deploy; then echo "deploy over a lost link should fail"; exit 1; fi
+grep -q "connection lost after trial 1" err.txt || { cat err.txt; exit 1; }
+if grep -q -- "--secret" err.txt; then echo "suggested --secret on a lost link"; cat err.txt; exit 1; fi
+grep -q "1 interrupted, 2 not run of 4" out.txt || { cat out.txt; exit 1; }
+python3 - "$outdir" <<'PY'
+import glob, json, sys
+files = glob.glob(sys.argv[1] + "/deploys/*.json")
+assert len(files) == 1, files
+d = json.load(open(files[0]))
+assert [t["outcome"] for t in d["per_trial"]][1] == "interrupted", d["per_trial"]
+assert d["tally"]["interrupted"] == 1 and d["tally"]["not_run"] == 2, d["tally"]
+assert d["per_trial"][0]["simulated_outcome"] in ("success", "collision", "timeout"), d
+assert d["rules"].startswith('ruleset "dodge-and-seek"'), d["rules"][:40]
+print("lost link: saved", files[0])
+PY
+rm -rf "$outdir" out.txt robotd.txt
+# A bad odometry rate is refused.
+if "$robotd" --port "$port" --odom-rate 0 2> err.txt; then echo "robotd took --odom-rate 0"; exit 1; fi
+grep -q -- "--odom-rate" err.txt || { cat err.txt; exit 1; }
 # Topics under other names, as on a robot with a namespace: both ends renamed, the trial runs.
 "$robotd" --port "$port" --time-scale 20 --topic cmd_vel=/r1/cmd_vel --topic sonar=/r1/sonar \
   --topic odom=/r1/odom 2> /dev/null &
