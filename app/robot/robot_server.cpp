@@ -5,6 +5,7 @@
 #include <QPointer>
 #include <QWebSocket>
 #include <QWebSocketServer>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -229,26 +230,27 @@ bool RobotServer::authenticate(const nlohmann::json& j) {
 
 void RobotServer::tick() {
     const bool wasRunning = robot_.status().running;
-    // Simulated time advances to each decision boundary exactly, so the readings a host
-    // decides on are taken at the whole periods an episode decides at, whatever the tick.
+    // Simulated time advances to each decision boundary (and odometry boundary) exactly, so
+    // the readings a host decides on are taken at the whole periods an episode decides at,
+    // and the odometry keeps its rate, whatever the tick.
+    const double odomPeriod = odomRate_ > 0 ? 1.0 / odomRate_ : 1e9;
     double left = timeScale_ * kTickMs / 1000.0;
-    bool odomSent = false;
     while (left > 1e-12) {
-        const double step = std::min(left, task_.decisionPeriod - sinceSensors_);
+        const double step =
+            std::min({left, task_.decisionPeriod - sinceSensors_, odomPeriod - sinceOdom_});
         robot_.advance(step);
         clock_ += step;
         sinceSensors_ += step;
+        sinceOdom_ += step;
         left -= step;
+        const bool odomDue = sinceOdom_ >= odomPeriod - 1e-9;
+        if (odomDue) sinceOdom_ = 0;
         if (sinceSensors_ >= task_.decisionPeriod - 1e-9) {
             sinceSensors_ = 0;
             publishSensors(true);
-            odomSent = true;
+        } else if (odomDue) {
+            publishOdometry();
         }
-    }
-    sinceOdom_ += timeScale_ * kTickMs / 1000.0;
-    if (odomRate_ > 0 && sinceOdom_ >= 1.0 / odomRate_ - 1e-9) {
-        sinceOdom_ = std::fmod(sinceOdom_ + 1e-9, 1.0 / odomRate_);
-        if (!odomSent) publishOdometry();
     }
     if (wasRunning && !robot_.status().running)
         emit logLine(QString("trial ended: %1 after %2 steps")

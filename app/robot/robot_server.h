@@ -40,7 +40,7 @@ public:
     const core::robot::Topics& topics() const { return topics_; }
     /// The topic names it serves (`--topic`); set before clients connect.
     void setTopics(const core::robot::Topics& topics) { topics_ = topics; }
-    /// Odometry messages per simulated second (`--odom-rate`, default 10); at most one per tick.
+    /// Odometry messages per simulated second (`--odom-rate`, default 10).
     void setOdometryRate(double hz) { odomRate_ = hz; }
     double odometryRate() const { return odomRate_; }
     /// The layout `/cmd_vel` drives on outside trials (`--layout`), robot at the start.

@@ -43,6 +43,38 @@ after(() => {
   if (daemon) daemon.kill('SIGTERM');
 });
 
+test('a teleop client drives the base with no trial, and /odom comes at 10 Hz', async () => {
+  let odom = null;
+  let odomCount = 0;
+  let sonarCount = 0;
+  const odomTopic = new ROSLIB.Topic({ ros, name: '/odom', messageType: 'nav_msgs/Odometry' });
+  const sonarTopic = new ROSLIB.Topic({ ros, name: '/sonar', messageType: 'sensor_msgs/LaserScan' });
+  const onOdom = (m) => { odom = m; odomCount += 1; };
+  const onSonar = () => { sonarCount += 1; };
+  odomTopic.subscribe(onOdom);
+  sonarTopic.subscribe(onSonar);
+  const cmd = new ROSLIB.Topic({ ros, name: '/cmd_vel', messageType: 'geometry_msgs/Twist' });
+  cmd.advertise();
+  await sleep(500);
+  assert.ok(odom, 'odometry arrives with no trial');
+  const x0 = odom.pose.pose.position.x;
+  odomCount = 0;
+  sonarCount = 0;
+  const drive = setInterval(() => cmd.publish(new ROSLIB.Message({ linear: { x: 0.1, y: 0, z: 0 }, angular: { x: 0, y: 0, z: 0 } })), 50);
+  await sleep(1000); // 4 s simulated
+  clearInterval(drive);
+  const moved = odom.pose.pose.position.x - x0;
+  assert.ok(moved > 0.2 && moved < 0.6, 'moved about 4 s x 0.1 m/s without a trial: ' + moved);
+  // 4 simulated seconds: 40 odometry messages at 10 Hz, 4 sonar rings at the decision rate.
+  assert.ok(odomCount >= 34 && odomCount <= 46, '/odom at 10 Hz: ' + odomCount + ' in 4 s');
+  assert.ok(sonarCount >= 3 && sonarCount <= 5, '/sonar once a decision: ' + sonarCount);
+  assert.ok(odom.header && odom.header.stamp && typeof odom.header.stamp.sec === 'number', 'stamped');
+  await sleep(600); // the watchdog
+  assert.strictEqual(odom.twist.twist.linear.x, 0, 'wheels stopped by the watchdog');
+  odomTopic.unsubscribe(onOdom);
+  sonarTopic.unsubscribe(onSonar);
+});
+
 test('odometry moves under /cmd_vel, stops by the watchdog, and commands are clamped', async () => {
   const started = await call('/samuel/start_trial', 'samuel/StartTrial', { layout_seed: 12345 });
   assert.strictEqual(started.layout_seed, 12345);
