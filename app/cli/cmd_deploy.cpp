@@ -167,8 +167,9 @@ Action addDeploy(CLI::App& app) {
         QString saved;
         if (!o->out.empty()) {
             QString error;
-            saved = saveDeployRecord(QString::fromStdString(o->out), record, &error);
-            if (saved.isEmpty()) throw std::runtime_error(error.toStdString());
+            saved = newDeployRecordPath(QString::fromStdString(o->out), record.started);
+            if (!writeDeployRecord(saved, record, &error))
+                throw std::runtime_error(error.toStdString());
         }
         if (o->json) {
             nlohmann::json j{{"rules", o->rules},

@@ -3,6 +3,7 @@
 
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QSaveFile>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -49,13 +50,19 @@ void simulateSameLayout(DeployedTrial& trial, const core::RuleSet& rs, const cor
     trial.simulatedSteps = sim.result.steps;
 }
 
-QString saveDeployRecord(const QString& dir, const DeployRecord& r, QString* error) {
-    QDir d(dir);
-    if (!d.mkpath("deploys")) {
-        if (error) *error = "cannot create " + d.filePath("deploys");
-        return {};
+QString newDeployRecordPath(const QString& dir, const QDateTime& started) {
+    const QString base = QDir(dir).filePath("deploys/" + started.toString("yyyyMMdd-HHmmss"));
+    QString path = base + ".json";
+    for (int k = 2; QFile::exists(path); ++k) path = base + QString("-%1.json").arg(k);
+    return path;
+}
+
+bool writeDeployRecord(const QString& path, const DeployRecord& r, QString* error) {
+    const QString folder = QFileInfo(path).absolutePath();
+    if (!QDir().mkpath(folder)) {
+        if (error) *error = "cannot create " + folder;
+        return false;
     }
-    const QString path = d.filePath("deploys/" + r.started.toString("yyyyMMdd-HHmmss") + ".json");
     using nlohmann::json;
     const DeployTally t = r.tally();
     json per = json::array();
@@ -91,9 +98,9 @@ QString saveDeployRecord(const QString& dir, const DeployRecord& r, QString* err
     if (!f.open(QIODevice::WriteOnly) || f.write(text.data(), qint64(text.size())) < 0 ||
         !f.commit()) {
         if (error) *error = "cannot write " + path + ": " + f.errorString();
-        return {};
+        return false;
     }
-    return path;
+    return true;
 }
 
 QString tallyWithInterval(int successes, int trials) {

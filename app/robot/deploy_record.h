@@ -55,9 +55,11 @@ struct DeployRecord {
 void simulateSameLayout(DeployedTrial& trial, const core::RuleSet& rs, const core::Task& task,
                         const core::Profile& profile, std::uint64_t masterSeed);
 
-/// Writes `record` as DIR/deploys/YYYYMMDD-HHMMSS.json (the series' start, local time);
-/// returns the path, or empty with the reason in `error`.
-QString saveDeployRecord(const QString& dir, const DeployRecord& record, QString* error);
+/// A new file for a deploy in `dir`: DIR/deploys/YYYYMMDD-HHMMSS.json (the series' start,
+/// local time), with -2, -3 … when a deploy of the same second is there already.
+QString newDeployRecordPath(const QString& dir, const QDateTime& started);
+/// Writes `record` to `path` (creating its directory); false with the reason in `error`.
+bool writeDeployRecord(const QString& path, const DeployRecord& record, QString* error);
 
 /// "k / n" with its Wilson 95 % interval in percent, e.g. "3 / 4 (30–95 %)"; "0 / 0" alone.
 QString tallyWithInterval(int successes, int trials);

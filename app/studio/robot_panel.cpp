@@ -378,14 +378,16 @@ void RobotPanel::endSeries() {
 
 void RobotPanel::saveSeries() {
     if (runDir_.isEmpty()) return;
+    // One file per series: chosen at its first save, rewritten when it is resumed.
+    const bool first = lastFile_.isEmpty();
+    if (first) lastFile_ = newDeployRecordPath(runDir_, series_.started);
     QString error;
-    const QString path = saveDeployRecord(runDir_, series_, &error);
-    if (path.isEmpty()) {
+    if (!writeDeployRecord(lastFile_, series_, &error)) {
         addLog("⚠ Deploy not saved: " + error);
+        lastFile_.clear();
         return;
     }
-    if (path != lastFile_) addLog("Saved as " + QDir(runDir_).relativeFilePath(path));
-    lastFile_ = path;
+    if (first) addLog("Saved as " + QDir(runDir_).relativeFilePath(lastFile_));
 }
 
 void RobotPanel::addLog(const QString& line) {

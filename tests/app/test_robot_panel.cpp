@@ -1,6 +1,7 @@
 // The connection panel against an in-process samuel-robotd server: connect, deploy three
 // trials with a tally, and Stop in the middle of a trial.
 #include <QCheckBox>
+#include <QDir>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
@@ -182,6 +183,8 @@ private slots:
             QVERIFY(!t.at("simulated_outcome").get<std::string>().empty());
         }
         QCOMPARE(k.at("simulated_tally").at("trials").get<int>(), 2);
+        // Two deploys, two files (even within one second).
+        QCOMPARE(QDir(run.path() + "/deploys").entryList({"*.json"}, QDir::Files).size(), 2);
         QCOMPARE(QString("%1 / 2").arg(k.at("simulated_tally").at("successes").get<int>()),
                  panel.simulatedTally());
         // Nowhere to save: nothing saved, nothing said.
