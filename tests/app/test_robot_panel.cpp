@@ -226,6 +226,14 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(panel.client()->trialRunning(), 3000);
         QTest::qWait(150);
         const int completed = int(trial.count());
+        QVERIFY2(panel.stateText().contains(QString("trial %1 of 15 running").arg(completed + 1)),
+                 qPrintable(panel.stateText()));
+        if (const QByteArray shot = qgetenv("SAMUEL_SCREENSHOT_RUNNING"); !shot.isEmpty()) {
+            panel.resize(330, 700);
+            panel.show();
+            QTest::qWait(50);
+            panel.grab().save(QString::fromLocal8Bit(shot));
+        }
         server.reset();  // the robot goes away mid-trial
         QTRY_VERIFY_WITH_TIMEOUT(!panel.client()->isConnected(), 5000);
         QTest::qWait(100);
