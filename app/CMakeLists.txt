@@ -28,6 +28,7 @@ if(SAMUEL_WITH_QT)
     studio/instruments_panel.cpp
     studio/rule_editor_window.cpp
     studio/robot_panel.cpp
+    studio/robot_panel_series.cpp
     studio/test_drive_panel.cpp
     studio/seed_composer.cpp
     studio/rule_reference_dialog.cpp

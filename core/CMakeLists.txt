@@ -32,6 +32,7 @@ add_library(samuel_core STATIC
   sim/episode.cpp
   sim/baselines.cpp
   robot/messages.cpp
+  robot/topics.cpp
   robot/stand_in.cpp
   reference/mlp_policy.cpp
   reference/reference_learner.cpp

@@ -3,6 +3,7 @@ samuel_add_test(test_learning_curve_chart test_learning_curve_chart.cpp samuel_a
 samuel_add_test(test_instruments_panel test_instruments_panel.cpp samuel_app)
 samuel_add_test(test_rule_editor_window test_rule_editor_window.cpp samuel_app)
 samuel_add_test(test_robot_panel test_robot_panel.cpp samuel_app)
+samuel_add_test(test_robot_link test_robot_link.cpp samuel_app)
 samuel_add_test(test_compare_learners test_compare_learners.cpp samuel_app)
 samuel_add_test(test_experiment_dialog test_experiment_dialog.cpp samuel_app)
 samuel_add_test(test_studio_resume test_studio_resume.cpp samuel_app)

@@ -9,7 +9,6 @@
 #include <QSettings>
 #include <QSignalSpy>
 #include <QTemporaryDir>
-#include <QWebSocket>
 #include <QtTest>
 #include <nlohmann/json.hpp>
 
@@ -113,9 +112,8 @@ private slots:
         panel.stopRobot();
     }
 
-    // Issue 25: the panel says what Deploy sends, sends exactly that, and with no champion
-    // deploys nothing. Every deploy is saved in the run directory, the simulation's tally on
-    // the same layouts beside the robot's.
+    // Issue 25: the panel says what Deploy sends, sends exactly that, and nothing without a
+    // champion. Every deploy is saved in the run directory; the simulation's tally beside.
     void deploySendsWhatItSays() {
         const core::Task task;
         app::RobotServer server(task, core::loadProfile("paper"), 25.0);
@@ -193,19 +191,12 @@ private slots:
         panel.deploy(1);
         panel.stopRobot();
         QVERIFY(!logText(panel, lines).contains("Saved"));
-        // SAMUEL_SCREENSHOT_NARROW=FILE: the panel at a narrow dock's width.
-        if (const QByteArray shot = qgetenv("SAMUEL_SCREENSHOT_NARROW"); !shot.isEmpty()) {
-            panel.resize(330, 700);
-            panel.show();
-            QTest::qWait(50);
-            panel.grab().save(QString::fromLocal8Bit(shot));
-        }
+        narrowShot(panel, "SAMUEL_SCREENSHOT_NARROW");
     }
 
-    // Issue 25: the robot goes away in the middle of a series. The series ends at once and
-    // says so, the cut trial counts as interrupted (not as a failure), nothing claims a trial
-    // runs, and after reconnecting the rest of the series can be resumed; STOP with nothing
-    // running logs no trial.
+    // Issue 25: the robot goes away mid-series. The series ends at once and says so, the cut
+    // trial counts as interrupted (not failed), nothing claims a trial runs, after reconnecting
+    // the rest can be resumed; STOP with nothing running logs no trial.
     void lostConnectionAbortsAndResumes() {
         const core::Task task;
         auto server = std::make_unique<app::RobotServer>(task, core::loadProfile("paper"), 25.0);
@@ -228,12 +219,7 @@ private slots:
         const int completed = int(trial.count());
         QVERIFY2(panel.stateText().contains(QString("trial %1 of 15 running").arg(completed + 1)),
                  qPrintable(panel.stateText()));
-        if (const QByteArray shot = qgetenv("SAMUEL_SCREENSHOT_RUNNING"); !shot.isEmpty()) {
-            panel.resize(330, 700);
-            panel.show();
-            QTest::qWait(50);
-            panel.grab().save(QString::fromLocal8Bit(shot));
-        }
+        narrowShot(panel, "SAMUEL_SCREENSHOT_RUNNING");
         server.reset();  // the robot goes away mid-trial
         QTRY_VERIFY_WITH_TIMEOUT(!panel.client()->isConnected(), 5000);
         QTest::qWait(100);
@@ -241,31 +227,24 @@ private slots:
         QVERIFY2(!panel.stateText().contains("running"), qPrintable(panel.stateText()));
         const QString lost =
             QString("Connection lost during trial %1 of 15: series aborted").arg(completed + 1);
-        QVERIFY2(logHas(panel, lost), qPrintable(logText(panel)));
+        QVERIFY2(logText(panel).contains(lost), qPrintable(logText(panel)));
         QVERIFY2(panel.tally().contains(QString("%1 completed, 1 interrupted, %2 not run")
                                             .arg(completed)
                                             .arg(15 - completed - 1)),
                  qPrintable(panel.tally()));
         // Disconnected: no live readings on show.
-        auto* sensors = panel.findChild<QLabel*>("sensors");
-        QVERIFY(sensors);
-        QVERIFY2(!sensors->isEnabled() || sensors->text() == "—", qPrintable(sensors->text()));
+        const QLabel* sensors = panel.findChild<QLabel*>("sensors");
+        QVERIFY(sensors && sensors->text() == "—");
         QVERIFY(!panel.roomView()->snapshot().hasRobot);
-        if (const QByteArray shot = qgetenv("SAMUEL_SCREENSHOT_LOST"); !shot.isEmpty()) {
-            panel.resize(330, 700);
-            panel.show();
-            QTest::qWait(50);
-            panel.grab().save(QString::fromLocal8Bit(shot));
-        }
+        narrowShot(panel, "SAMUEL_SCREENSHOT_LOST");
         // The robot is back: connect, and the rest of the series may be resumed.
         server = std::make_unique<app::RobotServer>(task, core::loadProfile("paper"), 25.0);
         QVERIFY2(server->listen(QHostAddress::LocalHost, port, &error), qPrintable(error));
         panel.connectToRobot();
         QVERIFY(connected.wait(5000));
         QVERIFY2(!panel.stateText().contains("running"), qPrintable(panel.stateText()));
-        QPushButton* deploy = button(panel, "Deploy");
         QPushButton* resume = button(panel, "Resume series");
-        QVERIFY(deploy && deploy->isEnabled());
+        QVERIFY(button(panel, "Deploy")->isEnabled());
         QVERIFY(resume && resume->isEnabled() && !resume->isHidden());
         // STOP with nothing running: no phantom trial in the log.
         const int lines = logLines(panel);
@@ -278,91 +257,22 @@ private slots:
         panel.stopRobot();
     }
 
-    // Issue 25: deploy timeouts were reported after 78, 79 and 81 decisions. The robot's trial
-    // lasts exactly the task's 80 decision periods whatever the server's tick, readings from
-    // before the start or after the end are not decided on, and readings lost on the link
-    // (the reality profile loses 2 %) are counted as missed, not as a shorter trial.
-    void deployTimeoutIsExactlyTheTasksDecisions() {
-        const core::Task task;
-        // The paper profile at 0.4 s ticks (0.4 does not divide a period in binary), then the
-        // reality profile's lossy, delayed link.
-        for (const auto& [profile, scale, trials] :
-             {std::tuple{"paper", 20.0, 1}, std::tuple{"reality", 25.0, 2}}) {
-            app::RobotServer server(task, core::loadProfile(profile), scale);
-            QString error;
-            QVERIFY2(server.listen(QHostAddress::LocalHost, 0, &error), qPrintable(error));
-            app::RobotClient client(task);
-            QSignalSpy connected(&client, &app::RobotClient::connected);
-            QSignalSpy finished(&client, &app::RobotClient::trialFinished);
-            client.connectTo(QUrl(QString("ws://127.0.0.1:%1").arg(server.port())));
-            QVERIFY(connected.wait(5000));
-            const core::RuleSet still =
-                core::parseRuleSet("ruleset \"still\"\nIF range > 0 THEN speed = 0 AND turn = 0\n")
-                    .ruleSet;
-            for (int t = 0; t < trials; ++t) {
-                QVERIFY(client.runTrial(still, layoutOfTrial(t)));
-                QVERIFY(finished.wait(20000));
-                const auto r = finished.last().at(0).value<app::RobotTrial>();
-                QCOMPARE(QString::fromStdString(r.outcome), QString("timeout"));
-                QCOMPARE(r.decisions, task.maxSteps);
-                if (QString(profile) == "paper") QCOMPARE(r.missed, 0);
-                QVERIFY2(r.missed <= 8, qPrintable(QString::number(r.missed)));
-            }
-        }
-    }
-
-    // Issue 25 (minor): a generic ROS client sees /odom at 10 Hz and the rings once per
-    // decision, and /cmd_vel drives the base outside trials, watchdog and all.
-    void serverOdometryRateAndFreeDrive() {
-        const core::Task task;
-        app::RobotServer server(task, core::loadProfile("paper"), 1.0);  // real time
-        server.setFreeDriveLayout(7);
-        QString error;
-        QVERIFY2(server.listen(QHostAddress::LocalHost, 0, &error), qPrintable(error));
-        QWebSocket ws;
-        int odom = 0, sonar = 0;
-        QObject::connect(&ws, &QWebSocket::textMessageReceived, [&](const QString& text) {
-            const auto f = core::robot::decodeFrame(text.toStdString());
-            if (!f.ok() || f.value->op != "publish") return;
-            odom += f.value->topic == "/odom";
-            sonar += f.value->topic == "/sonar";
-            if (f.value->topic == "/odom") QVERIFY(core::robot::stampOf(f.value->msg).has_value());
-        });
-        QSignalSpy open(&ws, &QWebSocket::connected);
-        ws.open(QUrl(QString("ws://127.0.0.1:%1").arg(server.port())));
-        QVERIFY(open.wait(5000));
-        for (const char* t : {"/odom", "/sonar"})
-            ws.sendTextMessage(QString::fromStdString(core::robot::subscribeFrame(t, "").dump()));
-        // Drive with no trial: 2 in/s for 2 s of commands at 20 Hz.
-        const double x0 = server.robot().odometry().pose.x;
-        QElapsedTimer clock;
-        clock.start();
-        while (clock.elapsed() < 2000) {
-            ws.sendTextMessage(QString::fromStdString(
-                core::robot::publishFrame("/cmd_vel", core::robot::twistMessage({2, 0}, task))
-                    .dump()));
-            QTest::qWait(50);
-        }
-        QVERIFY(!server.robot().status().running);
-        const double moved = server.robot().odometry().pose.x - x0;
-        QVERIFY2(moved > 2.5 && moved < 5, qPrintable(QString::number(moved)));
-        QVERIFY2(odom >= 15 && odom <= 23, qPrintable(QString::number(odom)));
-        QVERIFY2(sonar >= 1 && sonar <= 3, qPrintable(QString::number(sonar)));
-        // Commands stop: the watchdog stops the wheels.
-        QTest::qWait(700);
-        QCOMPARE(server.robot().applied().speed, 0.0);
-    }
-
 private:
+    // ENV=FILE keeps a picture of the panel at a narrow dock's width (330 px).
+    static void narrowShot(app::RobotPanel& panel, const char* env) {
+        const QByteArray shot = qgetenv(env);
+        if (shot.isEmpty()) return;
+        panel.resize(330, 700);
+        panel.show();
+        QTest::qWait(50);
+        panel.grab().save(QString::fromLocal8Bit(shot));
+    }
     static QListWidget* log(const app::RobotPanel& p) { return p.findChild<QListWidget*>(); }
     static int logLines(const app::RobotPanel& p) { return log(p)->count(); }
     static QString logText(const app::RobotPanel& p, int from = 0) {
         QStringList l;
         for (int i = from; i < log(p)->count(); ++i) l << log(p)->item(i)->text();
         return l.join("\n");
-    }
-    static bool logHas(const app::RobotPanel& p, const QString& s) {
-        return logText(p).contains(s);
     }
     static QPushButton* button(const app::RobotPanel& p, const QString& startsWith) {
         for (QPushButton* b : p.findChildren<QPushButton*>())
