@@ -84,7 +84,9 @@ EpisodePlayer::EpisodePlayer(QWidget* parent) : QWidget(parent) {
     watchBox_ = new QComboBox;
     for (const WatchTarget::Choice& c : WatchTarget::choices()) watchBox_->addItem(c.label);
     seedBox_ = new QSpinBox;
-    seedBox_->setRange(0, 999999);
+    // Counted from 1, as rules and test-drive trials are; trial n plays the stream's layout
+    // n - 1.
+    seedBox_->setRange(1, 999999);
     seedBox_->setPrefix("trial ");
     seedBox_->setToolTip("Trial number; the layout seed is shown below the outcome");
     auto* newTrial = new QToolButton;
@@ -174,7 +176,7 @@ void EpisodePlayer::setExperiment(const core::Experiment& e) {
 
 void EpisodePlayer::watch(const core::RuleSet& rs, const QString& who, std::uint64_t trial) {
     QSignalBlocker block(seedBox_);
-    seedBox_->setValue(int(trial));
+    seedBox_->setValue(int(trial) + 1);
     watch(rs, who);
 }
 
@@ -225,7 +227,7 @@ void EpisodePlayer::watchPolicy(const core::MlpPolicy& policy, const QString& wh
 void EpisodePlayer::rerun() {
     const bool playing = bar_->running();
     const core::TrialSeeds seeds = core::trialSeeds(experiment_.masterSeed, core::Stream::User,
-                                                    {std::uint64_t(seedBox_->value())});
+                                                    {std::uint64_t(seedBox_->value() - 1)});
     trace_ = core::Trace{};
     if (policy_) {
         core::PolicyController controller(*policy_);

@@ -20,6 +20,7 @@
 #include <QProgressBar>
 #include <QScreen>
 #include <QSettings>
+#include <QShortcut>
 #include <QSplitter>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -74,6 +75,7 @@ MainWindow::MainWindow(QWidget* parent)
         wasActive_ = active;
         updateActions();
         showEndedState();
+        updateDeployable();  // its file is named once the run's files are complete
         composer_->setEditable(!controller_->isActive());
         player_->setAutoPlay(controller_->isActive());
     });
@@ -205,17 +207,8 @@ void MainWindow::buildLayout() {
     setCentralWidget(main);
 
     // The robot: connect, deploy the champion, tally, stop (docs/robot-protocol.md).
-    robot_ = new RobotPanel(experiment_.task, [this]() -> std::pair<core::RuleSet, QString> {
-        if (haveUpdate_ && last_.champion.generation >= 0)
-            return {last_.champion.rules,
-                    QString("the champion of generation %1").arg(last_.champion.generation)};
-        if (!experiment_.seedFiles.empty())
-            return {
-                core::loadRuleSet(experiment_.seedFiles.front()),
-                "the seed " +
-                    QFileInfo(QString::fromStdString(experiment_.seedFiles.front())).fileName()};
-        return {core::RuleSet{}, "an empty rule set"};
-    });
+    // It deploys what updateDeployable() names: the champion on show, or nothing.
+    robot_ = new RobotPanel(experiment_.task);
     connect(robot_, &RobotPanel::useLatency, this, [this](double s) {
         core::Experiment e = experiment_;
         e.trainingProfile.delay = std::min(s, 0.9);
@@ -240,8 +233,20 @@ void MainWindow::buildLayout() {
         if (on) placeRobotPanel();
         robotDock_->setVisible(on);
     });
-    connect(dock, &QDockWidget::visibilityChanged, this,
-            [this](bool) { robotDockAct_->setChecked(robotDock_->isVisible()); });
+    // Esc stops the robot from anywhere in the window. The panel's own Esc serves while it
+    // is docked and shown (two in one window would cancel each other); this one otherwise,
+    // e.g. while the panel floats in a window of its own or is hidden mid-deploy.
+    auto* esc = new QShortcut(QKeySequence(Qt::Key_Escape), this);
+    esc->setContext(Qt::WindowShortcut);
+    connect(esc, &QShortcut::activated, robot_, &RobotPanel::stopRobot);
+    auto escWhere = [this, esc] {
+        esc->setEnabled(!(robotDock_->isVisible() && !robotDock_->isFloating()));
+    };
+    connect(dock, &QDockWidget::topLevelChanged, this, escWhere);
+    connect(dock, &QDockWidget::visibilityChanged, this, [this, escWhere](bool) {
+        robotDockAct_->setChecked(robotDock_->isVisible());
+        escWhere();
+    });
     if (viewMenu_) viewMenu_->addAction(robotDockAct_);
 
     generationLabel_ = new QLabel("Ready");

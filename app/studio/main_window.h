@@ -5,6 +5,7 @@
 #include <QMainWindow>
 #include <QString>
 #include <functional>
+#include <optional>
 
 #include "app/studio/background_thread.h"
 #include "app/studio/learner_controller.h"
@@ -28,6 +29,7 @@ class RobotPanel;
 class SeedComposer;
 class RuleEditorWindow;
 struct PastRun;
+struct Deployable;
 
 /// The application window. GUI thread only.
 class MainWindow : public QMainWindow {
@@ -135,6 +137,7 @@ private:
     void showEndedState();
     // The robot panel's rule set to deploy: the champion on show, or nothing.
     void updateDeployable();
+    std::optional<Deployable> deployableChampion() const;
     void onResumed(const ResumedRun& r);
     void addRecent(const QString& path);
     void rebuildRecentMenu();

@@ -201,6 +201,7 @@ void MainWindow::setExperiment(const core::Experiment& e, const QString& path) {
     population_->setPopulation({}, 0);
     instruments_->clear();
     haveUpdate_ = false;
+    updateDeployable();  // nothing until this experiment has a champion
     watchingBaseline_ = false;
     player_->setWatchChoice(WatchTarget{});  // the seed on show until the champion exists
     player_->setExperiment(e);

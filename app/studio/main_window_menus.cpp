@@ -45,6 +45,7 @@
 #include "app/studio/rule_editor_window.h"
 #include "app/studio/rule_reference_dialog.h"
 #include "app/studio/seed_composer.h"
+#include "app/studio/user_guide_window.h"
 #include "core/resources.h"
 #include "core/rules/rule_text.h"
 #include "simview/room_view.h"
@@ -212,33 +213,25 @@ void MainWindow::buildActions() {
         d->setAttribute(Qt::WA_DeleteOnClose);
         d->show();
     });
-    help->addAction("&User guide", this, [this] {
-        // Installed: share/doc/samuel-studio; from a build tree: the repository's docs/.
-        const std::filesystem::path res = core::resourceDir();
-        std::filesystem::path guide = res.parent_path() / "doc" / "samuel-studio" / "user-guide.md";
-        if (!std::filesystem::exists(guide)) guide = res.parent_path() / "docs" / "user-guide.md";
-        if (!std::filesystem::exists(guide) ||
-            !QDesktopServices::openUrl(QUrl::fromLocalFile(QString::fromStdString(guide.string()))))
-            QMessageBox::information(
-                this, "User guide",
-                "The user guide is docs/user-guide.md in the source tree, "
-                "or /usr/share/doc/samuel-studio/user-guide.md when installed" +
-                    QString(std::filesystem::exists(guide)
-                                ? " (no program here opens it)."
-                                : "; it was not found on this machine."));
-    });
+    // Inside the application: no browser or viewer needed (docs/user-guide.md, rendered).
+    help->addAction("&User guide", this, [this] { UserGuideWindow::showFor(this); });
     help->addAction("&Keyboard shortcuts", this, [this] {
         // Listed from the menus themselves, so the list is never out of date.
         QString rows;
+        auto row = [&rows](const QString& what, const QKeySequence& keys) {
+            rows += QString("<tr><td>%1</td><td>&nbsp;&nbsp;<b>%2</b></td></tr>")
+                        .arg(what.toHtmlEscaped(), keys.toString(QKeySequence::NativeText));
+        };
         for (QAction* menuAction : menuBar()->actions()) {
             const QMenu* m = menuAction->menu();
             if (!m) continue;
             for (QAction* a : m->actions())
                 if (!a->shortcut().isEmpty())
-                    rows += QString("<tr><td>%1 → %2</td><td>&nbsp;&nbsp;<b>%3</b></td></tr>")
-                                .arg(menuAction->text().remove('&'), a->text().remove('&'),
-                                     a->shortcut().toString(QKeySequence::NativeText));
+                    row(menuAction->text().remove('&') + " → " + a->text().remove('&'),
+                        a->shortcut());
         }
+        row("Robot panel: STOP the robot (anywhere in the window)", QKeySequence(Qt::Key_Escape));
+        for (const auto& [what, keys] : RuleEditorWindow::shortcutList()) row(what, keys);
         QMessageBox box(this);
         box.setWindowTitle("Keyboard shortcuts");
         box.setTextFormat(Qt::RichText);

@@ -1,6 +1,7 @@
 // The main window's robot panel: where it goes on the screen, what it deploys.
 #include <QAction>
 #include <QDockWidget>
+#include <QFileInfo>
 #include <QPainter>
 #include <QScreen>
 #include <QStatusBar>
@@ -64,6 +65,25 @@ void MainWindow::deployFromEditor(const core::RuleSet& rs, const QString& name) 
         return;
     }
     robot_->deployRuleSet(rs, name, 1);
+}
+
+std::optional<Deployable> MainWindow::deployableChampion() const {
+    if (!haveUpdate_ || last_.champion.generation < 0) return std::nullopt;
+    Deployable d;
+    d.rules = last_.champion.rules;
+    d.generation = last_.champion.generation;
+    d.simulatedSuccess = last_.champion.successRate;
+    d.simulatedTrials = experiment_.protocol.finalTrials;
+    d.name = QString("champion of generation %1").arg(d.generation);
+    // The file only once nothing runs: a live run writes champion.rules at intervals, so
+    // the file may still hold an earlier champion.
+    const QString file = runDir_ + "/champion.rules";
+    if (showingPastRun() && !runDir_.isEmpty() && QFileInfo::exists(file)) d.file = file;
+    return d;
+}
+
+void MainWindow::updateDeployable() {
+    robot_->setDeployable(deployableChampion());
 }
 
 }  // namespace samuel::app

@@ -138,6 +138,7 @@ void MainWindow::showPastRun(const PastRun& p, bool thenContinue) {
     progress_->setRange(0, p.run.experiment.ga.generations + 1);
     progress_->setValue(p.run.generation);
     showRunDir(p.dir);
+    updateDeployable();  // now that the run on show is this one, with its files
     showEndedState();
     timeLabel_->setText(
         p.run.elapsedSeconds > 0 ? QString("ran %1").arg(clock(p.run.elapsedSeconds)) : QString());
@@ -150,10 +151,6 @@ void MainWindow::showPastRun(const PastRun& p, bool thenContinue) {
     updateActions();
     emit runShown(p.dir);
     if (thenContinue && !p.run.finished) resumeRun(p.dir);
-}
-
-void MainWindow::updateDeployable() {
-    // Wired to the robot panel's rule set to deploy (below, with the panel's API).
 }
 
 void MainWindow::showEndedState() {
@@ -210,7 +207,7 @@ void MainWindow::onGeneration(const GenerationUpdate& u) {
     showGeneration(u);
     if (u.champion.generation >= 0 && u.champion.generation != lastDeployedChampion_) {
         lastDeployedChampion_ = u.champion.generation;
-        robot_->championChanged(u.champion.rules, u.champion.generation);
+        if (const auto d = deployableChampion()) robot_->championChanged(*d);
     }
     generationLabel_->setText(
         QString("Generation %1 / %2").arg(u.record.generation).arg(u.generations));
@@ -346,6 +343,7 @@ QString MainWindow::defaultRunDir() const {
 void MainWindow::showRunDir(const QString& dir) {
     runDir_ = dir;
     if (dir.isEmpty()) {
+        robot_->setRunDirectory({});
         runLink_->clear();
         runLink_->setToolTip({});
         return;
@@ -354,6 +352,7 @@ void MainWindow::showRunDir(const QString& dir) {
     runLink_->setText(QString("<a href=\"%1\">%2</a>")
                           .arg(QUrl::fromLocalFile(dir).toString(), QFileInfo(dir).fileName()));
     runLink_->setToolTip("Open the run directory " + QDir::toNativeSeparators(dir));
+    robot_->setRunDirectory(dir);  // deploys are saved with the run
 }
 
 }  // namespace samuel::app

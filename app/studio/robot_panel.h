@@ -44,12 +44,6 @@ class RobotPanel : public QWidget {
     Q_OBJECT
 public:
     explicit RobotPanel(const core::Task& task, QWidget* parent = nullptr);
-    /// Transitional, until the main window calls setDeployable(): the source is ignored (it
-    /// fell back to a seed), so Deploy sends only what setDeployable() or championChanged()
-    /// named.
-    RobotPanel(const core::Task& task, const std::function<std::pair<core::RuleSet, QString>()>&,
-               QWidget* parent = nullptr)
-        : RobotPanel(task, parent) {}
     ~RobotPanel() override;
 
     void setUrl(const QString& url);
@@ -75,10 +69,6 @@ public:
     /// A new champion: it becomes the deployable, and with "Deploy each new champion" on and
     /// the robot idle it runs one trial.
     void championChanged(const Deployable& champion);
-    /// Transitional form of championChanged(): the champion of `generation`, nothing more known.
-    void championChanged(const core::RuleSet& rs, int generation) {
-        championChanged(Deployable{rs, {}, {}, generation, -1, 0});
-    }
     /// Runs the trials a lost link left of the last series, on the layouts they would have had.
     void resumeSeries();
     /// True when a series was cut short and trials of it remain.

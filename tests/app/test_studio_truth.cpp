@@ -21,6 +21,7 @@
 #include "app/studio/learning_curve_chart.h"
 #include "app/studio/main_window.h"
 #include "app/studio/population_model.h"
+#include "app/studio/robot_panel.h"
 #include "app/studio/rule_editor_window.h"
 #include "core/learn/run_directory.h"
 #include "core/resources.h"
@@ -96,6 +97,14 @@ private slots:
         for (QLabel* l : w.player()->findChildren<QLabel*>())
             watchingChampion |= l->text().startsWith("Champion from generation");
         QVERIFY2(watchingChampion, "the room view plays the champion");
+        // And it is what Deploy sends, named with its file, generation and simulated score.
+        const auto& d = w.robotPanel()->deployable();
+        QVERIFY2(d.has_value(), "a past run's champion is deployable");
+        QCOMPARE(core::printRuleSet(d->rules), core::printRuleSet(champion));
+        QCOMPARE(QFileInfo(d->file).fileName(), QString("champion.rules"));
+        QVERIFY2(
+            w.robotPanel()->deployableText().contains(QString("generation %1").arg(d->generation)),
+            qPrintable(w.robotPanel()->deployableText()));
         QAction* edit = nullptr;
         for (QAction* a : w.findChildren<QAction*>())
             if (a->text().remove('&') == "Open the champion in the editor") edit = a;
@@ -113,6 +122,13 @@ private slots:
         // A finished run has nothing to continue.
         QAction* cont = w.findChild<QAction*>("continueRunAction");
         QVERIFY(cont && !cont->isEnabled());
+    }
+
+    void withoutAChampionNothingIsDeployed() {
+        app::MainWindow w;  // the paper's experiment, no run yet
+        QVERIFY(!w.robotPanel()->deployable().has_value());
+        QVERIFY2(w.robotPanel()->deployableText().contains("Nothing to deploy"),
+                 qPrintable(w.robotPanel()->deployableText()));
     }
 
     void aStoppedRunSaysSoAndContinuesOnRequest() {
