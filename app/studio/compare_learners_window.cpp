@@ -176,7 +176,12 @@ void CompareLearnersWindow::redraw() {
         auto* lin = new QValueAxis;
         lin->setLabelFormat("%d");
         lin->setTitleText("Generation");
-        lin->setRange(0, hi);
+        // Ticks at round generations (0, 10, 20, …), never 12 or 37.
+        const double step = hi <= 10 ? 1 : hi <= 25 ? 5 : hi <= 100 ? 10 : hi <= 250 ? 25 : 50;
+        lin->setRange(0, std::ceil(hi / step) * step);
+        lin->setTickType(QValueAxis::TicksDynamic);
+        lin->setTickAnchor(0);
+        lin->setTickInterval(step);
         x = lin;
     }
     auto* y = new QValueAxis;

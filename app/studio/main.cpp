@@ -20,6 +20,7 @@
 #include "app/studio/main_window.h"
 #include "app/studio/rule_editor_window.h"
 #include "app/studio/test_drive_panel.h"
+#include "app/studio/user_guide_window.h"
 #include "core/allocator.h"
 
 namespace {
@@ -66,6 +67,8 @@ int main(int argc, char** argv) {
                               "With --run: wait before generation 0 (Run → Start paused for "
                               "this run; the remembered setting does not apply to --run).");
     QCommandLineOption robot("robot", "Show the robot connection panel.");
+    QCommandLineOption guide("guide",
+                             "Open the user guide (with --screenshot: save its window and exit).");
     QCommandLineOption openRun(
         "open", "Show a past run directory, read-only (with --screenshot: save and exit).", "dir");
     QCommandLineOption threads("threads", "Worker threads (0 = all cores).", "n", "0");
@@ -101,8 +104,8 @@ int main(int argc, char** argv) {
                                "dir");
     QCommandLineOption compareAxis(
         "compare-axis", "Compare learners' x axis: episodes or generations.", "axis", "episodes");
-    cli.addOptions({run, out, exitWhenDone, paused, openRun, robot, threads, watch, shot, shotAt,
-                    shotDelay, tab, edit, drive, policy, compare, compareAxis});
+    cli.addOptions({run, out, exitWhenDone, paused, openRun, robot, guide, threads, watch, shot,
+                    shotAt, shotDelay, tab, edit, drive, policy, compare, compareAxis});
     cli.process(app);
     if (cli.isSet(paused) && cli.isSet(exitWhenDone)) {
         std::fprintf(stderr,
@@ -146,6 +149,17 @@ int main(int argc, char** argv) {
     if (!experiment.isEmpty() && !w.openExperiment(experiment)) return 1;
     w.show();
     if (cli.isSet(robot)) w.showRobotPanel();
+    if (cli.isSet(guide)) {
+        QWidget* g = samuel::app::UserGuideWindow::showFor(&w);
+        if (const QString file = cli.value(shot); !file.isEmpty()) {
+            QTimer::singleShot(cli.value(shotDelay).toInt() + 700, g, [g, file] {
+                g->grab().save(file);
+                std::fprintf(stderr, "screenshot saved to %s\n", qPrintable(file));
+                QApplication::exit(0);
+            });
+            return app.exec();
+        }
+    }
     if (!rulesFile.isEmpty()) {
         samuel::app::RuleEditorWindow* ed = w.openRuleEditor(rulesFile);
         if (!ed) {

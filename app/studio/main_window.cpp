@@ -253,7 +253,7 @@ void MainWindow::buildLayout() {
     generationLabel_->setObjectName("generationLabel");
     progress_ = new QProgressBar;
     progress_->setObjectName("runProgress");
-    progress_->setMaximumWidth(240);
+    progress_->setMaximumWidth(130);  // leaves the status line its room at 1024 px
     progress_->setTextVisible(true);
     timeLabel_ = new QLabel;
     runLink_ = new QLabel;

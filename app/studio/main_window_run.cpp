@@ -146,7 +146,7 @@ void MainWindow::showPastRun(const PastRun& p, bool thenContinue) {
         p.championLine.isEmpty()
             ? QString("Opened %1 read-only%2")
                   .arg(p.dir, p.run.finished ? "" : ": Run → Continue this run goes on with it")
-            : "Opened read-only — " + p.championLine,
+            : "Read-only: " + p.championLine,
         0);
     updateActions();
     emit runShown(p.dir);

@@ -1,6 +1,8 @@
 // Compare learners: run directories of SAMUEL and of the reference learner on one chart, by
 // generations or by episodes; export; unreadable directories refused with the reason; and a
 // policy file watched in the main window's room view.
+#include <QChartView>
+#include <QValueAxis>
 #include <QtTest>
 
 #include <QTemporaryDir>
@@ -71,6 +73,15 @@ private slots:
         QCOMPARE(w.runs()[1].curve.back().episodes, 5LL * 5 * 4);
         w.setAxis(app::CompareLearnersWindow::Axis::Generations);
         QCOMPARE(w.pointCount(), 6);
+        // Round ticks on the generation axis: 0, 1, 2, … here (0, 10, 20 … for 50).
+        QValueAxis* gx = nullptr;
+        for (QChartView* v : w.findChildren<QChartView*>())
+            for (QAbstractAxis* a : v->chart()->axes(Qt::Horizontal))
+                if (auto* va = qobject_cast<QValueAxis*>(a)) gx = va;
+        QVERIFY(gx);
+        QCOMPARE(gx->tickType(), QValueAxis::TicksDynamic);
+        QCOMPARE(gx->tickAnchor(), 0.0);
+        QCOMPARE(gx->tickInterval(), 1.0);
         w.removeRun(0);
         QCOMPARE(w.pointCount(), 3);
     }
