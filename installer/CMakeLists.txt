@@ -7,6 +7,7 @@ set(doc_dir share/doc/samuel-studio)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/profiles ${PROJECT_SOURCE_DIR}/resources/seeds
                   ${PROJECT_SOURCE_DIR}/resources/bench
                   ${PROJECT_SOURCE_DIR}/resources/experiments
+                  ${PROJECT_SOURCE_DIR}/resources/expectations
                   ${PROJECT_SOURCE_DIR}/resources/policies
                   ${PROJECT_SOURCE_DIR}/resources/reference
         DESTINATION share/samuel-studio)
