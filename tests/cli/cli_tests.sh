@@ -193,6 +193,22 @@ JSON
     "$samuel" learn --experiment "$tmp/y.experiment.json" --out "$tmp/r2" 2> "$tmp/e2"; [[ $? -ne 0 ]] || fail "accepted broken JSON"
     has "$tmp/e2" "y.experiment.json:"
     exit 0 ;;
+  expectations)
+    # The shipped measurements (resources/expectations) are what the program computes: master
+    # seed 1 of each, run again for ten generations, gives the file's first three points.
+    for name in paper learning tuned; do
+      "$samuel" learn --experiment "$res/experiments/$name.experiment.json" --out "$tmp/$name" \
+        --seed 1 --generations 10 -q > /dev/null 2>&1 || fail "$name: learn failed"
+      python3 - "$tmp/$name/curve.csv" "$res/expectations/$name.json" <<'PY' || fail "$name: resources/expectations/$name.json is stale: python3 scripts/expectations.py $name"
+import csv, json, sys
+got = [(int(r["generation"]), float(r["test200_success_rate"]))
+       for r in csv.DictReader(open(sys.argv[1])) if r["test200_success_rate"]]
+run = next(r for r in json.load(open(sys.argv[2]))["runs"] if r["master_seed"] == 1)
+want = [(p["generation"], p["success_rate"]) for p in run["points"]][:len(got)]
+sys.exit(0 if got == want and len(got) == 3 else print(got, want) or 1)
+PY
+    done
+    exit 0 ;;
   bench)
     "$samuel" bench --quick --json > "$tmp/b.json" || fail "bench failed"
     has "$tmp/b.json" '"sim_decision_steps_per_second"'
