@@ -114,6 +114,10 @@ MainWindow::MainWindow(QWidget* parent)
         if (const QByteArray st = settings.value("splitters/" + sp->objectName()).toByteArray();
             !sp->objectName().isEmpty() && !st.isEmpty())
             sp->restoreState(st);
+        else if (sp->objectName() == "mainSplit")
+            sp->setSizes({11, 9});  // in proportion: the tabs beside the chart need their rows
+        else if (sp->objectName() == "playerSensorsSplit")
+            sp->setSizes({1, 1});  // the sensors scroll; the rule that fired stays in sight
     overlayAct_->setChecked(settings.value("chart/paperOverlay", true).toBool());
     baselinesAct_->setChecked(settings.value("chart/baselines", true).toBool());
     // setChecked emits nothing when the state does not change: apply both explicitly.
