@@ -31,6 +31,7 @@ enum class Stream : std::uint64_t {
     User = 9,
     FreshTest = 10,       ///< the champion's re-test at the end of a run, unseen by any checkpoint
     ReferenceTrain = 11,  ///< the reference learner's training layouts and its CMA-ES seed
+    ProfileDraw = 12,     ///< a trial's draw of a ranged profile, derived from its noise seed
 };
 
 /// Seed derived from a master seed and a path of counters; order matters.

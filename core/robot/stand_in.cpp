@@ -11,7 +11,7 @@ constexpr double kSubStep = 0.1;  // s: fine enough for the profile's contacts a
 }
 
 StandIn::StandIn(const Task& task, const Profile& profile, std::uint64_t noiseSeed)
-    : task_(task), profile_(profile), noise_(noiseSeed) {
+    : task_(task), base_(profile), profile_(profile), noise_(noiseSeed) {
     startTrial(0);
     status_.running = false;  // nothing runs until a trial is asked for
 }
@@ -20,6 +20,8 @@ StandIn::~StandIn() = default;
 
 void StandIn::startTrial(std::uint64_t layoutSeed) {
     layout_ = generateLayout(task_, layoutSeed);
+    world_.reset(), sensors_.reset();  // they hold profile_
+    profile_ = drawProfile(base_, deriveSeed(layoutSeed, Stream::ProfileDraw));
     world_ = std::make_unique<RobotWorld>(task_, layout_, profile_);
     sensors_ = std::make_unique<SensorArray>(task_, layout_, profile_,
                                              profile_.deterministic() ? nullptr : &noise_);

@@ -31,7 +31,8 @@ public:
     StandIn(const Task& task, const Profile& profile, std::uint64_t noiseSeed);
     ~StandIn();
 
-    /// A new trial in the room of `layoutSeed` (as `samuel layout --seed`), robot at the start.
+    /// A new trial in the room of `layoutSeed` (as `samuel layout --seed`), robot at the start;
+    /// a ranged profile is drawn anew for it.
     void startTrial(std::uint64_t layoutSeed);
     /// A velocity command (in/s, °/s), clamped to the task's limits; it feeds the watchdog.
     void command(const Action& a);
@@ -56,7 +57,8 @@ public:
 
 private:
     Task task_;
-    Profile profile_;
+    Profile base_;     // as given, ranges and all
+    Profile profile_;  // this trial's draw of base_
     Rng noise_;
     Layout layout_;
     std::unique_ptr<RobotWorld> world_;

@@ -108,6 +108,12 @@ Drive driveOneDecision(RobotWorld& world, const Task& task, const Profile& profi
     return d;
 }
 
+// The episode's noise stream, when its profile needs one.
+std::optional<Rng> noiseStream(const Profile& p, std::uint64_t seed) {
+    if (p.deterministic() && p.delay == 0) return std::nullopt;
+    return Rng(seed);
+}
+
 void beginTrace(Trace& trace, const Layout& layout, const Task& task) {
     trace.layout = layout;
     trace.steps.clear();
@@ -116,16 +122,19 @@ void beginTrace(Trace& trace, const Layout& layout, const Task& task) {
 
 }  // namespace
 
-EpisodeResult runEpisode(const Task& task, const Profile& profile, const Layout& layout,
+EpisodeResult runEpisode(const Task& task, const Profile& given, const Layout& layout,
                          Controller& controller, std::uint64_t noiseSeed,
                          std::uint64_t controllerSeed, Trace* trace) {
-    std::optional<Rng> noiseRng;
-    if (!profile.deterministic() || profile.delay > 0) noiseRng.emplace(noiseSeed);
+    // A ranged profile is drawn from a stream of its own beside the noise stream, so a fixed
+    // profile's episode draws exactly the numbers it always did.
+    std::optional<Profile> drawn;
+    if (given.ranged()) drawn = drawProfile(given, deriveSeed(noiseSeed, Stream::ProfileDraw));
+    const Profile& profile = drawn ? *drawn : given;
+    std::optional<Rng> noiseRng = noiseStream(profile, noiseSeed);
     Rng* noise = noiseRng ? &*noiseRng : nullptr;
     RobotWorld world(task, layout, profile);
     SensorArray sensors(task, layout, profile, noise);
-    const bool perfectOdometry = profile.slipMax == 0 && profile.turnSlipMax == 0 &&
-                                 profile.odometryDriftSd == 0 && profile.odometryScaleSd == 0;
+    const bool perfectOdometry = profile.perfectOdometry();
     controller.beginEpisode(controllerSeed);
     if (trace) beginTrace(*trace, layout, task);
 

@@ -82,7 +82,8 @@ struct Trace {
 /// Payoff of spec §4 for an outcome.
 double payoff(const Task& task, Outcome outcome, int steps, double finalDistance);
 
-/// Runs one trial. `noiseSeed` drives every random knob of the profile; `controllerSeed`
+/// Runs one trial. `noiseSeed` drives every random knob of the profile (and, through its own
+/// sub-stream, the draw of a ranged profile's keys for this episode); `controllerSeed`
 /// goes to the controller. When trace is given, it receives every step.
 EpisodeResult runEpisode(const Task& task, const Profile& profile, const Layout& layout,
                          Controller& controller, std::uint64_t noiseSeed,

@@ -1,12 +1,16 @@
 // Simulation profiles: read and written through one key table.
 #include "core/sim/profile.h"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <stdexcept>
 
 #include "core/config_keys.h"
+#include "core/random.h"
 #include "core/resources.h"
 
 namespace samuel::core {
@@ -75,30 +79,171 @@ const KeyTable<Profile> kProfileKeys = {
 };
 // clang-format on
 
-void checkRing(ConfigErrors& errors, const char* key, const RangeSensorModel& m) {
-    if (m.reflectanceMin > m.reflectanceMax)
-        errors.messages.push_back(std::string("key '") + key +
-                                  ".reflectance_min': must not exceed reflectance_max");
+std::string fmt(double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+}
+
+// A range's bounds, or the fixed value v twice.
+std::pair<double, double> bounds(const std::vector<ProfileRange>& ranges, const char* key,
+                                 double v) {
+    for (const auto& r : ranges)
+        if (r.key == key) return {r.lo, r.hi};
+    return {v, v};
+}
+
+// Cross-key checks that must hold in every draw: at the ranges' worst ends.
+void checkPairs(ConfigErrors& errors, const Profile& p) {
+    for (const char* ring : {"sonar", "ir"}) {
+        const RangeSensorModel& m = std::string(ring) == "sonar" ? p.sonar : p.ir;
+        const std::string key = std::string(ring) + ".reflectance_";
+        const double minHi = bounds(p.ranges, (key + "min").c_str(), m.reflectanceMin).second;
+        const double maxLo = bounds(p.ranges, (key + "max").c_str(), m.reflectanceMax).first;
+        if (minHi > maxLo)
+            errors.messages.push_back("key '" + key +
+                                      "min': must not exceed reflectance_max (in every draw)");
+    }
+    const double delayHi = bounds(p.ranges, "link.delay_s", p.delay).second;
+    const double jitterHi = bounds(p.ranges, "link.jitter_s", p.delayJitter).second;
+    if (delayHi + jitterHi > 0.95)
+        errors.messages.push_back("key 'link.delay_s': delay plus jitter must stay below 0.95 s");
+}
+
+// One array value at `path`: a numeric key's [lo, hi] or a choice key's list, checked against
+// the key's own range or choices. Returns the value the fixed reading sees, or null to drop it.
+nlohmann::json readRange(const std::string& path, const nlohmann::json& v,
+                         std::vector<ProfileRange>& ranges, ConfigErrors& errors) {
+    const Slot<Profile> slot = findSlot(kProfileKeys, path);
+    auto fail = [&](const std::string& what) {
+        errors.messages.push_back("key '" + path + "': " + what);
+        return nlohmann::json();
+    };
+    ProfileRange r;
+    r.key = path;
+    if (slot.kind == SlotKind::Choice) {
+        for (const auto& c : v) {
+            if (!c.is_string() ||
+                std::find(slot.choices.begin(), slot.choices.end(), c) == slot.choices.end())
+                return fail("each choice must be one of '" + slot.choices.front() + "', '" +
+                            slot.choices.back() + "', got " + c.dump());
+            r.choices.push_back(c.get<std::string>());
+        }
+        if (r.choices.empty()) return fail("a list of choices must not be empty");
+        ranges.push_back(r);
+        return r.choices.front();
+    }
+    if (slot.kind == SlotKind::None)
+        return fail("an interval [lo, hi] is allowed only on a numeric key, got " + v.dump());
+    const bool integral = slot.kind == SlotKind::Integer;
+    if (v.size() != 2 || !v[0].is_number() || !v[1].is_number() ||
+        (integral && !(v[0].is_number_integer() && v[1].is_number_integer())))
+        return fail(std::string("an interval must be [lo, hi], two ") +
+                    (integral ? "integers" : "numbers") + ", got " + v.dump());
+    r.lo = v[0].get<double>(), r.hi = v[1].get<double>();
+    if (!std::isfinite(r.lo) || !std::isfinite(r.hi) || r.lo < slot.lo || r.hi > slot.hi)
+        return fail("an interval must lie in [" + fmt(slot.lo) + ", " + fmt(slot.hi) + "], got " +
+                    v.dump());
+    if (r.lo > r.hi) return fail("an interval's lo must not exceed its hi, got " + v.dump());
+    ranges.push_back(r);
+    return v[0];
+}
+
+// Replaces every array in the object at `path` by its fixed reading, collecting the ranges.
+void takeRanges(nlohmann::json& object, const std::string& path, std::vector<ProfileRange>& ranges,
+                ConfigErrors& errors) {
+    std::vector<std::string> drop;
+    for (auto it = object.begin(); it != object.end(); ++it) {
+        const std::string key = path.empty() ? it.key() : path + "." + it.key();
+        if (it.value().is_object()) {
+            takeRanges(it.value(), key, ranges, errors);
+        } else if (it.value().is_array()) {
+            nlohmann::json fixed = readRange(key, it.value(), ranges, errors);
+            if (fixed.is_null())
+                drop.push_back(it.key());
+            else
+                it.value() = std::move(fixed);
+        }
+    }
+    for (const auto& k : drop) object.erase(k);
+}
+
+// The file's "comments" object: each names a key of the profile and says why its value.
+void takeComments(nlohmann::json& j, Profile& p, ConfigErrors& errors) {
+    auto it = j.find("comments");
+    if (it == j.end()) return;
+    if (!it->is_object()) {
+        errors.messages.push_back("key 'comments': expected an object of key: text");
+    } else {
+        for (auto c = it->begin(); c != it->end(); ++c) {
+            if (!c->is_string())
+                errors.messages.push_back("key 'comments." + c.key() + "': expected a string");
+            else if (findSlot(kProfileKeys, c.key()).kind == SlotKind::None)
+                errors.messages.push_back("key 'comments." + c.key() +
+                                          "': names no key of the profile");
+            else
+                p.comments[c.key()] = c->get<std::string>();
+        }
+    }
+    j.erase(it);
+}
+
+nlohmann::json::json_pointer pointerOf(const std::string& key) {
+    std::string s = "/" + key;
+    std::replace(s.begin(), s.end(), '.', '/');
+    return nlohmann::json::json_pointer(s);
 }
 
 }  // namespace
 
 Profile profileFromJson(const nlohmann::json& j, ConfigErrors& errors) {
     Profile p;
-    ConfigReader r(j, "", errors);
+    nlohmann::json fixed = j;  // ranges read as their low ends, comments taken out
+    std::vector<ProfileRange> ranges;
+    if (fixed.is_object()) {
+        takeComments(fixed, p, errors);
+        takeRanges(fixed, "", ranges, errors);
+    }
+    ConfigReader r(fixed, "", errors);
     r.string("name", p.name);
     readKeys(r, kProfileKeys, p);
-    checkRing(errors, "sonar", p.sonar);
-    checkRing(errors, "ir", p.ir);
-    if (p.delay + p.delayJitter > 0.95)
-        errors.messages.push_back("key 'link.delay_s': delay plus jitter must stay below 0.95 s");
+    r.finish();
+    p.ranges = std::move(ranges);
+    checkPairs(errors, p);
     return p;
 }
 
 nlohmann::json profileToJson(const Profile& p) {
     nlohmann::json j = writeKeys(kProfileKeys, p);
     j["name"] = p.name;
+    for (const ProfileRange& r : p.ranges) {
+        nlohmann::json& v = j[pointerOf(r.key)];
+        if (!r.choices.empty())
+            v = r.choices;
+        else if (findSlot(kProfileKeys, r.key).kind == SlotKind::Integer)
+            v = {std::lround(r.lo), std::lround(r.hi)};
+        else
+            v = {r.lo, r.hi};
+    }
+    if (!p.comments.empty()) j["comments"] = p.comments;
     return j;
+}
+
+Profile drawProfile(const Profile& p, std::uint64_t seed) {
+    if (p.ranges.empty()) return p;
+    Profile out = p;
+    out.ranges.clear();
+    Rng rng(seed);
+    for (const ProfileRange& r : p.ranges) {
+        const Slot<Profile> slot = findSlot(kProfileKeys, r.key);
+        if (!r.choices.empty())
+            slot.setChoice(out, r.choices[rng.below(r.choices.size())]);
+        else if (slot.kind == SlotKind::Integer)
+            slot.setNumber(out, rng.between(int(std::lround(r.lo)), int(std::lround(r.hi))));
+        else
+            slot.setNumber(out, rng.uniform(r.lo, r.hi));
+    }
+    return out;
 }
 
 Profile loadProfile(const std::string& nameOrPath) {

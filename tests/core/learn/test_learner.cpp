@@ -7,6 +7,7 @@
 #include "core/learn/run_directory.h"
 #include "core/resources.h"
 #include "core/rules/rule_text.h"
+#include "core/sim/profile.h"
 #include "tests/support/small_experiment.h"
 
 using namespace samuel::core;
@@ -99,6 +100,30 @@ private slots:
             QVERIFY(runAll(resumed) == expected);
             QVERIFY(resumed.champion() == whole.champion());
         }
+    }
+
+    void rangedProfileIsTheSameForAnyThreadsAndAfterResume() {
+        // Keys drawn per episode come from each trial's own stream: no thread count or resume
+        // can move them.
+        Experiment e = small();
+        e.trainingProfile = loadProfile("general");
+        e.trainingProfileName = "general";
+        Learner one(e, {}, 1), two(e, {}, 2);
+        const auto expected = runAll(one);
+        QVERIFY(runAll(two) == expected);
+        QVERIFY(two.champion() == one.champion());
+        Learner first(e, {}, 2);
+        for (int g = 0; g < 3; ++g) first.step();
+        const auto cp = nlohmann::json::parse(first.checkpointJson().dump());
+        QVERIFY(cp["experiment"]["training_profile"]["link"]["delay_s"].is_array());
+        Learner resumed = Learner::fromCheckpoint(cp, 1);
+        QVERIFY(runAll(resumed) == expected);
+        QVERIFY(resumed.champion() == one.champion());
+        // The ranges are not ignored: their low ends alone give another run.
+        Experiment low = e;
+        low.trainingProfile.ranges.clear();
+        Learner fixed(low, {}, 2);
+        QVERIFY(!(runAll(fixed) == expected));
     }
 
     void cancelLeavesTheLearnerUnchanged() {
