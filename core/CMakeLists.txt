@@ -10,6 +10,7 @@ add_library(samuel_core STATIC
   rules/intervals.cpp
   learn/interpreter.cpp
   learn/trials.cpp
+  learn/stats.cpp
   learn/experiment.cpp
   learn/operators.cpp
   learn/selection.cpp

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/learn/interpreter.h"
 #include "core/learn/trials.h"
@@ -20,12 +21,13 @@ struct TrialSubjectOptions {
     std::string controller;
     std::string policy;
     std::string experiment;
-    std::string profile = "paper";
-    CLI::Option* profileOption = nullptr;  ///< to tell a given --profile from the default
+    std::vector<std::string> profiles;  ///< each --profile given, in order
+    bool manyProfiles = false;          ///< whether --profile may repeat
 };
 
-/// Registers --rules, --policy, --controller, --experiment and --profile on cmd.
-void addTrialSubjectOptions(CLI::App* cmd, TrialSubjectOptions& o);
+/// Registers --rules, --policy, --controller, --experiment and --profile on cmd; with
+/// manyProfiles, --profile may be given more than once (samuel test's paired measurement).
+void addTrialSubjectOptions(CLI::App* cmd, TrialSubjectOptions& o, bool manyProfiles = false);
 
 /// The resolved subject and setting.
 struct TrialSubject {
@@ -35,17 +37,22 @@ struct TrialSubject {
     std::string name;                       ///< the rule file or the baseline, for output
     core::Task task;
     core::InterpreterOptions interpreter;
-    core::CreditOptions credit;  ///< the experiment's profit sharing (samuel test --learn)
-    double explore = 0;          ///< the experiment's Thompson sampling while learning
-    core::Profile profile;
+    core::CreditOptions credit;           ///< the experiment's profit sharing (samuel test --learn)
+    double explore = 0;                   ///< the experiment's Thompson sampling while learning
+    core::Profile profile;                ///< the first of profiles
+    std::vector<core::Profile> profiles;  ///< every profile asked for, at least one
 
     /// Runs one trial of the subject (strengths frozen) and records it into trace if given.
     core::EpisodeResult run(const core::TrialSeeds& seeds, core::Trace* trace = nullptr) const;
+    /// The same under another profile.
+    core::EpisodeResult run(const core::TrialSeeds& seeds, const core::Profile& under,
+                            core::Trace* trace = nullptr) const;
 };
 
 /// Checks that exactly one of --rules and --controller names something that exists, then
 /// loads the rules, the experiment's task and interpreter settings, and the profile (the
-/// experiment's test profile unless --profile was given). Throws with a clear message.
+/// experiment's test profile unless --profile was given; "paper" without either). Throws with a
+/// clear message.
 TrialSubject resolveTrialSubject(const TrialSubjectOptions& o);
 
 }  // namespace samuel::app::cli

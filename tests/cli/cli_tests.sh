@@ -86,6 +86,54 @@ case "$test" in
     "$samuel" test --rules "$res/seeds/dodge-and-seek.rules" --trials 5 --profile nowhere 2> "$tmp/e"; [[ $? -ne 0 ]] || fail "bad profile accepted"
     has "$tmp/e" "nowhere"
     exit 0 ;;
+  test_paired)
+    # Several profiles: the same layouts and random streams under each, and the paired figures.
+    "$samuel" test --controller side-aware --trials 40 --seed 5 --profile paper --profile reality --profile general --json > "$tmp/p.json" || fail "paired test failed"
+    for k in '"profiles"' '"paired"' '"wilson95"' '"newcombe95"' '"mcnemar_p"' '"discordant"' '"versus": "paper"' '"difference"'; do
+      has "$tmp/p.json" "$k"; done
+    "$samuel" test --controller side-aware --trials 40 --seed 5 --profile reality --json > "$tmp/r.json" || fail "reality test failed"
+    "$samuel" test --controller side-aware --trials 40 --seed 5 --json > "$tmp/d.json" || fail "default test failed"
+    jq -e '.profiles | length == 1 and .[0].profile == "paper"' "$tmp/d.json" > /dev/null || fail "single profile lacks its entry"
+    jq -e '.paired == []' "$tmp/d.json" > /dev/null || fail "single profile has pairs"
+    # Each profile's trials are those of a run under it alone (so the layouts are shared).
+    jq -e --slurpfile r "$tmp/r.json" --slurpfile d "$tmp/d.json" \
+      '.profiles[0].per_trial == $d[0].per_trial and .profiles[1].per_trial == $r[0].per_trial and .per_trial == $d[0].per_trial' "$tmp/p.json" > /dev/null || fail "profiles are not paired trial by trial"
+    jq -e '[.profiles[].per_trial | map(.layout_seed)] | unique | length == 1' "$tmp/p.json" > /dev/null || fail "layouts differ between profiles"
+    # The discordant pairs are counted from the trials, and the difference follows from them.
+    jq -e '. as $root | .profiles[0].per_trial as $f | [range(1; 3)] | all(. as $i |
+        $root.profiles[$i].per_trial as $t | $root.paired[$i - 1] as $q |
+        ([range(0; 40) | select($f[.].outcome == "success" and $t[.].outcome != "success")] | length) as $b |
+        ([range(0; 40) | select($f[.].outcome != "success" and $t[.].outcome == "success")] | length) as $c |
+        $q.discordant == [$b, $c] and (($q.difference - ($c - $b) / 40) | fabs) < 1e-12 and
+        $q.newcombe95[0] <= $q.difference and $q.difference <= $q.newcombe95[1] and
+        $q.mcnemar_p > 0 and $q.mcnemar_p <= 1)' "$tmp/p.json" > /dev/null || fail "paired figures do not follow from the trials"
+    # Thread count changes nothing, with a ranged profile too.
+    "$samuel" test --controller side-aware --trials 40 --seed 5 --profile paper --profile reality --profile general --json --threads 1 > "$tmp/p1.json"
+    cmp -s "$tmp/p.json" "$tmp/p1.json" || fail "thread count changed the paired result"
+    # Rules and policies pair too; the text output shows the pairs.
+    "$samuel" test --rules "$res/seeds/dodge-and-seek.rules" --trials 10 --profile paper --profile general > "$tmp/t.txt" || fail "paired rules failed"
+    has "$tmp/t.txt" "paired against paper"
+    has "$tmp/t.txt" "(Newcombe), McNemar exact p"
+    has "$tmp/t.txt" "(Wilson)"
+    "$samuel" test --policy "$res/policies/reference-virtual.policy.json" --trials 10 --profile paper --profile reality --json > "$tmp/pol.json" || fail "paired policy failed"
+    jq -e '.paired | length == 1' "$tmp/pol.json" > /dev/null || fail "policy lacks its pair"
+    "$samuel" replay --controller gap --layout-seed 1 --profile paper --profile reality 2> "$tmp/e"; [[ $? -ne 0 ]] || fail "replay took two profiles"
+    has "$tmp/e" "give --profile once"
+    exit 0 ;;
+  check_profile)
+    "$samuel" check "$res/profiles/general.json" "$res/profiles/reality.json" "$res/experiments/paper.experiment.json" > "$tmp/out" 2>&1 || fail "shipped files do not check: $(cat "$tmp/out")"
+    has "$tmp/out" "profile 'general'"
+    echo '{"name": "bad", "sonar": {"noise_sd_in": [3, 1]}, "link": {"loss": [0, 0.9]}, "tactile": {"force_threshold_n": "x"}}' > "$tmp/bad.json"
+    "$samuel" check "$tmp/bad.json" 2> "$tmp/e"; [[ $? -eq 1 ]] || fail "bad profile accepted"
+    has "$tmp/e" "'sonar.noise_sd_in': an interval's lo must not exceed its hi"
+    has "$tmp/e" "'link.loss': an interval must lie in \[0, 0.5\]"
+    has "$tmp/e" "'tactile.force_threshold_n': expected a number"
+    echo '{"name": "x", "training_profile": {"name": "r", "drive": {"slip_max": [0.1]}}}' > "$tmp/x.experiment.json"
+    "$samuel" check "$tmp/x.experiment.json" 2> "$tmp/e2"; [[ $? -eq 1 ]] || fail "bad experiment accepted"
+    has "$tmp/e2" "training_profile.key 'drive.slip_max': an interval must be \[lo, hi\]"
+    "$samuel" learn --experiment "$tmp/x.experiment.json" --out "$tmp/run" 2> "$tmp/e3"; [[ $? -ne 0 ]] || fail "learn accepted a bad profile"
+    has "$tmp/e3" "drive.slip_max"
+    exit 0 ;;
   test_controller)
     "$samuel" test --controller side-aware --experiment "$res/experiments/paper.experiment.json" --trials 20 --json > "$tmp/c.json" || fail "baseline test failed"
     has "$tmp/c.json" '"controller": "side-aware"'
