@@ -29,6 +29,7 @@ add_library(samuel_core STATIC
   sim/layout.cpp
   sim/profile.cpp
   sim/sensors.cpp
+  sim/sensor_casts.cpp
   sim/world.cpp
   sim/episode.cpp
   sim/baselines.cpp

@@ -178,6 +178,8 @@ Action addBench(CLI::App& app) {
                                      out["reference_kernel_steps_per_second"].get<double>();
         out["sim_decision_steps_per_second_reality"] =
             simStepsPerSecond(core::loadProfile("reality"), episodes, reps);
+        out["sim_decision_steps_per_second_general"] =
+            simStepsPerSecond(core::loadProfile("general"), episodes, reps);
         out["interpreter_ns_per_decision_50_rules"] = interpreterNsPerDecision(reps);
         if (!*quick) {
             // Medians of three runs each, one and two threads taking turns (the machine's
@@ -204,6 +206,9 @@ Action addBench(CLI::App& app) {
                       << "simulator, reality profile: "
                       << out["sim_decision_steps_per_second_reality"].get<double>()
                       << " decision steps/s\n"
+                      << "simulator, general profile: "
+                      << out["sim_decision_steps_per_second_general"].get<double>()
+                      << " decision steps/s (ranges drawn per episode)\n"
                       << "interpreter, 50 rules:      "
                       << out["interpreter_ns_per_decision_50_rules"].get<double>()
                       << " ns per decision\n";

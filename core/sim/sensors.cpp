@@ -5,10 +5,6 @@
 #include <cmath>
 #include <limits>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 #include "core/random.h"
 #include "core/sim/units.h"
 
@@ -38,119 +34,24 @@ SensorArray::SensorArray(const Task& task, const Layout& layout, const Profile& 
         if (noise && profile.ir.reflectanceMax > profile.ir.reflectanceMin)
             refl_[i] = noise->uniform(profile.ir.reflectanceMin, profile.ir.reflectanceMax);
     }
+    double brightest = profile.ir.wallReflectance;
+    for (double r : refl_) brightest = std::max(brightest, r);
+    for (double r : refl_) sqrtRefl_.push_back(std::sqrt(r));
+    sqrtWall_ = std::sqrt(profile.ir.wallReflectance);
     sonar_ = makeBeam(profile.sonar);
     ir_ = makeBeam(profile.ir);
     rayOnly_ = !sonar_.beam && !ir_.beam && profile.deterministic();
-}
-
-// Walls: the ray starts inside the room and leaves through the nearest wall; hitX says
-// whether that wall's normal is along x. The one wall test of every cast.
-double SensorArray::wallExit(double x, double y, double dx, double dy, bool& hitX) const {
-    const double tx = dx > 0 ? (task_.roomWidth - x) / dx : dx < 0 ? -x / dx : kInf;
-    const double ty = dy > 0 ? (task_.roomHeight - y) / dy : dy < 0 ? -y / dy : kInf;
-    hitX = tx <= ty;
-    return std::max(0.0, std::min(tx, ty));
-}
-
-double SensorArray::cast(double x, double y, double dx, double dy, double* cosIncidence,
-                         double* reflectance) const {
-    bool hitX = false;  // normal along x
-    double best = wallExit(x, y, dx, dy, hitX);
-    int hitBox = -1;
-    const double ix = dx != 0 ? 1.0 / dx : kInf;
-    const double iy = dy != 0 ? 1.0 / dy : kInf;
-    for (std::size_t i = 0; i < x0_.size(); ++i) {
-        // Slab test; t_near is the entry distance.
-        double ax = (x0_[i] - x) * ix, bx = (x1_[i] - x) * ix;
-        double ay = (y0_[i] - y) * iy, by = (y1_[i] - y) * iy;
-        if (ax > bx) std::swap(ax, bx);
-        if (ay > by) std::swap(ay, by);
-        if (std::isnan(ax)) ax = -kInf, bx = kInf;  // ray parallel and inside the slab
-        if (std::isnan(ay)) ay = -kInf, by = kInf;
-        const double tnear = std::max(ax, ay);
-        const double tfar = std::min(bx, by);
-        if (tnear <= tfar && tfar >= 0 && tnear < best) {
-            best = std::max(tnear, 0.0);
-            hitX = ax >= ay;
-            hitBox = static_cast<int>(i);
-        }
-    }
-    if (cosIncidence) *cosIncidence = std::min(1.0, std::fabs(hitX ? dx : dy));
-    if (reflectance) *reflectance = hitBox >= 0 ? refl_[hitBox] : profile_.ir.wallReflectance;
-    return best;
-}
-
-// The casts of one read share its pose: the boxes relative to it are computed once. The
-// arithmetic is cast()'s own, operation for operation, so the readings are the same.
-void SensorArray::placeBoxes(const Pose& pose) {
-    for (std::size_t i = 0; i < x0_.size(); ++i) {
-        rx0_[i] = x0_[i] - pose.x, rx1_[i] = x1_[i] - pose.x;
-        ry0_[i] = y0_[i] - pose.y, ry1_[i] = y1_[i] - pose.y;
-    }
-}
-
-// cast() without incidence or reflectance, after placeBoxes(pose): the nearest hit is a
-// minimum, so the slab test needs no branches (and the compiler may vectorise it).
-double SensorArray::range(const Pose& pose, double dx, double dy) const {
-    if (dx == 0 || dy == 0) return cast(pose.x, pose.y, dx, dy);  // slabs of zero width
-    bool hitX = false;
-    double best = wallExit(pose.x, pose.y, dx, dy, hitX);
-    const double ix = 1.0 / dx, iy = 1.0 / dy;
-    std::size_t i = 0;
-#if defined(__SSE2__)
-    // Two boxes at a time. _mm_min_pd(b, a) is std::min(a, b) and _mm_max_pd(b, a) is
-    // std::max(a, b), lane for lane, so every value is the scalar loop's.
-    const __m128d vix = _mm_set1_pd(ix), viy = _mm_set1_pd(iy);
-    const __m128d zero = _mm_setzero_pd(), inf = _mm_set1_pd(kInf);
-    __m128d nearest = inf;
-    for (; i + 2 <= rx0_.size(); i += 2) {
-        const __m128d ax = _mm_mul_pd(_mm_loadu_pd(&rx0_[i]), vix);
-        const __m128d bx = _mm_mul_pd(_mm_loadu_pd(&rx1_[i]), vix);
-        const __m128d ay = _mm_mul_pd(_mm_loadu_pd(&ry0_[i]), viy);
-        const __m128d by = _mm_mul_pd(_mm_loadu_pd(&ry1_[i]), viy);
-        const __m128d tnear = _mm_max_pd(_mm_min_pd(by, ay), _mm_min_pd(bx, ax));
-        const __m128d tfar = _mm_min_pd(_mm_max_pd(by, ay), _mm_max_pd(bx, ax));
-        const __m128d hit = _mm_and_pd(_mm_cmple_pd(tnear, tfar), _mm_cmpge_pd(tfar, zero));
-        const __m128d t = _mm_max_pd(zero, tnear);
-        nearest = _mm_min_pd(_mm_or_pd(_mm_and_pd(hit, t), _mm_andnot_pd(hit, inf)), nearest);
-    }
-    alignas(16) double lanes[2];
-    _mm_store_pd(lanes, nearest);
-    best = std::min({best, lanes[0], lanes[1]});
-#endif
-    for (; i < rx0_.size(); ++i) {
-        const double ax = rx0_[i] * ix, bx = rx1_[i] * ix;
-        const double ay = ry0_[i] * iy, by = ry1_[i] * iy;
-        const double tnear = std::max(std::min(ax, bx), std::min(ay, by));
-        const double tfar = std::min(std::max(ax, bx), std::max(ay, by));
-        best = std::min(best, tnear <= tfar && tfar >= 0 ? std::max(tnear, 0.0) : kInf);
-    }
-    return best;
-}
-
-// cast() after placeBoxes(pose), with what the beam models need of the surface hit.
-double SensorArray::castPlaced(const Pose& pose, double dx, double dy, double* cosIncidence,
-                               double* reflectance) const {
-    if (dx == 0 || dy == 0) return cast(pose.x, pose.y, dx, dy, cosIncidence, reflectance);
-    bool hitX = false;
-    double best = wallExit(pose.x, pose.y, dx, dy, hitX);
-    int hitBox = -1;
-    const double ix = 1.0 / dx, iy = 1.0 / dy;
-    for (std::size_t i = 0; i < rx0_.size(); ++i) {
-        const double ax = rx0_[i] * ix, bx = rx1_[i] * ix;
-        const double ay = ry0_[i] * iy, by = ry1_[i] * iy;
-        const double nx = std::min(ax, bx), ny = std::min(ay, by);
-        const double tnear = std::max(nx, ny);
-        const double tfar = std::min(std::max(ax, bx), std::max(ay, by));
-        if (tnear <= tfar && tfar >= 0 && tnear < best) {
-            best = std::max(tnear, 0.0);
-            hitX = nx >= ny;
-            hitBox = static_cast<int>(i);
-        }
-    }
-    *cosIncidence = std::min(1.0, std::fabs(hitX ? dx : dy));
-    *reflectance = hitBox >= 0 ? refl_[hitBox] : profile_.ir.wallReflectance;
-    return best;
+    // A surface farther than this from the centre reads beyond the maximum (an inch to spare
+    // for rounding): the sonar's range, and the IR's as the brightest surface stretches it.
+    sonarReach_ = task.robotRadius + kSonarMax + 1.0;
+    irReach_ = task.robotRadius + kIrMax * std::sqrt(brightest) + 1.0;
+    // A box any ray of a cone can hit overlaps the cone; a hundredth of a radian more keeps the
+    // test on the safe side of rounding.
+    const double half = 0.5 * units::degToRad(std::max(sonar_.beam ? profile.sonar.beamWidth : 0.0,
+                                                       ir_.beam ? profile.ir.beamWidth : 0.0)) +
+                        0.01;
+    coneCos_ = std::cos(half), coneSin_ = std::sin(half);
+    setsFit_ = n <= 64;
 }
 
 double SensorArray::finish(const RangeSensorModel& m, double reading, double minRange,
@@ -179,19 +80,20 @@ SensorArray::Beam SensorArray::makeBeam(const RangeSensorModel& m) {
 }
 
 // The nearest echo of one transducer whose axis points along (c, s).
-double SensorArray::readRing(const RangeSensorModel& m, const Beam& beam, const Pose& pose,
-                             double c, double s, double maxRange, double minRange, bool ir) {
+double SensorArray::readRing(const RangeSensorModel& m, const Beam& beam, BoxSet boxes, bool seen,
+                             const Pose& pose, double c, double s, double maxRange, double minRange,
+                             bool ir) {
     const double r = task_.robotRadius;
     double nearest = kInf;
-    for (std::size_t k = 0; k < beam.cos.size(); ++k) {
+    for (std::size_t k = 0; seen && k < beam.cos.size(); ++k) {
         // The axis turned by the ray's offset (exactly the axis for a single ray).
         const double dx = c * beam.cos[k] - s * beam.sin[k];
         const double dy = s * beam.cos[k] + c * beam.sin[k];
-        double cosInc = 1, refl = 1;
-        const double t = castPlaced(pose, dx, dy, &cosInc, &refl);
+        double cosInc = 1, sqrtRefl = 1;
+        const double t = castSome(boxes, pose, dx, dy, &cosInc, &sqrtRefl);
         if (cosInc < beam.cosCutoff) continue;  // specular: the echo misses the transducer
         double d = t - r;
-        if (ir) d /= std::sqrt(refl);  // intensity ~ reflectance / d^2
+        if (ir) d /= sqrtRefl;  // intensity ~ reflectance / d^2
         nearest = std::min(nearest, d);
     }
     if (!(nearest < maxRange)) nearest = maxRange;
@@ -215,11 +117,18 @@ void SensorArray::read(const Pose& pose, RawSensors& out) {
         }
         return;
     }
+    Axes axisC, axisS;  // one axis per bearing, for both rings
     for (int i = 0; i < kRangeSensors; ++i) {
         const double a = pose.theta + i * kSpacing;
-        const double c = std::cos(a), s = std::sin(a);  // one axis for both rings
-        out.sonar[i] = readRing(profile_.sonar, sonar_, pose, c, s, kSonarMax, kSonarMin, false);
-        out.ir[i] = readRing(profile_.ir, ir_, pose, c, s, kIrMax, 0.0, true);
+        axisC[std::size_t(i)] = std::cos(a), axisS[std::size_t(i)] = std::sin(a);
+    }
+    placeSets(pose, axisC, axisS);
+    for (int i = 0; i < kRangeSensors; ++i) {
+        const double c = axisC[std::size_t(i)], s = axisS[std::size_t(i)];
+        const BoxSet so = sonarSet_[i], ir = irSet_[i];
+        out.sonar[i] = readRing(profile_.sonar, sonar_, so, so || sonarWall_, pose, c, s, kSonarMax,
+                                kSonarMin, false);
+        out.ir[i] = readRing(profile_.ir, ir_, ir, ir || irWall_, pose, c, s, kIrMax, 0.0, true);
     }
 }
 

@@ -57,23 +57,39 @@ private:
         double cosCutoff = -1;
         bool beam = false;
     };
+    // Boxes as bit sets (bit b = box b), when there are at most 64: for each transducer of a
+    // ring, the boxes whose directions overlap its cone and whose nearest point lies within
+    // the ring's reach. Any other box reads at least the ring's maximum or is missed by every
+    // ray of the cone, so leaving it out changes no reading.
+    using BoxSet = std::uint64_t;
     static Beam makeBeam(const RangeSensorModel& m);
-    double readRing(const RangeSensorModel& m, const Beam& beam, const Pose& pose, double c,
-                    double s, double maxRange, double minRange, bool ir);
+    double readRing(const RangeSensorModel& m, const Beam& beam, BoxSet boxes, bool seen,
+                    const Pose& pose, double c, double s, double maxRange, double minRange,
+                    bool ir);
     void placeBoxes(const Pose& pose);
+    using Axes = std::array<double, kRangeSensors>;
+    void placeSets(const Pose& pose, const Axes& axisC, const Axes& axisS);
     double wallExit(double x, double y, double dx, double dy, bool& hitX) const;
     double range(const Pose& pose, double dx, double dy) const;
-    double castPlaced(const Pose& pose, double dx, double dy, double* cosIncidence,
-                      double* reflectance) const;
+    double castSome(BoxSet boxes, const Pose& pose, double dx, double dy, double* cosIncidence,
+                    double* sqrtReflectance) const;
     double finish(const RangeSensorModel& m, double reading, double minRange, double maxRange);
 
     const Task& task_;
     const Profile& profile_;
     Rng* noise_;
     std::vector<double> x0_, y0_, x1_, y1_, refl_;
+    std::vector<double> sqrtRefl_;               // of refl_: what the IR reading divides by
+    double sqrtWall_ = 1;                        // of the walls' reflectance
     std::vector<double> rx0_, ry0_, rx1_, ry1_;  // the boxes less the pose of this read
     bool rayOnly_;
     Beam sonar_, ir_;
+    double sonarReach_ = 0, irReach_ = 0;  // in from the centre: beyond, a ring reads its maximum
+    double coneCos_ = 1, coneSin_ = 0;     // of half the widest cone plus a margin for rounding
+    bool setsFit_ = false;                 // at most 64 boxes: the bit sets below serve
+    std::array<BoxSet, kRangeSensors> sonarSet_{}, irSet_{};
+    double wallGap_ = 0;  // in, centre to the nearest wall (this read): no wall exit is nearer
+    bool sonarWall_ = true, irWall_ = true;  // a wall lies within the ring's reach (this read)
 };
 
 /// The virtual sensors of spec §3 from raw readings and the odometry pose.

@@ -245,6 +245,7 @@ JSON
     "$samuel" bench --quick --json > "$tmp/b.json" || fail "bench failed"
     has "$tmp/b.json" '"sim_decision_steps_per_second"'
     has "$tmp/b.json" '"sim_decision_steps_per_second_reality"'
+    has "$tmp/b.json" '"sim_decision_steps_per_second_general"'
     exit 0 ;;
   *) fail "unknown test $test" ;;
 esac

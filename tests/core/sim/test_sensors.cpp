@@ -2,10 +2,12 @@
 #include <QtTest>
 
 #include <cmath>
+#include <limits>
 
 #include "core/random.h"
 #include "core/sim/episode.h"
 #include "core/sim/layout.h"
+#include "core/sim/profile.h"
 #include "core/sim/sensors.h"
 #include "core/sim/units.h"
 #include "core/sim/world.h"
@@ -68,6 +70,54 @@ private slots:
                 c = nc;
             }
         }
+    }
+
+    void beamReadingsAreTheCastsOfTheirRays() {
+        // The beam models cast only the boxes within a ring's reach: the readings must be those
+        // of every ray cast against the whole room, exactly, with specular loss and reflectance.
+        const Task task;
+        Profile p = loadProfile("reality");
+        for (RangeSensorModel* m : {&p.sonar, &p.ir})
+            m->noiseSd = m->noiseFraction = m->dropout = 0;
+        p.ir.specularCutoff = 70;
+        Rng rng(9);
+        int inRange = 0;
+        for (std::uint64_t seed = 1; seed <= 150; ++seed) {
+            const Layout l = generateLayout(task, seed);
+            Rng noise(seed);
+            SensorArray s(task, l, p, &noise);
+            for (int k = 0; k < 4; ++k) {
+                const Pose pose{rng.uniform(12, 348), rng.uniform(12, 276), rng.uniform(-4, 4)};
+                RawSensors raw;
+                s.read(pose, raw);
+                for (int i = 0; i < kRangeSensors; ++i) {
+                    const double a = pose.theta + i * 2 * units::kPi / kRangeSensors;
+                    const double c = std::cos(a), sn = std::sin(a);
+                    auto expected = [&](const RangeSensorModel& m, double lo, double hi, bool ir) {
+                        double nearest = std::numeric_limits<double>::infinity();
+                        const double w = units::degToRad(m.beamWidth);
+                        for (int r = 0; r < m.beamRays; ++r) {
+                            const double off = w * (r / double(m.beamRays - 1) - 0.5);
+                            const double co = std::cos(off), so = std::sin(off);
+                            double inc = 1, refl = 1;
+                            const double t = s.cast(pose.x, pose.y, c * co - sn * so,
+                                                    sn * co + c * so, &inc, &refl);
+                            if (m.specularCutoff < 90 &&
+                                inc < std::cos(units::degToRad(m.specularCutoff)))
+                                continue;
+                            double d = t - task.robotRadius;
+                            if (ir) d /= std::sqrt(refl);
+                            nearest = std::min(nearest, d);
+                        }
+                        return std::clamp(nearest < hi ? nearest : hi, lo, hi);
+                    };
+                    QVERIFY(raw.sonar[i] == expected(p.sonar, kSonarMin, kSonarMax, false));
+                    QVERIFY(raw.ir[i] == expected(p.ir, 0.0, kIrMax, true));
+                    inRange += raw.ir[i] < kIrMax;
+                }
+            }
+        }
+        QVERIFY(inRange > 100);  // the IR's short reach was exercised, not only its maximum
     }
 
     void nothingInRangeReadsMaximum() {
