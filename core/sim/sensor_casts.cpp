@@ -159,7 +159,7 @@ double SensorArray::castSome(BoxSet boxes, const Pose& pose, double dx, double d
         *sqrtReflectance = std::sqrt(refl);
         return t;
     }
-    // The boxes first, from infinity: the nearest entry, the first at a tie. castPlaced starts
+    // The boxes first, from infinity: the nearest entry, the first at a tie. cast() starts
     // from the wall instead; a box beats the wall there exactly when its entry is nearer than
     // the wall, which the wall's exit settles after (or the nearest wall of all, unseen).
     bool hitX = false;
@@ -167,7 +167,7 @@ double SensorArray::castSome(BoxSet boxes, const Pose& pose, double dx, double d
     int hitBox = -1;
     if (boxes) {
         const double ix = 1.0 / dx, iy = 1.0 / dy;
-        auto test = [&](std::size_t i) {  // castPlaced's slab test, operation for operation
+        auto test = [&](std::size_t i) {  // cast()'s slab test on the placed boxes, op for op
             const double ax = rx0_[i] * ix, bx = rx1_[i] * ix;
             const double ay = ry0_[i] * iy, by = ry1_[i] * iy;
             const double nx = std::min(ax, bx), ny = std::min(ay, by);
