@@ -10,6 +10,7 @@ add_library(samuel_core STATIC
   rules/intervals.cpp
   learn/interpreter.cpp
   learn/trials.cpp
+  learn/stats.cpp
   learn/experiment.cpp
   learn/experiment_file.cpp
   learn/operators.cpp
@@ -29,6 +30,7 @@ add_library(samuel_core STATIC
   sim/layout.cpp
   sim/profile.cpp
   sim/sensors.cpp
+  sim/sensor_casts.cpp
   sim/world.cpp
   sim/episode.cpp
   sim/baselines.cpp
