@@ -151,7 +151,8 @@ void printText(const TrialSubject& subject, const std::vector<ProfileRun>& runs,
         std::cout << std::setprecision(1) << "  " << runs[i].name << ": " << std::showpos
                   << 100 * t.difference() << " points" << std::noshowpos << ", 95 % interval "
                   << 100 * ci.lo << " to " << 100 * ci.hi << " (Newcombe), McNemar exact p "
-                  << std::setprecision(4) << core::mcnemarExact(t.secondOnly, t.firstOnly) << "; "
+                  << std::defaultfloat << std::setprecision(2)
+                  << core::mcnemarExact(t.secondOnly, t.firstOnly) << std::fixed << "; "
                   << t.secondOnly << " trials succeed under " << runs.front().name << " only, "
                   << t.firstOnly << " under " << runs[i].name << " only\n";
     }

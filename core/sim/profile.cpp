@@ -157,7 +157,10 @@ void takeRanges(nlohmann::json& object, const std::string& path, std::vector<Pro
         const std::string key = path.empty() ? it.key() : path + "." + it.key();
         if (it.value().is_object()) {
             takeRanges(it.value(), key, ranges, errors);
-        } else if (it.value().is_array()) {
+        } else if (it.value().is_array() &&
+                   (key == "name" || findSlot(kProfileKeys, key).kind != SlotKind::None)) {
+            // (An array on a key the profile lacks, or on a section, is left to the reader,
+            // which names it as unknown or as not an object.)
             nlohmann::json fixed = readRange(key, it.value(), ranges, errors);
             if (fixed.is_null())
                 drop.push_back(it.key());

@@ -118,6 +118,8 @@ private slots:
             {R"({"ir": {"reflectance_min": [0.5, 1.2], "reflectance_max": [1, 2]}})",
              "'ir.reflectance_min': must not exceed"},
             {R"({"comments": {"sonar.nose": "x"}})", "'comments.sonar.nose': names no key"},
+            {R"({"sonar": {"nois_sd_in": [0, 1]}})", "unknown key 'sonar.nois_sd_in'"},
+            {R"({"drive": [0, 1]})", "'drive': expected an object"},
         };
         for (const auto& [text, want] : cases) {
             ConfigErrors e;
