@@ -130,6 +130,7 @@ MainWindow::MainWindow(QWidget* parent)
 
 MainWindow::~MainWindow() {
     baselineJob_.stop();  // before anything it reports to goes
+    openJob_.stop();
     // The run's worker too, and without telling this half-destroyed window about it.
     controller_->disconnect(this);
     controller_->stop();
