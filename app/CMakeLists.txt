@@ -5,6 +5,7 @@ add_executable(samuel
   cli/cmd_bench.cpp
   cli/cmd_check.cpp
   cli/cmd_test.cpp
+  cli/cmd_polish.cpp
   cli/cmd_learn.cpp
   cli/cmd_replay.cpp
   cli/trial_subject.cpp

@@ -25,6 +25,8 @@ add_library(samuel_core STATIC
   learn/intervention.cpp
   learn/ledger.cpp
   learn/run_directory.cpp
+  learn/polish_genes.cpp
+  learn/polish.cpp
   rules/attributes.cpp
   sim/layout.cpp
   sim/profile.cpp

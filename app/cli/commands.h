@@ -19,6 +19,8 @@ Action addTest(CLI::App& app);
 Action addReplay(CLI::App& app);
 /// `samuel learn`: run an experiment headless.
 Action addLearn(CLI::App& app);
+/// `samuel polish`: move a rule set's numbers together.
+Action addPolish(CLI::App& app);
 /// `samuel bench`: measure throughput on this machine.
 Action addBench(CLI::App& app);
 #ifdef SAMUEL_HAVE_ROBOTLINK

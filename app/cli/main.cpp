@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
     add(addTest);
     add(addReplay);
     add(addLayout);
+    add(addPolish);
     add(addBench);
 #ifdef SAMUEL_HAVE_ROBOTLINK
     add(addDeploy);

@@ -18,6 +18,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/learn/es_mean.h"
 #include "core/parallel.h"
 
 namespace samuel::core {
@@ -83,20 +84,6 @@ struct PolicyProblem {
         return {pagmo::vector_double(dim, -1e3), pagmo::vector_double(dim, 1e3)};
     }
 };
-
-// The next mean as CMA-ES recombines it: log-rank weights over the better half, best first.
-std::vector<double> recombine(const std::vector<Evaluated>& evs,
-                              const std::vector<std::size_t>& order) {
-    const std::size_t mu = evs.size() / 2;
-    std::vector<double> w(mu);
-    for (std::size_t i = 0; i < mu; ++i)
-        w[i] = std::log(double(mu) + 0.5) - std::log(double(i) + 1);
-    const double wsum = std::accumulate(w.begin(), w.end(), 0.0);
-    std::vector<double> mean(evs.front().x.size(), 0.0);
-    for (std::size_t i = 0; i < mu; ++i)
-        for (std::size_t d = 0; d < mean.size(); ++d) mean[d] += w[i] / wsum * evs[order[i]].x[d];
-    return mean;
-}
 
 int defaultLambda(std::size_t n) {
     return 4 + int(std::floor(3 * std::log(double(n))));
@@ -234,7 +221,8 @@ std::optional<GenerationRecord> ReferenceLearner::step(const std::atomic<bool>* 
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(),
                      [&](std::size_t a, std::size_t b) { return evs[a].payoff > evs[b].payoff; });
-    std::vector<double> mean = recombine(evs, order);
+    std::vector<double> mean = logRankMean(
+        evs.size(), order, [&](std::size_t i) -> const std::vector<double>& { return evs[i].x; });
     GenerationRecord rec = fitnessRecord(generation_, evs, order);
     PolicyChampion champion = champion_;
     const ProtocolSettings& p = experiment_.protocol;

@@ -1,0 +1,203 @@
+// Polish: pagmo2's CMA-ES (or xNES) over a rule set's numbers on common layouts (spec §6a).
+#include "core/learn/polish.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <pagmo/algorithm.hpp>
+#include <pagmo/algorithms/cmaes.hpp>
+#include <pagmo/algorithms/xnes.hpp>
+#include <pagmo/population.hpp>
+#include <pagmo/problem.hpp>
+#include <stdexcept>
+
+#include "core/learn/es_mean.h"
+#include "core/learn/polish_genes.h"
+#include "core/parallel.h"
+#include "core/rules/rule_text.h"
+
+namespace samuel::core {
+
+namespace {
+
+// Polish's own random stream, next to Stream::ReferenceTrain (11). Kept here rather than in
+// random.h so that adding polish does not touch what every simulation file includes.
+constexpr Stream kPolishStream = static_cast<Stream>(12);
+// Paths under it: training layouts {kTrain, iteration, trial}, comparison {kFresh, trial}.
+constexpr std::uint64_t kTrain = 0, kFresh = 1, kAlgorithmSeed = 2;
+// Every gene's bound width in grid steps (see NumbersProblem::get_bounds).
+constexpr double kBoundWidth = 100;
+
+// Thrown out of a fitness call to abandon an iteration; pagmo passes it through evolve.
+struct Cancelled {};
+
+struct Sample {
+    std::vector<double> x;
+    double score = 0;
+};
+
+// What a fitness call needs; shared by the copies of the problem pagmo makes.
+struct PolishContext {
+    const NumberGenes* genes = nullptr;
+    const Experiment* experiment = nullptr;
+    const PolishSettings* settings = nullptr;
+    int threads = 0;
+    std::uint64_t iteration = 0;
+    const std::atomic<bool>* cancel = nullptr;
+    std::map<std::string, double> scored;  // this iteration's texts: a snapped repeat is free
+    std::vector<Sample> log;               // in call order (pagmo evaluates serially)
+};
+
+// Rule set rs on trials seeds(t), t < n, on profile p: results in trial order, so the summary
+// does not depend on the thread count.
+TrialSummary playTrials(const RuleSet& rs, const Experiment& e, const Profile& p, int n,
+                        int threads, const std::function<TrialSeeds(std::size_t)>& seeds,
+                        const std::atomic<bool>* cancel) {
+    std::vector<EpisodeResult> results(static_cast<std::size_t>(n));
+    parallelFor(results.size(), threads, [&](std::size_t t) {
+        if (cancel && cancel->load()) return;
+        results[t] = runTrial(rs, e.task, p, seeds(t), e.ga.interpreter).result;
+    });
+    TrialSummary s;
+    for (const EpisodeResult& r : results) s.add(r);
+    return s;
+}
+
+double scoreText(PolishContext& c, const std::string& text) {
+    const auto hit = c.scored.find(text);
+    if (hit != c.scored.end()) return hit->second;
+    const ParseResult parsed = parseRuleSet(text);
+    double score = 0;  // a candidate that is not a rule set scores nothing
+    if (parsed.ok()) {
+        const std::uint64_t it = c.iteration;
+        const std::uint64_t master = c.settings->seed;
+        const TrialSummary s = playTrials(
+            parsed.ruleSet, *c.experiment, c.experiment->trainingProfile,
+            c.settings->trialsPerCandidate, c.threads,
+            [&](std::size_t t) {
+                return trialSeeds(master, kPolishStream, {kTrain, it, t});
+            },
+            c.cancel);
+        if (c.cancel && c.cancel->load()) throw Cancelled{};
+        score = c.settings->fitness == PolishFitness::Success ? s.successRate() : s.meanPayoff;
+    }
+    c.scored.emplace(text, score);
+    return score;
+}
+
+// pagmo's user-defined problem: minimise minus the candidate's score on the iteration's layouts.
+struct NumbersProblem {
+    std::shared_ptr<PolishContext> ctx;
+
+    pagmo::vector_double fitness(const pagmo::vector_double& x) const {
+        const double score = scoreText(*ctx, ctx->genes->textOf(x));
+        ctx->log.push_back({x, score});
+        return {-score};
+    }
+    // NOLINTNEXTLINE(readability-identifier-naming): the name pagmo's problem concept requires
+    std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
+        // The same width for every gene around its start: pagmo scales its step size by each
+        // gene's bound width, so equal widths make sigma0 one size in grid steps. Snapping
+        // clamps to the attribute's range; the strategy itself runs unbounded.
+        pagmo::vector_double lo, hi;
+        for (double v : ctx->genes->start()) {
+            lo.push_back(v - kBoundWidth / 2);
+            hi.push_back(v + kBoundWidth / 2);
+        }
+        return {lo, hi};
+    }
+};
+
+pagmo::algorithm makeAlgorithm(const PolishSettings& s) {
+    const auto seed = unsigned(deriveSeed(s.seed, kPolishStream, {kAlgorithmSeed}));
+    // One iteration per evolve call, the distribution remembered between calls (memory);
+    // tolerances 0 so that noise never ends the search early.
+    const double sigma = std::clamp(s.sigma0 / kBoundWidth, 1e-6, 1.0);
+    if (s.algorithm == PolishAlgorithm::Xnes)
+        return pagmo::algorithm(pagmo::xnes(1, -1, -1, -1, sigma, 0.0, 0.0, true, false, seed));
+    return pagmo::algorithm(pagmo::cmaes(1, -1, -1, -1, -1, sigma, 0.0, 0.0, true, false, seed));
+}
+
+int lambdaOf(const PolishSettings& s, std::size_t genes) {
+    // pagmo's CMA-ES needs at least 5 samples per iteration.
+    const int byDefault =
+        4 + int(std::floor(3 * std::log(double(std::max<std::size_t>(genes, 1)))));
+    return std::max(5, s.population > 0 ? s.population : byDefault);
+}
+
+}  // namespace
+
+namespace {
+
+// The search: one evolve call per iteration, fresh layouts every iteration. Returns the mean
+// after the last completed iteration (the start point if none completed).
+std::vector<double> search(const NumberGenes& genes, const Experiment& e, const PolishSettings& s,
+                           int threads, const std::atomic<bool>* cancel,
+                           const std::function<void(const PolishProgress&)>& progress,
+                           PolishResult& out) {
+    const int lambda = lambdaOf(s, genes.genes().size());
+    const long long perIteration = static_cast<long long>(lambda) * s.trialsPerCandidate;
+    const int iterations = int(std::max(0LL, s.episodes / perIteration));
+    std::vector<double> mean = genes.start();
+    pagmo::algorithm algorithm = makeAlgorithm(s);
+    auto ctx = std::make_shared<PolishContext>();
+    ctx->genes = &genes, ctx->experiment = &e, ctx->settings = &s;
+    ctx->threads = threads, ctx->cancel = cancel;
+    for (int it = 0; it < iterations; ++it) {
+        ctx->iteration = std::uint64_t(it);
+        ctx->scored.clear(), ctx->log.clear();
+        pagmo::population pop{pagmo::problem{NumbersProblem{ctx}}};
+        // The first call takes its mean from the population's best; later ones remember theirs.
+        for (int i = 0; i < lambda; ++i) pop.push_back(mean, {0.0});
+        try {
+            pop = algorithm.evolve(pop);
+        } catch (const Cancelled&) {
+            out.cancelled = true;
+            break;
+        }
+        const std::vector<Sample>& log = ctx->log;
+        std::vector<std::size_t> order(log.size());
+        std::iota(order.begin(), order.end(), 0);
+        std::stable_sort(order.begin(), order.end(),
+                         [&](std::size_t a, std::size_t b) { return log[a].score > log[b].score; });
+        mean = logRankMean(log.size(), order,
+                           [&](std::size_t i) -> const std::vector<double>& { return log[i].x; });
+        out.iterations = it + 1;
+        out.episodes += perIteration;
+        if (progress) progress({it, iterations, log[order.front()].score, out.episodes});
+    }
+    return mean;
+}
+
+}  // namespace
+
+PolishResult polishRuleText(const std::string& text, const Experiment& e,
+                            const PolishSettings& settings, int threads,
+                            const std::atomic<bool>* cancel,
+                            const std::function<void(const PolishProgress&)>& progress) {
+    const NumberGenes genes(text, settings.unlink);
+    PolishResult out;
+    out.genes = int(genes.genes().size());
+    out.text = text;
+    out.searched = text;
+    if (genes.genes().empty()) return out;
+    out.searched = genes.textOf(search(genes, e, settings, threads, cancel, progress, out));
+    // The input and the search's point on the same fresh trials; the input unless it loses.
+    const std::uint64_t master = settings.seed;
+    auto fresh = [&](const std::string& t) {
+        return playTrials(
+            parseRuleSet(t).ruleSet, e, e.testProfile, settings.finalTrials, threads,
+            [&](std::size_t k) {
+                return trialSeeds(master, kPolishStream, {kFresh, k});
+            },
+            nullptr);
+    };
+    out.inputFresh = fresh(text);
+    out.searchedFresh = out.searched == text ? out.inputFresh : fresh(out.searched);
+    out.improved = out.searchedFresh.successes > out.inputFresh.successes;
+    if (out.improved) out.text = out.searched;
+    return out;
+}
+
+}  // namespace samuel::core

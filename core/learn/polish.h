@@ -1,0 +1,64 @@
+#pragma once
+/// Polish (spec §6a, issue #27): an evolution strategy (pagmo2's CMA-ES or xNES) over a rule
+/// set's numbers, candidates scored on common layouts, the input kept unless the result wins on
+/// the same fresh trials. Only numbers change: the result is the input text with number tokens
+/// replaced. Deterministic: the same seed gives the same result for any thread count.
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "core/learn/settings.h"
+#include "core/learn/trials.h"
+
+namespace samuel::core {
+
+/// What a candidate's score on its training trials is.
+enum class PolishFitness { Payoff, Success };
+/// The evolution strategy.
+enum class PolishAlgorithm { Cmaes, Xnes };
+
+/// How to polish.
+struct PolishSettings {
+    long long episodes = 200000;  ///< training budget (the final comparison is extra)
+    int population = 0;           ///< candidates per iteration; 0: the ES's default 4 + 3 ln n
+    int trialsPerCandidate = 50;  ///< common layouts every candidate of an iteration plays
+    double sigma0 = 1.0;          ///< initial step size, in grid steps
+    int finalTrials = 1000;       ///< fresh trials of the input-against-result comparison
+    std::uint64_t seed = 1;       ///< layouts of every iteration and of the comparison, ES seed
+    bool unlink = false;          ///< one gene per number token, not one per distinct number
+    PolishFitness fitness = PolishFitness::Payoff;
+    PolishAlgorithm algorithm = PolishAlgorithm::Cmaes;
+};
+
+/// One iteration's report.
+struct PolishProgress {
+    int iteration = 0;
+    int iterations = 0;      ///< the budget's iterations
+    double best = 0;         ///< the iteration's best training score
+    long long episodes = 0;  ///< training episodes spent so far
+};
+
+/// The outcome.
+struct PolishResult {
+    std::string text;        ///< the polished text, or the input unchanged
+    std::string searched;    ///< the search's final point as text, whether it won or not
+    bool improved = false;   ///< the search's point won the fresh comparison
+    bool cancelled = false;  ///< stopped early; the comparison still ran on the best so far
+    int genes = 0;
+    int iterations = 0;          ///< iterations completed
+    long long episodes = 0;      ///< training episodes spent
+    TrialSummary inputFresh;     ///< the input on the fresh trials
+    TrialSummary searchedFresh;  ///< the search's point on the same trials
+};
+
+/// Polishes rule-set text under experiment e (training profile for the search, test profile
+/// for the comparison). Throws std::runtime_error when the text does not parse. With `cancel`
+/// raised the search stops after the current candidate and the best so far is compared.
+PolishResult polishRuleText(const std::string& text, const Experiment& e,
+                            const PolishSettings& settings, int threads = 0,
+                            const std::atomic<bool>* cancel = nullptr,
+                            const std::function<void(const PolishProgress&)>& progress = {});
+
+}  // namespace samuel::core

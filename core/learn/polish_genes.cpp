@@ -1,0 +1,128 @@
+// The numbers of a rule-set text as polish's genes, and candidates written back into the text.
+#include "core/learn/polish_genes.h"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>  // rule_lexer.h needs these before it
+#include <cmath>
+#include <iterator>
+#include <map>
+#include <stdexcept>
+#include <tuple>
+
+#include "core/rules/rule_lexer.h"
+#include "core/rules/rule_text.h"
+
+namespace samuel::core {
+
+namespace {
+
+using detail::Tok;
+using detail::Token;
+
+std::string lower(std::string s) {
+    for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+
+bool isPunct(const std::vector<Token>& t, std::size_t i, std::string_view any) {
+    if (i >= t.size() || t[i].kind != Tok::Punct) return false;
+    for (std::size_t p = 0; p < any.size();) {  // any: space-separated spellings
+        const std::size_t q = std::min(any.find(' ', p), any.size());
+        if (t[i].text == any.substr(p, q - p)) return true;
+        p = q + 1;
+    }
+    return false;
+}
+
+bool isNumber(const std::vector<Token>& t, std::size_t i) {
+    return i < t.size() && t[i].kind == Tok::Number && !t[i].bad;
+}
+
+// The info of a name where it stands: an attribute before THEN, an action after it.
+const AttributeInfo* infoOf(const AttributeTable& table, const std::string& name, bool action) {
+    if (action) {
+        const auto a = table.findAct(name);
+        return a ? &table[*a] : nullptr;
+    }
+    const auto a = table.findAttr(name);
+    return a ? &table[*a] : nullptr;
+}
+
+}  // namespace
+
+NumberGenes::NumberGenes(std::string text, bool unlink, const AttributeTable& table)
+    : text_(std::move(text)) {
+    const ParseResult parsed = parseRuleSet(text_, table);
+    if (!parsed.ok()) throw std::runtime_error("polish: the rule set does not parse");
+    // Genes keyed by (action?, name, value): equal numbers of one attribute move as one.
+    std::map<std::tuple<bool, std::string, double>, int> linked;
+    auto addSlot = [&](const Token& tok, const AttributeInfo& info, bool action) {
+        NumberSlot s{tok.begin, tok.end, info, -1, -1};
+        const auto key = std::make_tuple(action, std::string(info.name), tok.number);
+        auto it = unlink ? linked.end() : linked.find(key);
+        if (it == linked.end()) {
+            genes_.push_back({info, tok.number, {}});
+            it = linked.insert_or_assign(key, int(genes_.size()) - 1).first;
+        }
+        s.gene = it->second;
+        genes_[std::size_t(s.gene)].slots.push_back(int(slots_.size()));
+        slots_.push_back(s);
+    };
+    std::vector<Diagnostic> ignored;
+    const std::vector<Token> all = detail::Lexer(text_, ignored).run();
+    for (const RuleSpan& span : parsed.spans) {
+        std::vector<Token> t;  // only the rule's own tokens: from its IF to its last token
+        std::copy_if(all.begin(), all.end(), std::back_inserter(t), [&](const Token& k) {
+            return k.begin >= span.begin && k.end <= span.end && k.kind != Tok::End;
+        });
+        bool action = false;
+        for (std::size_t i = 0; i < t.size(); ++i) {
+            if (t[i].kind != Tok::Ident) continue;
+            const std::string word = lower(t[i].text);
+            if (word == "then") action = true;
+            if (word == "with") break;  // statistics are not genes
+            const AttributeInfo* info = infoOf(table, t[i].text, action);
+            if (!info) continue;
+            if (isPunct(t, i + 1, "< <= > >= =") && isNumber(t, i + 2)) {
+                addSlot(t[i + 2], *info, action);
+            } else if (i + 6 < t.size() && lower(t[i + 1].text) == "in" &&
+                       isPunct(t, i + 2, "[ (") && isNumber(t, i + 3) && isPunct(t, i + 4, ",") &&
+                       isNumber(t, i + 5) && isPunct(t, i + 6, "] )")) {
+                addSlot(t[i + 3], *info, action);
+                addSlot(t[i + 5], *info, action);
+                slots_[slots_.size() - 2].pairWith = int(slots_.size()) - 1;
+            }
+        }
+    }
+}
+
+std::vector<double> NumberGenes::start() const {
+    std::vector<double> x;
+    for (const NumberGene& g : genes_) x.push_back(g.value / g.info.step);
+    return x;
+}
+
+std::vector<double> NumberGenes::snapped(const std::vector<double>& x) const {
+    std::vector<double> v(genes_.size());
+    for (std::size_t i = 0; i < genes_.size(); ++i)
+        v[i] = AttributeTable::snapTo(genes_[i].info, x[i] * genes_[i].info.step);
+    return v;
+}
+
+std::string NumberGenes::textOf(const std::vector<double>& x) const {
+    const std::vector<double> v = snapped(x);
+    std::vector<double> slotValue(slots_.size());
+    for (std::size_t s = 0; s < slots_.size(); ++s) slotValue[s] = v[std::size_t(slots_[s].gene)];
+    for (const NumberSlot& s : slots_)
+        if (s.pairWith >= 0) {
+            const auto lo = std::size_t(&s - slots_.data()), hi = std::size_t(s.pairWith);
+            if (slotValue[lo] > slotValue[hi]) std::swap(slotValue[lo], slotValue[hi]);
+        }
+    std::string out = text_;
+    for (std::size_t s = slots_.size(); s-- > 0;)  // back to front: offsets stay valid
+        out.replace(slots_[s].begin, slots_[s].end - slots_[s].begin, formatNumber(slotValue[s]));
+    return out;
+}
+
+}  // namespace samuel::core

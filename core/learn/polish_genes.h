@@ -1,0 +1,56 @@
+#pragma once
+/// The numbers of a rule set's text as genes for polish (spec §6a): every interval bound and
+/// action value, each on its attribute's grid, numbers equal across rules linked as one gene.
+/// Candidates are written back by replacing number tokens in the original text, so structure,
+/// rule order, protection words and comments stay exactly as written.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/rules/attributes.h"
+
+namespace samuel::core {
+
+/// One number token of the text: where it stands and whose grid it lives on.
+struct NumberSlot {
+    std::size_t begin = 0;  ///< byte offsets of the token, [begin, end)
+    std::size_t end = 0;
+    AttributeInfo info{};  ///< the attribute's or action's range and grid
+    int pairWith = -1;     ///< for the lo of `in [lo, hi]`: the slot of hi
+    int gene = -1;         ///< which gene sets it
+};
+
+/// One gene: a value on its grid, and the slots it writes.
+struct NumberGene {
+    AttributeInfo info{};
+    double value = 0;        ///< the value in the input text
+    std::vector<int> slots;  ///< indices into NumberGenes::slots
+};
+
+/// The genes of one rule-set text.
+class NumberGenes {
+public:
+    /// Finds the numbers of every rule of `text` (statistics after WITH are not genes). Equal
+    /// numbers of one attribute (or action) share a gene unless `unlink`. Throws
+    /// std::runtime_error when the text does not parse.
+    NumberGenes(std::string text, bool unlink, const AttributeTable& table = defaultAttributes());
+
+    const std::vector<NumberGene>& genes() const { return genes_; }
+    const std::vector<NumberSlot>& slots() const { return slots_; }
+    const std::string& text() const { return text_; }
+    /// The input's values in grid steps: the point the search starts from.
+    std::vector<double> start() const;
+    /// Each gene's value of a point x in grid steps, snapped to its grid and clamped to range.
+    std::vector<double> snapped(const std::vector<double>& x) const;
+    /// The text with every gene's number replaced by the snapped value of x; `in [lo, hi]`
+    /// pairs are written in order (lo <= hi), so an interval never turns into a wrapping one.
+    std::string textOf(const std::vector<double>& x) const;
+
+private:
+    std::string text_;
+    std::vector<NumberSlot> slots_;
+    std::vector<NumberGene> genes_;
+};
+
+}  // namespace samuel::core
