@@ -198,5 +198,37 @@ JSON
     has "$tmp/b.json" '"sim_decision_steps_per_second"'
     has "$tmp/b.json" '"sim_decision_steps_per_second_reality"'
     exit 0 ;;
+  polish)
+    # Only numbers change: comments, rule order and protection words stay; `samuel check` passes;
+    # the same seed gives the same text for 1 and 2 threads; --json says genes and both scores.
+    { echo 'ruleset "p"'; echo '# keep me'; echo 'FIXED IF forward_ir < 8 THEN speed = 0  # and me';
+      echo 'IF forward_ir >= 8 THEN speed = 5'; echo 'IF bearing in [-10, 10] THEN turn = 0';
+      echo 'IF bearing > 10 THEN turn = 20'; echo 'IF bearing < -10 THEN turn = -20'; } > "$tmp/p.rules"
+    for t in 1 2; do
+      "$samuel" polish --rules "$tmp/p.rules" --out "$tmp/p$t.rules" --episodes 2000 --trials 10 \
+        --fresh 50 --seed 4 --threads $t --json > "$tmp/p$t.json" 2> "$tmp/p$t.err" || fail "polish failed"
+    done
+    cmp -s "$tmp/p1.rules" "$tmp/p2.rules" || fail "1 and 2 threads differ"
+    cmp -s "$tmp/p1.json" "$tmp/p2.json" || fail "1 and 2 threads report differently"
+    has "$tmp/p1.json" '"genes": 8'
+    has "$tmp/p1.json" '"input_success"'
+    has "$tmp/p1.err" "iteration 1/"
+    "$samuel" check "$tmp/p1.rules" > /dev/null || fail "the polished text does not check"
+    has "$tmp/p1.rules" "# keep me"
+    has "$tmp/p1.rules" "  # and me"
+    has "$tmp/p1.rules" "FIXED IF forward_ir <"
+    [[ "$(grep -c THEN "$tmp/p1.rules")" == 5 ]] || fail "rules lost"
+    sed 's/[0-9.-]\+/N/g' "$tmp/p.rules" > "$tmp/shape0"; sed 's/[0-9.-]\+/N/g' "$tmp/p1.rules" > "$tmp/shape1"
+    cmp -s "$tmp/shape0" "$tmp/shape1" || fail "more than numbers changed"
+    # A budget that buys no iteration returns the input unchanged.
+    "$samuel" polish --rules "$tmp/p.rules" --out "$tmp/same.rules" --episodes 10 --fresh 20 > /dev/null 2>&1 || fail "tiny polish failed"
+    cmp -s "$tmp/p.rules" "$tmp/same.rules" || fail "a tiny budget changed the input"
+    # Ctrl-C writes the best so far, after the same fresh comparison.
+    "$samuel" polish --rules "$tmp/p.rules" --out "$tmp/int.rules" --episodes 100000000 --fresh 50 \
+      --threads 1 --json > "$tmp/int.json" 2> /dev/null & pid=$!
+    sleep 1; kill -INT "$pid"; wait "$pid" || fail "interrupted polish failed"
+    has "$tmp/int.json" '"cancelled": true'
+    "$samuel" check "$tmp/int.rules" > /dev/null || fail "the interrupted result does not check"
+    exit 0 ;;
   *) fail "unknown test $test" ;;
 esac
