@@ -24,7 +24,7 @@ extern "C" void onPolishInterrupt(int sig) {
 }
 
 struct PolishOpts {
-    std::string rules, out, experiment, profile, fitness = "payoff", algorithm = "cmaes";
+    std::string rules, out, experiment, profile, fitness = "success", algorithm = "cmaes";
     core::PolishSettings s;
     int threads = 0;
     bool json = false;
@@ -54,7 +54,7 @@ int runPolish(PolishOpts& o) {
     auto progress = [](const core::PolishProgress& p) {
         std::cerr << "iteration " << p.iteration + 1 << "/" << p.iterations << "  best "
                   << std::fixed << std::setprecision(3) << p.best << "  episodes " << p.episodes
-                  << "\n";
+                  << "  distinct " << p.distinct << "  moved " << p.moved << "\n";
     };
     const core::PolishResult r =
         core::polishRuleText(text, e, o.s, o.threads, &stopPolish, progress);

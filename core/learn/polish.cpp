@@ -25,7 +25,7 @@ namespace {
 // random.h so that adding polish does not touch what every simulation file includes.
 constexpr Stream kPolishStream = static_cast<Stream>(12);
 // Paths under it: training layouts {kTrain, iteration, trial}, comparison {kFresh, trial}.
-constexpr std::uint64_t kTrain = 0, kFresh = 1, kAlgorithmSeed = 2;
+constexpr std::uint64_t kTrain = 0, kFresh = 1, kAlgorithmSeed = 2, kValidate = 3;
 // Every gene's bound width in grid steps (see NumbersProblem::get_bounds).
 constexpr double kBoundWidth = 100;
 
@@ -130,6 +130,31 @@ int lambdaOf(const PolishSettings& s, std::size_t genes) {
 
 namespace {
 
+// The search's means scored on common validation trials; the best one is kept.
+struct Checkpoints {
+    const NumberGenes& genes;
+    const Experiment& e;
+    const PolishSettings& s;
+    int threads = 0;
+    int count = 0;
+    int bestSuccesses = -1;
+    std::vector<double> best;
+    // Scores mean (ties: the later one, which searched longer); the episodes it cost.
+    long long offer(const std::vector<double>& mean) {
+        const ParseResult parsed = parseRuleSet(genes.textOf(mean));
+        ++count;
+        if (!parsed.ok()) return 0;
+        const TrialSummary v = playTrials(
+            parsed.ruleSet, e, e.trainingProfile, s.validationTrials, threads,
+            [&](std::size_t t) {
+                return trialSeeds(s.seed, kPolishStream, {kValidate, t});
+            },
+            nullptr);
+        if (v.successes >= bestSuccesses) bestSuccesses = v.successes, best = mean;
+        return s.validationTrials;
+    }
+};
+
 // The search: one evolve call per iteration, fresh layouts every iteration. Returns the mean
 // after the last completed iteration (the start point if none completed).
 std::vector<double> search(const NumberGenes& genes, const Experiment& e, const PolishSettings& s,
@@ -138,7 +163,12 @@ std::vector<double> search(const NumberGenes& genes, const Experiment& e, const 
                            PolishResult& out) {
     const int lambda = lambdaOf(s, genes.genes().size());
     const long long perIteration = static_cast<long long>(lambda) * s.trialsPerCandidate;
-    const int iterations = int(std::max(0LL, s.episodes / perIteration));
+    const long long reserve = static_cast<long long>(s.checkpoints) * s.validationTrials;
+    const bool validate = s.checkpoints > 0 && s.episodes >= 2 * reserve;
+    const int iterations =
+        int(std::max(0LL, (s.episodes - (validate ? reserve : 0)) / perIteration));
+    const int every = std::max(1, iterations / std::max(1, s.checkpoints));
+    Checkpoints kept{genes, e, s, threads, 0, -1, {}};
     std::vector<double> mean = genes.start();
     pagmo::algorithm algorithm = makeAlgorithm(s);
     auto ctx = std::make_shared<PolishContext>();
@@ -165,9 +195,17 @@ std::vector<double> search(const NumberGenes& genes, const Experiment& e, const 
                            [&](std::size_t i) -> const std::vector<double>& { return log[i].x; });
         out.iterations = it + 1;
         out.episodes += perIteration;
-        if (progress) progress({it, iterations, log[order.front()].score, out.episodes});
+        if (validate && ((it + 1) % every == 0 || it + 1 == iterations) &&
+            kept.count < s.checkpoints)
+            out.episodes += kept.offer(mean);
+        if (!progress) continue;
+        const std::vector<double> now = genes.snapped(mean), was = genes.snapped(genes.start());
+        int moved = 0;
+        for (std::size_t g = 0; g < now.size(); ++g) moved += now[g] != was[g];
+        progress(PolishProgress{it, iterations, log[order.front()].score, out.episodes,
+                                int(ctx->scored.size()), moved});
     }
-    return mean;
+    return kept.count > 0 ? kept.best : mean;
 }
 
 }  // namespace

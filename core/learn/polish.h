@@ -26,9 +26,14 @@ struct PolishSettings {
     int trialsPerCandidate = 50;  ///< common layouts every candidate of an iteration plays
     double sigma0 = 1.0;          ///< initial step size, in grid steps
     int finalTrials = 1000;       ///< fresh trials of the input-against-result comparison
+    /// Times the search's mean is scored on the same validation trials; the best of them is
+    /// the search's answer (noise makes the last mean a drifting one). Paid from the budget;
+    /// none when the budget is under twice their cost.
+    int checkpoints = 10;
+    int validationTrials = 1000;  ///< trials of each checkpoint
     std::uint64_t seed = 1;       ///< layouts of every iteration and of the comparison, ES seed
     bool unlink = false;          ///< one gene per number token, not one per distinct number
-    PolishFitness fitness = PolishFitness::Payoff;
+    PolishFitness fitness = PolishFitness::Success;  ///< success climbs better (docs/results.md)
     PolishAlgorithm algorithm = PolishAlgorithm::Cmaes;
 };
 
@@ -38,6 +43,8 @@ struct PolishProgress {
     int iterations = 0;      ///< the budget's iterations
     double best = 0;         ///< the iteration's best training score
     long long episodes = 0;  ///< training episodes spent so far
+    int distinct = 0;        ///< distinct candidates after snapping (a collapsed search: 1)
+    int moved = 0;           ///< genes of the new mean off their input value
 };
 
 /// The outcome.
