@@ -98,7 +98,8 @@ Action addPolish(CLI::App& app) {
     cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)");
     cmd->add_flag("--json", o->json, "Print one JSON object");
     cmd->add_flag("--unlink", o->s.unlink, "One gene per number, not one per distinct number");
-    cmd->add_option("--population", o->s.population, "Candidates per iteration (0: default)");
+    cmd->add_option("--population", o->s.population,
+                    "Candidates per iteration (0: 4 + 3 ln genes)");
     cmd->add_option("--trials", o->s.trialsPerCandidate, "Common layouts per candidate")
         ->check(CLI::Range(1, 100000));
     cmd->add_option("--sigma", o->s.sigma0, "Initial step size in grid steps");

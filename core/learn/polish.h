@@ -22,8 +22,10 @@ enum class PolishAlgorithm { Cmaes, Xnes };
 /// How to polish.
 struct PolishSettings {
     long long episodes = 200000;  ///< training budget (the final comparison is extra)
-    int population = 0;           ///< candidates per iteration; 0: the ES's default 4 + 3 ln n
-    int trialsPerCandidate = 50;  ///< common layouts every candidate of an iteration plays
+    /// Candidates per iteration (30 measured best for side-aware's 32 genes); 0: the
+    /// strategy's default 4 + 3 ln n.
+    int population = 30;
+    int trialsPerCandidate = 30;  ///< common layouts every candidate of an iteration plays
     double sigma0 = 1.0;          ///< initial step size, in grid steps
     int finalTrials = 1000;       ///< fresh trials of the input-against-result comparison
     /// Times the search's mean is scored on the same validation trials; the best of them is
