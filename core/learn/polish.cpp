@@ -219,8 +219,8 @@ PolishResult polishRuleText(const std::string& text, const Experiment& e,
     out.genes = int(genes.genes().size());
     out.text = text;
     out.searched = text;
-    if (genes.genes().empty()) return out;
-    out.searched = genes.textOf(search(genes, e, settings, threads, cancel, progress, out));
+    if (!genes.genes().empty())  // a rule set without numbers has nothing to search
+        out.searched = genes.textOf(search(genes, e, settings, threads, cancel, progress, out));
     // The input and the search's point on the same fresh trials; the input unless it loses.
     const std::uint64_t master = settings.seed;
     auto fresh = [&](const std::string& t) {
@@ -233,7 +233,9 @@ PolishResult polishRuleText(const std::string& text, const Experiment& e,
     };
     out.inputFresh = fresh(text);
     out.searchedFresh = out.searched == text ? out.inputFresh : fresh(out.searched);
-    out.improved = out.searchedFresh.successes > out.inputFresh.successes;
+    // A point that is not a rule set (an emptied half-open interval) never wins.
+    out.improved =
+        parseRuleSet(out.searched).ok() && out.searchedFresh.successes > out.inputFresh.successes;
     if (out.improved) out.text = out.searched;
     return out;
 }
