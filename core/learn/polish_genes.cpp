@@ -66,7 +66,7 @@ NumberGenes::NumberGenes(std::string text, bool unlink, const AttributeTable& ta
             it = linked.insert_or_assign(key, int(genes_.size()) - 1).first;
         }
         s.gene = it->second;
-        genes_[std::size_t(s.gene)].slots.push_back(int(slots_.size()));
+        genes_[std::size_t(s.gene)].uses.push_back(int(slots_.size()));
         slots_.push_back(s);
     };
     std::vector<Diagnostic> ignored;

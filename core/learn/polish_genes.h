@@ -21,11 +21,11 @@ struct NumberSlot {
     int gene = -1;         ///< which gene sets it
 };
 
-/// One gene: a value on its grid, and the slots it writes.
+/// One gene: a value on its grid, and the tokens it writes.
 struct NumberGene {
     AttributeInfo info{};
-    double value = 0;        ///< the value in the input text
-    std::vector<int> slots;  ///< indices into NumberGenes::slots
+    double value = 0;       ///< the value in the input text
+    std::vector<int> uses;  ///< indices into NumberGenes::numberSlots()
 };
 
 /// The genes of one rule-set text.
@@ -37,7 +37,8 @@ public:
     NumberGenes(std::string text, bool unlink, const AttributeTable& table = defaultAttributes());
 
     const std::vector<NumberGene>& genes() const { return genes_; }
-    const std::vector<NumberSlot>& slots() const { return slots_; }
+    /// Every number token, in text order (not `slots`: a Qt macro where tests include this).
+    const std::vector<NumberSlot>& numberSlots() const { return slots_; }
     const std::string& text() const { return text_; }
     /// The input's values in grid steps: the point the search starts from.
     std::vector<double> start() const;

@@ -46,7 +46,7 @@ private slots:
         // forward_ir 8 (x2), speed 0, speed 5, forward_sonar 24 (x3), bearing -10 (x2), 10 (x2),
         // 40, -40, turn 0, 20, -20.
         QCOMPARE(int(linked.genes().size()), 11);
-        QCOMPARE(int(linked.slots().size()), 16);
+        QCOMPARE(int(linked.numberSlots().size()), 16);
         const NumberGenes apart(kText, true);
         QCOMPARE(int(apart.genes().size()), 16);
         // The start point writes the input back exactly.
