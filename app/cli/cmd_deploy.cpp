@@ -156,14 +156,7 @@ Action addDeploy(CLI::App& app) {
             record.interruptions = 1;
         }
         const DeployTally tally = record.tally();
-        nlohmann::json per = nlohmann::json::array();
-        for (const DeployedTrial& d : record.trials)
-            per.push_back({{"trial", d.index},
-                           {"layout_seed", d.layoutSeed},
-                           {"outcome", d.outcome},
-                           {"decisions", d.decisions},
-                           {"missed_readings", d.missed},
-                           {"simulated_outcome", d.simulatedOutcome}});
+        const nlohmann::json per = perTrialJson(record);
         QString saved;
         if (!o->out.empty()) {
             QString error;

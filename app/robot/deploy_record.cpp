@@ -8,21 +8,10 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "core/learn/stats.h"
 #include "core/learn/trials.h"
 
 namespace samuel::app {
-
-namespace {
-// The Wilson score interval at 95 %: sound at small n and at 0 or n successes, where the
-// normal approximation is not. (Kept here: the panel and the CLI need nothing more.)
-std::pair<double, double> wilson95(int k, int n) {
-    if (n <= 0) return {0, 1};
-    const double z = 1.959963984540054, p = double(k) / n, z2n = z * z / n;
-    const double centre = (p + z2n / 2) / (1 + z2n);
-    const double half = z * std::sqrt(p * (1 - p) / n + z2n / (4.0 * n)) / (1 + z2n);
-    return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
-}
-}  // namespace
 
 DeployTally DeployRecord::tally() const {
     DeployTally t;
@@ -57,15 +46,8 @@ QString newDeployRecordPath(const QString& dir, const QDateTime& started) {
     return path;
 }
 
-bool writeDeployRecord(const QString& path, const DeployRecord& r, QString* error) {
-    const QString folder = QFileInfo(path).absolutePath();
-    if (!QDir().mkpath(folder)) {
-        if (error) *error = "cannot create " + folder;
-        return false;
-    }
-    using nlohmann::json;
-    const DeployTally t = r.tally();
-    json per = json::array();
+nlohmann::json perTrialJson(const DeployRecord& r) {
+    nlohmann::json per = nlohmann::json::array();
     for (const DeployedTrial& x : r.trials)
         per.push_back({{"trial", x.index},
                        {"layout_seed", x.layoutSeed},
@@ -74,6 +56,18 @@ bool writeDeployRecord(const QString& path, const DeployRecord& r, QString* erro
                        {"missed_readings", x.missed},
                        {"simulated_outcome", x.simulatedOutcome},
                        {"simulated_steps", x.simulatedSteps}});
+    return per;
+}
+
+bool writeDeployRecord(const QString& path, const DeployRecord& r, QString* error) {
+    const QString folder = QFileInfo(path).absolutePath();
+    if (!QDir().mkpath(folder)) {
+        if (error) *error = "cannot create " + folder;
+        return false;
+    }
+    using nlohmann::json;
+    const DeployTally t = r.tally();
+    const json per = perTrialJson(r);
     const json j = {
         {"started", r.started.toString(Qt::ISODate).toStdString()},
         {"rules_name", r.name},
@@ -106,7 +100,7 @@ bool writeDeployRecord(const QString& path, const DeployRecord& r, QString* erro
 QString tallyWithInterval(int successes, int trials) {
     const QString kn = QString("%1 / %2").arg(successes).arg(trials);
     if (trials <= 0) return kn;
-    const auto [lo, hi] = wilson95(successes, trials);
+    const auto [lo, hi] = core::wilson(successes, trials);
     return kn + QString(" (%1–%2 %)").arg(std::lround(lo * 100)).arg(std::lround(hi * 100));
 }
 

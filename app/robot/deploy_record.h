@@ -7,6 +7,7 @@
 #include <QDateTime>
 #include <QString>
 #include <cstdint>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,8 @@ struct DeployRecord {
 void simulateSameLayout(DeployedTrial& trial, const core::RuleSet& rs, const core::Task& task,
                         const core::Profile& profile, std::uint64_t masterSeed);
 
+/// Every trial of a record as JSON (the deploy file's and `samuel deploy --json`'s per_trial).
+nlohmann::json perTrialJson(const DeployRecord& record);
 /// A new file for a deploy in `dir`: DIR/deploys/YYYYMMDD-HHMMSS.json (the series' start,
 /// local time), with -2, -3 … when a deploy of the same second is there already.
 QString newDeployRecordPath(const QString& dir, const QDateTime& started);
