@@ -32,6 +32,8 @@ enum class Stream : std::uint64_t {
     FreshTest = 10,       ///< the champion's re-test at the end of a run, unseen by any checkpoint
     ReferenceTrain = 11,  ///< the reference learner's training layouts and its CMA-ES seed
     ProfileDraw = 12,     ///< a trial's draw of a ranged profile, derived from its noise seed
+    Polish = 13,          ///< polish's layouts and ES seed, under its own seed (polish.h)
+    LamarckianPolish = 14,  ///< the seed of each polish a run makes (experiment "polish")
 };
 
 /// Seed derived from a master seed and a path of counters; order matters.

@@ -21,9 +21,7 @@ namespace samuel::core {
 
 namespace {
 
-// Polish's own random stream, next to Stream::ReferenceTrain (11). Kept here rather than in
-// random.h so that adding polish does not touch what every simulation file includes.
-constexpr Stream kPolishStream = static_cast<Stream>(12);
+constexpr Stream kPolishStream = Stream::Polish;
 // Paths under it: training layouts {kTrain, iteration, trial}, comparison {kFresh, trial}.
 constexpr std::uint64_t kTrain = 0, kFresh = 1, kAlgorithmSeed = 2, kValidate = 3;
 // Every gene's bound width in grid steps (see NumbersProblem::get_bounds).

@@ -58,9 +58,18 @@ void legendNamesFit(app::MainWindow& w) {
     QLegend* legend = w.chart()->chart()->legend();
     const QFontMetrics fm(legend->font());
     QList<QLegendMarker*> shown;
-    for (QLegendMarker* m : legend->markers())
-        if (m->isVisible()) shown << m;
-    QVERIFY(!shown.isEmpty());
+    auto visibleMarkers = [&] {
+        shown.clear();
+        for (QLegendMarker* m : legend->markers())
+            if (m->isVisible()) shown << m;
+        return !shown.isEmpty();
+    };
+    // Laid out on a posted event: under load it may not have run yet.
+    QTRY_VERIFY2_WITH_TIMEOUT(visibleMarkers(),
+                              qPrintable(QString("%1 markers, legend shown: %2")
+                                             .arg(legend->markers().size())
+                                             .arg(legend->isVisible())),
+                              10000);
     for (QLegendMarker* m : shown)
         QVERIFY2(fm.horizontalAdvance(m->label()) + 2 * fm.height() <=
                      legend->geometry().width() / shown.size(),
