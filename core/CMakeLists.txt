@@ -28,6 +28,10 @@ add_library(samuel_core STATIC
   learn/run_directory.cpp
   learn/polish_genes.cpp
   learn/polish.cpp
+  learn/lamarck.cpp
+  learn/curve_csv.cpp
+  learn/fresh_retest.cpp
+  learn/experiment_sections.cpp
   rules/attributes.cpp
   sim/layout.cpp
   sim/profile.cpp

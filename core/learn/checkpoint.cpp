@@ -14,7 +14,8 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(GenerationRecord, generation, be
                                                 meanFitness, worstFitness, meanRules, minRules,
                                                 maxRules, baseline, bestSuccesses, checkpoint,
                                                 test50BestSuccesses, test200SuccessRate,
-                                                testedRuleSet, episodes)
+                                                testedRuleSet, episodes, reality200SuccessRate,
+                                                polished, polishImproved)
 
 nlohmann::json curveToJson(const std::vector<GenerationRecord>& curve) {
     nlohmann::json j = nlohmann::json::array();

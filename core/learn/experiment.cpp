@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/config_keys.h"
+#include "core/learn/experiment_sections.h"
 #include "core/resources.h"
 
 namespace samuel::core {
@@ -127,22 +128,6 @@ const KeyTable<ProtocolSettings> kProtocolKeys = {
 };
 // clang-format on
 
-// clang-format off
-const KeyTable<ReferenceSettings> kReferenceKeys = {
-    choiceKey<ReferenceSettings>("inputs", SAMUEL_FIELD(inputs),
-                                 std::vector<std::pair<std::string, PolicyInputs>>{
-                                     {"virtual", PolicyInputs::Virtual},
-                                     {"ring", PolicyInputs::Ring}}),
-    integerKey<ReferenceSettings>("hidden", SAMUEL_FIELD(hidden), 1, 256),
-    integerKey<ReferenceSettings>("population", SAMUEL_FIELD(population), 0, 10000),
-    numberKey<ReferenceSettings>("sigma0", SAMUEL_FIELD(sigma0), 1e-6, 100),
-    integerKey<ReferenceSettings>("trials", SAMUEL_FIELD(trialsPerEvaluation), 1, 100000),
-    integerKey<ReferenceSettings>("redraw_every", SAMUEL_FIELD(redrawEvery), 1, 1000000),
-    integerKey<ReferenceSettings>("generations", SAMUEL_FIELD(generations), 0, 1000000),
-    integerKey<ReferenceSettings>("episodes", SAMUEL_FIELD(episodes), 0, 2000000000),
-};
-// clang-format on
-
 void readTask(ConfigReader& parent, Task& t) {
     ConfigReader r(parent.object("task"), "task", parent.errors());
     readKeys(r, kTaskKeys, t);
@@ -168,14 +153,6 @@ void readGa(ConfigReader& parent, GaSettings& g) {
 void readProtocol(ConfigReader& parent, ProtocolSettings& p) {
     ConfigReader r(parent.object("protocol"), "protocol", parent.errors());
     readKeys(r, kProtocolKeys, p);
-}
-
-void readReference(ConfigReader& parent, ReferenceSettings& s) {
-    ConfigReader r(parent.object("reference"), "reference", parent.errors());
-    readKeys(r, kReferenceKeys, s);
-    if (s.population == 1 || s.population == 2 || s.population == 3)
-        parent.errors().messages.push_back(
-            "key 'reference.population': CMA-ES needs at least 4 (or 0 for its default)");
 }
 
 // A profile key: a shipped name, a path relative to the experiment, or an inline object.
@@ -259,6 +236,12 @@ Experiment experimentFromJson(const nlohmann::json& j, const std::filesystem::pa
         errors.messages.push_back("key 'protocol.candidates': must not exceed ga.population_size");
     readProfile(r, j, "training_profile", baseDir, e.trainingProfileName, e.trainingProfile);
     readProfile(r, j, "test_profile", baseDir, e.testProfileName, e.testProfile);
+    e.transferProfileName = "reality";  // without the key, transfer is measured there
+    if (!(r.has("transfer_profile") && j.at("transfer_profile") == ""))
+        readProfile(r, j, "transfer_profile", baseDir, e.transferProfileName, e.transferProfile);
+    else
+        e.transferProfileName.clear();
+    readLamarck(r, e.polish);
     readSeeds(r, baseDir, e);
     r.finish();
     return e;
@@ -273,12 +256,15 @@ nlohmann::json experimentToJson(const Experiment& e) {
     j["test_profile"] = profileToJson(e.testProfile);
     j["ga"] = writeKeys(kGaKeys, e.ga);
     j["protocol"] = writeKeys(kProtocolKeys, e.protocol);
+    j["transfer_profile"] =
+        e.transferProfileName.empty() ? nlohmann::json("") : profileToJson(e.transferProfile);
+    if (e.polish.every > 0) j["polish"] = lamarckToJson(e.polish);
     j["seeds"] = e.seedFiles;
     if (!e.seedWeights.empty()) j["seed_weights"] = e.seedWeights;
     if (e.learner == LearnerKind::CmaesMlp) {
         // Only a reference run carries these, so SAMUEL's resolved experiments read as before.
         j["learner"] = "cmaes-mlp";
-        j["reference"] = writeKeys(kReferenceKeys, e.reference);
+        j["reference"] = referenceToJson(e.reference);
     }
     return j;
 }

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "core/learn/lamarck.h"
 #include "core/learn/protocol.h"
 #include "core/learn/trials.h"
 #include "core/parallel.h"
@@ -250,6 +251,15 @@ bool Generation::measurePoint(GenerationRecord& rec, const std::vector<int>& ord
     rec.test50BestSuccesses = point->screenSuccesses;
     rec.test200SuccessRate = point->final.successRate();
     rec.testedRuleSet = tested.name;
+    if (!e_.transferProfileName.empty()) {
+        // The same layouts and streams as the point, in the world the robot lives in.
+        Experiment there = e_;
+        there.testProfile = e_.transferProfile;
+        rec.reality200SuccessRate = testOnTrials(there, tested, Stream::TestLayout200,
+                                                 e_.protocol.finalTrials, threads_, cancel)
+                                        .successRate();
+        if (cancel && cancel->load()) return false;
+    }
     if (rec.test200SuccessRate > s_.champion.successRate) {
         s_.champion.rules = tested;
         s_.champion.generation = s_.generation;
@@ -271,8 +281,17 @@ std::optional<Evolved> evolveGeneration(const Experiment& experiment, LearnerSta
     Generation g(experiment, state, threads);
     if (!g.evaluateGeneration(cancel)) return std::nullopt;
     state.ledger.observe(state.generation, state.population);
+    PolishStep polish;
+    if (polishDue(experiment, state.generation)) {
+        // After the ledger (which judges SAMUEL's operators), before the point and breeding.
+        const auto step = polishFittest(experiment, state, threads, cancel);
+        if (!step) return std::nullopt;
+        polish = *step;
+    }
     std::vector<int> order;
     GenerationRecord rec = g.summarize(order);
+    rec.polished = polish.polished;
+    rec.polishImproved = polish.improved;
     if (!g.measurePoint(rec, order, cancel)) return std::nullopt;
     if (state.generation < experiment.ga.generations) {
         Rng rng(

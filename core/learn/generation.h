@@ -31,6 +31,11 @@ struct GenerationRecord {
     double test200SuccessRate = 0;  ///< the Figure-2 point, fraction
     std::string testedRuleSet;      ///< name of the rule set behind the point
     long long episodes = 0;         ///< training episodes used up to and including this one
+    /// The Figure-2 point's rule set on the same final layouts under the experiment's
+    /// transfer profile (`reality` by default), fraction; -1: not measured.
+    double reality200SuccessRate = -1;
+    int polished = 0;        ///< members the Lamarckian polish worked on (settings.h)
+    int polishImproved = 0;  ///< of them, those that took polished numbers
     bool operator==(const GenerationRecord&) const = default;
 };
 

@@ -1,25 +1,46 @@
 // The measurement protocol: test trials, baselines and the Figure-2 point (spec §7).
 #include "core/learn/protocol.h"
 
+#include <algorithm>
+
 #include "core/learn/interpreter.h"
 #include "core/parallel.h"
 #include "core/sim/baselines.h"
 
 namespace samuel::core {
 
-TrialSummary testControllerOnTrials(const Experiment& e, Stream stream, int n, int threads,
-                                    const std::atomic<bool>* cancel,
-                                    const std::function<std::unique_ptr<Controller>()>& make) {
-    std::vector<EpisodeResult> results(n);
+namespace {
+
+std::vector<EpisodeResult> playControllerTrials(
+    const Experiment& e, const Profile& p, Stream stream, int n, int threads,
+    const std::atomic<bool>* cancel, const std::function<std::unique_ptr<Controller>()>& make) {
+    std::vector<EpisodeResult> results(std::size_t(std::max(n, 0)));
     parallelFor(results.size(), threads, [&](std::size_t t) {
         if (cancel && cancel->load()) return;
         const TrialSeeds seeds = trialSeeds(e.masterSeed, stream, {std::uint64_t(t)});
         auto controller = make();
-        results[t] = runTrial(*controller, e.task, e.testProfile, seeds);
+        results[t] = runTrial(*controller, e.task, p, seeds);
     });
+    return results;
+}
+
+}  // namespace
+
+TrialSummary testControllerOnTrials(const Experiment& e, Stream stream, int n, int threads,
+                                    const std::atomic<bool>* cancel,
+                                    const std::function<std::unique_ptr<Controller>()>& make) {
     TrialSummary s;
-    for (const auto& r : results) s.add(r);
+    for (const auto& r : playControllerTrials(e, e.testProfile, stream, n, threads, cancel, make))
+        s.add(r);
     return s;
+}
+
+std::vector<EpisodeResult> playTestTrials(const Experiment& e, const Profile& p, const RuleSet& rs,
+                                          Stream stream, int n, int threads,
+                                          const std::atomic<bool>* cancel) {
+    return playControllerTrials(e, p, stream, n, threads, cancel, [&] {
+        return std::make_unique<Interpreter>(rs, e.ga.interpreter);
+    });
 }
 
 std::vector<BaselineScore> measureBaselines(const Experiment& e, int threads,

@@ -1,6 +1,8 @@
 // The run directory: curve, champion, instruments, checkpoint and log files.
 #include "core/learn/run_directory.h"
 
+#include "core/learn/fresh_retest.h"
+
 #include <algorithm>
 #include <charconv>
 #include <chrono>
@@ -12,6 +14,7 @@
 #include <stdexcept>
 
 #include "core/learn/experiment.h"
+#include "core/learn/fresh_retest.h"
 #include "core/resources.h"
 #include "core/rules/rule_text.h"
 
@@ -29,102 +32,6 @@ RunDirectory::RunDirectory(std::filesystem::path dir, bool resuming) : dir_(std:
         throw std::runtime_error(
             dir_.string() +
             ": already holds a run (checkpoint.json); use --resume or another --out");
-}
-
-std::string RunDirectory::curveCsv(const std::vector<GenerationRecord>& curve) {
-    std::string out =
-        "generation,best_fitness,mean_fitness,worst_fitness,mean_rules,min_rules,max_rules,"
-        "baseline,best_successes,test50_best_successes,test200_success_rate,tested_rule_set,"
-        "episodes\n";
-    for (const auto& r : curve) {
-        out += std::to_string(r.generation) + "," + formatNumber(r.bestFitness) + "," +
-               formatNumber(r.meanFitness) + "," + formatNumber(r.worstFitness) + "," +
-               formatNumber(r.meanRules) + "," + std::to_string(r.minRules) + "," +
-               std::to_string(r.maxRules) + "," + formatNumber(r.baseline) + "," +
-               std::to_string(r.bestSuccesses) + ",";
-        if (r.checkpoint)
-            out += std::to_string(r.test50BestSuccesses) + "," +
-                   formatNumber(r.test200SuccessRate) + "," + r.testedRuleSet;
-        else
-            out += ",,";
-        out += "," + std::to_string(r.episodes) + "\n";
-    }
-    return out;
-}
-
-namespace {
-
-std::vector<std::string> splitCsvLine(const std::string& line) {
-    std::vector<std::string> cells(1);
-    for (char c : line) {
-        if (c == ',')
-            cells.emplace_back();
-        else if (c != '\r')
-            cells.back() += c;
-    }
-    return cells;
-}
-
-}  // namespace
-
-std::vector<GenerationRecord> RunDirectory::curveFromCsv(const std::string& text) {
-    std::istringstream in(text);
-    std::string line;
-    if (!std::getline(in, line)) throw std::runtime_error("curve.csv: empty");
-    const std::vector<std::string> header = splitCsvLine(line);
-    auto column = [&](const char* name, bool required) {
-        const auto it = std::find(header.begin(), header.end(), name);
-        if (it == header.end() && required)
-            throw std::runtime_error(std::string("curve.csv: no column '") + name + "'");
-        return it == header.end() ? -1 : int(it - header.begin());
-    };
-    const int gen = column("generation", true), best = column("best_fitness", true),
-              mean = column("mean_fitness", true), worst = column("worst_fitness", true),
-              rules = column("mean_rules", false), bestSucc = column("best_successes", false),
-              t50 = column("test50_best_successes", true),
-              t200 = column("test200_success_rate", true),
-              tested = column("tested_rule_set", false), eps = column("episodes", false),
-              minRules = column("min_rules", false), maxRules = column("max_rules", false),
-              baseline = column("baseline", false);
-    std::vector<GenerationRecord> curve;
-    for (int lineNo = 2; std::getline(in, line); ++lineNo) {
-        if (line.empty()) continue;
-        const std::vector<std::string> cells = splitCsvLine(line);
-        auto cell = [&](int c) -> const std::string& {
-            static const std::string none;
-            return c >= 0 && c < int(cells.size()) ? cells[std::size_t(c)] : none;
-        };
-        auto number = [&](int c, const char* what) {
-            // from_chars: the C locale whatever the process's (Qt sets the user's).
-            const std::string& t = cell(c);
-            double v = 0;
-            const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-            if (ec != std::errc() || end != t.data() + t.size() || t.empty())
-                throw std::runtime_error("curve.csv: line " + std::to_string(lineNo) + ", " + what +
-                                         ": not a number: '" + t + "'");
-            return v;
-        };
-        GenerationRecord r;
-        r.generation = int(number(gen, "generation"));
-        r.bestFitness = number(best, "best_fitness");
-        r.meanFitness = number(mean, "mean_fitness");
-        r.worstFitness = number(worst, "worst_fitness");
-        if (rules >= 0) r.meanRules = number(rules, "mean_rules");
-        if (minRules >= 0) r.minRules = int(number(minRules, "min_rules"));
-        if (maxRules >= 0) r.maxRules = int(number(maxRules, "max_rules"));
-        if (baseline >= 0) r.baseline = number(baseline, "baseline");
-        if (bestSucc >= 0) r.bestSuccesses = int(number(bestSucc, "best_successes"));
-        r.checkpoint = !cell(t200).empty();
-        if (r.checkpoint) {
-            r.test50BestSuccesses = int(number(t50, "test50_best_successes"));
-            r.test200SuccessRate = number(t200, "test200_success_rate");
-            r.testedRuleSet = cell(tested);
-        }
-        if (eps >= 0 && !cell(eps).empty())
-            r.episodes = static_cast<long long>(number(eps, "episodes"));
-        curve.push_back(r);
-    }
-    return curve;
 }
 
 void RunDirectory::log(const std::string& line) {
@@ -250,26 +157,42 @@ std::string percent(double rate) {
 }
 
 void RunDirectory::summarize(int generation, int testTrials, double testRate,
-                             const TrialSummary& fresh) {
-    const nlohmann::json j = {{"champion",
-                               {{"generation", generation},
-                                {"test_trials", testTrials},
-                                {"test_success_rate", testRate},
-                                {"fresh_trials", fresh.trials},
-                                {"fresh_success_rate", fresh.successRate()},
-                                {"fresh_collisions", fresh.collisions},
-                                {"fresh_timeouts", fresh.timeouts}}}};
+                             const TrialSummary& fresh, const nlohmann::json* retest) {
+    nlohmann::json j = {{"champion",
+                         {{"generation", generation},
+                          {"test_trials", testTrials},
+                          {"test_success_rate", testRate},
+                          {"fresh_trials", fresh.trials},
+                          {"fresh_success_rate", fresh.successRate()},
+                          {"fresh_collisions", fresh.collisions},
+                          {"fresh_timeouts", fresh.timeouts}}}};
+    if (retest) j["champion"].update(*retest);
     writeFileAtomic(dir_ / "summary.json", j.dump(2) + "\n");
-    log("run finished: " + championLine(generation, testTrials, testRate, fresh));
+    std::string line = "run finished: " + championLine(generation, testTrials, testRate, fresh);
+    if (retest && retest->contains("transfer"))
+        line += "; under " + retest->at("transfer").at("profile").get<std::string>() + " " +
+                percent(retest->at("transfer").at("success_rate").get<double>());
+    if (retest && retest->contains("best_seed") &&
+        retest->at("best_seed").at("beats_champion").get<bool>())
+        line += "; the seed " + retest->at("best_seed").at("name").get<std::string>() +
+                " does better on the same trials (" +
+                percent(retest->at("best_seed").at("fresh_success_rate").get<double>()) + ")";
+    log(line);
 }
 
 TrialSummary RunDirectory::finish(const Learner& learner, int freshTrials) {
     flush(learner);
     const Champion& c = learner.champion();
-    TrialSummary fresh;
-    if (c.generation >= 0) fresh = learner.test(c.rules, Stream::FreshTest, freshTrials);
-    summarize(c.generation, learner.experiment().protocol.finalTrials, c.successRate, fresh);
-    return fresh;
+    if (c.generation < 0) {
+        summarize(c.generation, learner.experiment().protocol.finalTrials, c.successRate, {});
+        return {};
+    }
+    const FreshRetest r =
+        freshRetest(learner.experiment(), c.rules, freshTrials, learner.threads());
+    const nlohmann::json j = freshRetestJson(learner.experiment(), r);
+    summarize(c.generation, learner.experiment().protocol.finalTrials, c.successRate, r.champion,
+              &j);
+    return r.champion;
 }
 
 std::string RunDirectory::championLine(int generation, int testTrials, double testRate,

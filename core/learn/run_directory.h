@@ -38,8 +38,10 @@ public:
     void progress(const nlohmann::json& checkpoint, const std::vector<GenerationRecord>& curve);
     /// Appends a generation's line to run.log.
     void logGeneration(const GenerationRecord& rec, double elapsedSeconds);
-    /// Writes summary.json for a champion and its fresh re-test, and logs it.
-    void summarize(int generation, int testTrials, double testRate, const TrialSummary& fresh);
+    /// Writes summary.json for a champion and its fresh re-test, and logs it; `retest`'s
+    /// keys (fresh_retest.h), when given, join the champion's.
+    void summarize(int generation, int testTrials, double testRate, const TrialSummary& fresh,
+                   const nlohmann::json* retest = nullptr);
     /// The champion line from its parts.
     static std::string championLine(int generation, int testTrials, double testRate,
                                     const TrialSummary& fresh);

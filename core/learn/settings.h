@@ -87,6 +87,22 @@ struct ProtocolSettings {
     int finalTrials = 200;  ///< trials for the best candidate
 };
 
+/// SAMUEL's Lamarckian polish (issue #27; beyond SAMUEL-97, off unless `every` > 0): at every
+/// `every`-th generation the `top` fittest members are polished (polish.h) once evaluated, and
+/// a member whose polished numbers won polish's fresh comparison carries them on into the
+/// Figure-2 point and breeding. Its episodes count in the run's.
+struct LamarckSettings {
+    int every = 0;                ///< generations between polishes (0: never)
+    int top = 1;                  ///< fittest members polished each time
+    int episodes = 10000;         ///< training episodes of each polish
+    int population = 30;          ///< candidates per iteration
+    int trials = 30;              ///< common layouts per candidate
+    double sigma0 = 1.0;          ///< initial step, in grid steps
+    int checkpoints = 10;         ///< validations of the search's mean
+    int validationTrials = 1000;  ///< trials of each validation
+    int finalTrials = 1000;       ///< trials of the polished-against-input comparison
+};
+
 /// A whole experiment.
 struct Experiment {
     std::string name = "experiment";
@@ -98,6 +114,11 @@ struct Experiment {
     Profile testProfile;
     GaSettings ga;
     ProtocolSettings protocol;
+    /// Where each Figure-2 point is played again on the same layouts, to see transfer
+    /// (`transfer_profile`: a file without the key reads `reality`; empty: not measured).
+    std::string transferProfileName;
+    Profile transferProfile;
+    LamarckSettings polish;
     std::vector<std::string> seedFiles;  ///< resolved paths of the seed rule sets
     /// How many of generation 0's automatically made variants each seed contributes, as
     /// shares (`seed_weights`, one per seed); empty: equal shares, in seed order.

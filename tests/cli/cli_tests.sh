@@ -216,7 +216,8 @@ JSON
     has "$tmp/whole/curve.csv" "tested_rule_set,episodes"
     has "$tmp/whole/curve.csv" "g0-mean"
     [[ $(wc -l < "$tmp/whole/curve.csv") -eq 8 ]] || fail "curve.csv should have a header and 7 rows"
-    tail -1 "$tmp/whole/curve.csv" | grep -q ',336$' || fail "7 generations x 6 candidates x 8 trials = 336 episodes: $(tail -1 "$tmp/whole/curve.csv")"
+    # The episodes column, found by its name in the header.
+    awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == "episodes") c = i } END { exit $c != 336 }' "$tmp/whole/curve.csv" || fail "7 generations x 6 candidates x 8 trials = 336 episodes: $(tail -1 "$tmp/whole/curve.csv")"
     "$samuel" test --policy "$tmp/whole/champion.policy.json" --trials 5 --json > "$tmp/t.json" || fail "test --policy failed"
     has "$tmp/t.json" '"trials": 5'
     "$samuel" replay --policy "$tmp/whole/champion.policy.json" --layout-seed 4544504273300784341 > "$tmp/r" || fail "replay --policy failed"
