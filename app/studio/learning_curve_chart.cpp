@@ -55,6 +55,15 @@ LearningCurveChart::LearningCurveChart(QWidget* parent) : QChartView(parent) {
     expectedBand_->setColor(QColor(30, 90, 200, 60));
     expectedBand_->setBorderColor(QColor(30, 90, 200, 90));
     expectedMedian_ = chartLine("Measured median", QColor(30, 90, 200, 120), 1.2, Qt::DotLine);
+    reality_ = chartLine("Same trials under reality (%)", QColor(200, 60, 40), 1.8, Qt::DashLine);
+    reality_->setProperty("shortName", "Reality %");
+    polish_ = new QScatterSeries;
+    polish_->setName("Polished");
+    polish_->setProperty("shortName", "Polish");
+    polish_->setMarkerShape(QScatterSeries::MarkerShapeTriangle);
+    polish_->setMarkerSize(10);
+    polish_->setColor(QColor(20, 150, 140));
+    polish_->setBorderColor(Qt::white);
     // Generations where a person put an edited rule set into the run: a mark on the top edge.
     edits_ = new QScatterSeries;
     edits_->setName("Edited by hand");
@@ -63,9 +72,9 @@ LearningCurveChart::LearningCurveChart(QWidget* parent) : QChartView(parent) {
     edits_->setMarkerSize(9);
     edits_->setColor(QColor(200, 40, 120));
     edits_->setBorderColor(Qt::white);
-    for (QAbstractSeries* s :
-         std::initializer_list<QAbstractSeries*>{expectedBand_, expectedMedian_, fig2_, fig2Points_,
-                                                 best_, mean_, paperStart_, paperBest_, edits_})
+    for (QAbstractSeries* s : std::initializer_list<QAbstractSeries*>{
+             expectedBand_, expectedMedian_, fig2_, fig2Points_, reality_, best_, mean_,
+             paperStart_, paperBest_, edits_, polish_})
         chart->addSeries(s);
     x_ = new QValueAxis;
     x_->setTitleText("Generation");
@@ -81,7 +90,8 @@ LearningCurveChart::LearningCurveChart(QWidget* parent) : QChartView(parent) {
     chart->addAxis(yPercent_, Qt::AlignLeft);
     chart->addAxis(yFitness_, Qt::AlignRight);
     for (QAbstractSeries* s : std::initializer_list<QAbstractSeries*>{
-             expectedBand_, expectedMedian_, fig2_, fig2Points_, paperStart_, paperBest_, edits_}) {
+             expectedBand_, expectedMedian_, fig2_, fig2Points_, reality_, paperStart_, paperBest_,
+             edits_, polish_}) {
         s->attachAxis(x_);
         s->attachAxis(yPercent_);
     }
@@ -92,6 +102,8 @@ LearningCurveChart::LearningCurveChart(QWidget* parent) : QChartView(parent) {
     // The scatter duplicates the line's legend entry.
     chart->legend()->markers(fig2Points_).first()->setVisible(false);
     chart->legend()->markers(edits_).first()->setVisible(false);
+    chart->legend()->markers(polish_).first()->setVisible(false);
+    chart->legend()->markers(reality_).first()->setVisible(false);
     // Reference lines are named where they are drawn, not in the legend.
     for (QAbstractSeries* s :
          std::initializer_list<QAbstractSeries*>{paperStart_, paperBest_, expectedMedian_})
@@ -119,6 +131,16 @@ LearningCurveChart::LearningCurveChart(QWidget* parent) : QChartView(parent) {
     };
     connect(fig2Points_, &QScatterSeries::hovered, this, hover("success %"));
     connect(fig2_, &QLineSeries::hovered, this, hover("success %"));
+    connect(reality_, &QLineSeries::hovered, this, hover("under reality %"));
+    connect(polish_, &QScatterSeries::hovered, this, [](const QPointF& p, bool state) {
+        if (state)
+            QToolTip::showText(QCursor::pos(),
+                               QString("generation %1: the Lamarckian polish worked on the "
+                                       "fittest members (curve.csv: polished)")
+                                   .arg(qRound(p.x())));
+        else
+            QToolTip::hideText();
+    });
     connect(best_, &QLineSeries::hovered, this, hover("best fitness"));
     connect(mean_, &QLineSeries::hovered, this, hover("mean fitness"));
     connect(expectedBand_, &QAreaSeries::hovered, this, [this](const QPointF&, bool state) {
@@ -173,6 +195,8 @@ void LearningCurveChart::updateLegendNames() {
     const QFontMetrics fm(chart()->legend()->font());
     std::vector<QAbstractSeries*> entries{fig2_, best_, mean_};
     if (!editGenerations_.empty()) entries.push_back(edits_);
+    if (reality_->count() > 0) entries.push_back(reality_);
+    if (polish_->count() > 0) entries.push_back(polish_);
     if (expectation_) entries.push_back(expectedBand_);
     for (QAbstractSeries* s : chart()->series())
         if (s->property("shortName").isValid() && !s->property("fullName").isValid())
@@ -207,8 +231,12 @@ void LearningCurveChart::markIntervention(int generation) {
 void LearningCurveChart::redraw() {
     batch_.stop();
     QList<QPointF> fig, best, mean;
+    QList<QPointF> reality, polished;
     for (const auto& r : curve_) {
         if (r.checkpoint) fig.append({double(r.generation), 100 * r.test200SuccessRate});
+        if (r.checkpoint && r.reality200SuccessRate >= 0 && showTransfer_)
+            reality.append({double(r.generation), 100 * r.reality200SuccessRate});
+        if (r.polished > 0) polished.append({double(r.generation), 95.0});
         best.append({double(r.generation), r.bestFitness});
         mean.append({double(r.generation), r.meanFitness});
     }
@@ -219,6 +247,10 @@ void LearningCurveChart::redraw() {
     for (int g : editGenerations_) edits.append({double(g), 98.0});
     edits_->replace(edits);
     for (auto* m : chart()->legend()->markers(edits_)) m->setVisible(!edits.isEmpty());
+    reality_->replace(reality);
+    for (auto* m : chart()->legend()->markers(reality_)) m->setVisible(!reality.isEmpty());
+    polish_->replace(polished);
+    for (auto* m : chart()->legend()->markers(polish_)) m->setVisible(!polished.isEmpty());
     best_->replace(best);
     mean_->replace(mean);
     const double gx = std::max(generations_, 1);
@@ -236,6 +268,21 @@ void LearningCurveChart::redraw() {
     }
     updateLegendNames();
     placeReferenceLabels();
+}
+
+void LearningCurveChart::setTransferShown(bool on) {
+    showTransfer_ = on;
+    redraw();
+}
+
+int LearningCurveChart::transferPointCount() const {
+    return int(reality_->count());
+}
+
+QList<int> LearningCurveChart::polishGenerations() const {
+    QList<int> out;
+    for (const QPointF& p : polish_->points()) out << int(p.x());
+    return out;
 }
 
 bool LearningCurveChart::exportImage(const QString& path, QSize size, double scale) {

@@ -38,6 +38,13 @@ public:
     /// Shows or hides the baseline lines.
     void setBaselinesShown(bool on);
     bool baselinesShown() const { return showBaselines_; }
+    /// Shows or hides the Figure-2 points played again under the transfer profile (reality).
+    void setTransferShown(bool on);
+    bool transferShown() const { return showTransfer_; }
+    /// Number of transfer points plotted (0 when hidden or none measured).
+    int transferPointCount() const;
+    /// Generations marked where the Lamarckian polish worked on members.
+    QList<int> polishGenerations() const;
     /// What this experiment is measured to do (the median and interquartile band over master
     /// seeds, expectation.h), drawn behind the run's points; none hides it.
     void setExpectation(const std::optional<Expectation>& x);
@@ -74,6 +81,9 @@ private:
     int generations_ = 50;
     bool overlay_ = true;
     bool showBaselines_ = true;
+    bool showTransfer_ = true;
+    QLineSeries* reality_ = nullptr;    // the Figure-2 points under the transfer profile
+    QScatterSeries* polish_ = nullptr;  // generations the Lamarckian polish acted
     std::vector<core::BaselineScore> baselines_;
     QTimer batch_;
     QLineSeries* fig2_ = nullptr;

@@ -123,6 +123,9 @@ MainWindow::MainWindow(QWidget* parent)
     // setChecked emits nothing when the state does not change: apply both explicitly.
     chart_->setPaperOverlay(overlayAct_->isChecked());
     chart_->setBaselinesShown(baselinesAct_->isChecked());
+    auto* transfer = findChild<QAction*>("transferLineAction");
+    transfer->setChecked(settings.value("chart/transfer", true).toBool());
+    chart_->setTransferShown(transfer->isChecked());
     rebuildRecentMenu();
     if (!openExperiment(paperExperimentPath(), true)) setExperiment(core::Experiment{}, {});
     updateActions();

@@ -201,6 +201,16 @@ void MainWindow::buildActions() {
         chart_->setBaselinesShown(on);
         QSettings().setValue("chart/baselines", on);
     });
+    QAction* transfer = view->addAction("Figure-2 points under reality on the chart");
+    transfer->setCheckable(true);
+    transfer->setObjectName("transferLineAction");
+    transfer->setToolTip(
+        "Each Figure-2 point's rule set on the same 200 test layouts under the "
+        "experiment's transfer profile (reality unless it names another)");
+    connect(transfer, &QAction::toggled, this, [this](bool on) {
+        chart_->setTransferShown(on);
+        QSettings().setValue("chart/transfer", on);
+    });
     viewMenu_ = view;
     QAction* regions = view->addAction("Obstacle regions in the room");
     regions->setCheckable(true);

@@ -53,6 +53,40 @@ private slots:
         QVERIFY(!chart.paperOverlay());
     }
 
+    void drawsTheTransferLineAndThePolishMarks() {
+        app::LearningCurveChart chart;
+        chart.resize(900, 420);
+        std::vector<core::GenerationRecord> curve;
+        for (int g = 0; g <= 10; ++g) {
+            core::GenerationRecord r;
+            r.generation = g;
+            r.checkpoint = g % 5 == 0;
+            r.test200SuccessRate = 0.7;
+            // Measured at checkpoints only; generation 5's point predates the column.
+            if (r.checkpoint && g != 5) r.reality200SuccessRate = 0.6;
+            r.polished = g == 4 || g == 8 ? 1 : 0;
+            curve.push_back(r);
+        }
+        chart.setCurve(curve, 10);
+        QCOMPARE(chart.transferPointCount(), 2);
+        QCOMPARE(chart.polishGenerations(), QList<int>({4, 8}));
+        auto legendHas = [&](const QString& name) {
+            for (QLegendMarker* m : chart.chart()->legend()->markers())
+                if (m->isVisible() && full(m->series()).startsWith(name)) return true;
+            return false;
+        };
+        QVERIFY(legendHas("Same trials under reality"));
+        QVERIFY(legendHas("Polished"));
+        chart.setTransferShown(false);
+        QCOMPARE(chart.transferPointCount(), 0);
+        QVERIFY(!legendHas("Same trials under reality"));
+        // A run without either shows neither in the legend.
+        for (auto& r : curve) r.reality200SuccessRate = -1, r.polished = 0;
+        chart.setTransferShown(true);
+        chart.setCurve(curve, 10);
+        QVERIFY(!legendHas("Same trials under reality") && !legendHas("Polished"));
+    }
+
     static QString full(QAbstractSeries* s) {
         const QVariant f = s->property("fullName");
         return f.isValid() ? f.toString() : s->name();
