@@ -10,6 +10,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SAMUEL_WITH_QT "Build the Qt parts (GUI, Qt tests); OFF builds and tests the core alone" ON)
 option(SAMUEL_WERROR "Treat compiler warnings as errors" OFF)
 option(SAMUEL_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(SAMUEL_WITH_MPI "samuel sweep across MPI ranks when CMake finds MPI" ON)
 set(SAMUEL_SANITIZE "" CACHE STRING
     "Build everything with these sanitizers, e.g. address,undefined or thread (presets asan, tsan)")
 
@@ -58,6 +59,16 @@ if(SAMUEL_FUZZ)
 endif()
 
 enable_testing()
+# Sweeps across ranks (samuel sweep under mpirun or srun) when MPI is here, through its C API;
+# without it the same command runs on one machine's threads.
+if(SAMUEL_WITH_MPI)
+  set(MPI_CXX_SKIP_MPICXX ON)
+  find_package(MPI COMPONENTS CXX)
+  if(NOT MPI_CXX_FOUND)
+    message(STATUS "MPI not found: samuel sweep runs on one machine only")
+  endif()
+endif()
+
 add_subdirectory(core)
 if(SAMUEL_WITH_QT)
   add_subdirectory(simview)

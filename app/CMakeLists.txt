@@ -7,6 +7,7 @@ add_executable(samuel
   cli/cmd_test.cpp
   cli/cmd_polish.cpp
   cli/cmd_learn.cpp
+  cli/cmd_sweep.cpp
   cli/cmd_replay.cpp
   cli/trial_subject.cpp
 )
@@ -16,6 +17,13 @@ target_link_libraries(samuel PRIVATE samuel_core CLI11::CLI11 samuel_warnings)
 set_source_files_properties(cli/main.cpp studio/main_window_menus.cpp studio/main.cpp
                             PROPERTIES COMPILE_DEFINITIONS SAMUEL_VERSION="${PROJECT_VERSION}")
 install(TARGETS samuel RUNTIME DESTINATION bin)
+# Sweeps across ranks (samuel sweep under mpirun or srun) when MPI is here; without it the
+# same command runs on one machine's threads.
+if(MPI_CXX_FOUND)
+  target_sources(samuel PRIVATE cli/sweep_mpi.cpp)
+  target_link_libraries(samuel PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(samuel PRIVATE SAMUEL_HAVE_MPI)
+endif()
 
 if(SAMUEL_WITH_QT)
   # samuel_app: the main window, charts, run controls; the executables stay thin.

@@ -29,6 +29,9 @@ add_library(samuel_core STATIC
   learn/polish_genes.cpp
   learn/polish.cpp
   learn/lamarck.cpp
+  sweep/sweep_plan.cpp
+  sweep/sweep_run.cpp
+  sweep/sweep_table.cpp
   learn/curve_csv.cpp
   learn/fresh_retest.cpp
   learn/experiment_sections.cpp

@@ -23,6 +23,7 @@ Action addLearn(CLI::App& app);
 Action addPolish(CLI::App& app);
 /// `samuel bench`: measure throughput on this machine.
 Action addBench(CLI::App& app);
+Action addSweep(CLI::App& app);
 #ifdef SAMUEL_HAVE_ROBOTLINK
 /// `samuel deploy`: run a rule set on a robot over rosbridge (needs the Qt build).
 Action addDeploy(CLI::App& app);

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
     add(addLayout);
     add(addPolish);
     add(addBench);
+    add(addSweep);
 #ifdef SAMUEL_HAVE_ROBOTLINK
     add(addDeploy);
 #endif

@@ -4,3 +4,17 @@ foreach(t layout check_ok check_errors check_malformed check_profile test_json t
   add_test(NAME cli_${t} COMMAND bash ${cli_script} ${t} $<TARGET_FILE:samuel> ${SAMUEL_RESOURCE_DIR})
   set_tests_properties(cli_${t} PROPERTIES ENVIRONMENT "SAMUEL_RESOURCES=${SAMUEL_RESOURCE_DIR}")
 endforeach()
+
+# samuel sweep: bad plans, resume after a kill, and the same files under mpirun as without.
+set(sweep_script ${CMAKE_CURRENT_SOURCE_DIR}/sweep_tests.sh)
+set(sweep_tests bad_plans kill_resume)
+find_program(SAMUEL_MPIRUN mpirun)
+# Under sanitizers Open MPI's own allocations would be reported; its test runs elsewhere.
+if(MPI_CXX_FOUND AND SAMUEL_MPIRUN AND NOT SAMUEL_SANITIZE)
+  list(APPEND sweep_tests mpi_same)
+endif()
+foreach(t ${sweep_tests})
+  add_test(NAME sweep_${t} COMMAND bash ${sweep_script} ${t} $<TARGET_FILE:samuel> ${SAMUEL_RESOURCE_DIR})
+  set_tests_properties(sweep_${t} PROPERTIES ENVIRONMENT "SAMUEL_RESOURCES=${SAMUEL_RESOURCE_DIR}"
+                       TIMEOUT 600)
+endforeach()

@@ -1,0 +1,87 @@
+#!/usr/bin/env bash
+# sweep_tests.sh TEST SAMUEL RESOURCES: one test of samuel sweep; exit 0 when it passes.
+set -uo pipefail
+test="$1" samuel="$2" res="$3"
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+# Open MPI in a container: as root, more ranks than cores, shared memory only.
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader \
+  OMPI_MCA_rmaps_base_oversubscribe=1
+
+# plan NAME GENERATIONS: two configurations (one with a two-value grid) on two master seeds.
+plan() {
+  cat > "$tmp/$1.sweep.json" <<JSON
+{ "format": "samuel-sweep", "name": "$1",
+  "configurations": [
+    { "name": "paper", "experiment": "$res/experiments/paper.experiment.json",
+      "set": { "ga.generations": [$2], "ga.population_size": [10], "ga.trials_per_evaluation": [5],
+               "protocol.every": [2], "protocol.candidates": [2], "protocol.final_trials": [40] } },
+    { "name": "tuned", "experiment": "$res/experiments/tuned.experiment.json",
+      "set": { "ga.generations": [$2], "ga.population_size": [10], "ga.alpha": [0.002, 0.01],
+               "protocol.every": [2], "protocol.candidates": [2], "protocol.final_trials": [40] } } ],
+  "master_seeds": [1, 2] }
+JSON
+}
+
+# same A B: the run directories' result files and sweep.csv (timing columns aside) agree.
+same() {
+  local a=$1 b=$2 n=0
+  for d in "$a"/*/; do
+    local run; run=$(basename "$d")
+    for f in curve.csv champion.rules summary.json experiment.json checkpoint.json baselines.json; do
+      cmp -s "$a/$run/$f" "$b/$run/$f" || fail "$run/$f differs between $a and $b"
+    done
+    n=$((n + 1))
+  done
+  [[ $n -eq 6 ]] || fail "$n run directories in $a, not 6"
+  python3 - "$a/sweep.csv" "$b/sweep.csv" <<'PY' || fail "sweep.csv differs beyond timing"
+import csv, sys
+rows = [[{k: v for k, v in r.items() if k not in ("seconds", "host")} for r in csv.DictReader(open(f))]
+        for f in sys.argv[1:]]
+sys.exit(0 if rows[0] == rows[1] and len(rows[0]) == 6 else 1)
+PY
+  cmp -s "$a/summary.csv" "$b/summary.csv" || fail "summary.csv differs"
+}
+
+case "$test" in
+bad_plans)
+  bad() {  # bad TEXT EXPECTED: the plan is refused before any run, naming what is wrong
+    echo "$1" > "$tmp/bad.sweep.json"
+    "$samuel" sweep --plan "$tmp/bad.sweep.json" --out "$tmp/bad" > /dev/null 2> "$tmp/err" &&
+      fail "accepted: $1"
+    grep -q -- "$2" "$tmp/err" || fail "no '$2' in: $(cat "$tmp/err")"
+    [[ ! -e "$tmp/bad" ]] || fail "a run directory was made for a bad plan"
+  }
+  e="\"experiment\": \"$res/experiments/paper.experiment.json\""
+  bad "{\"format\": \"samuel-sweep\", \"master_seeds\": [1], \"configurations\": [{\"name\": \"a\", $e}], \"colour\": 1}" "unknown key 'colour'"
+  bad "{\"format\": \"samuel-sweep\", \"master_seeds\": [1], \"configurations\": [{\"name\": \"a\", $e, \"set\": {\"ga.alpha\": []}}]}" "key 'configurations\[0\].set.ga.alpha'"
+  bad "{\"format\": \"samuel-sweep\", \"master_seeds\": [1, \"two\"], \"configurations\": [{\"name\": \"a\", $e}]}" "key 'master_seeds\[1\]'"
+  bad "{\"format\": \"samuel-sweep\", \"master_seeds\": [1], \"configurations\": [{\"name\": \"a\", \"experiment\": \"nowhere.json\"}]}" "file 'nowhere.json' not found"
+  bad "{\"format\": \"samuel-sweep\", \"master_seeds\": [1], \"configurations\": [{\"name\": \"a\", $e, \"set\": {\"ga.alpah\": [1]}}]}" "ga.alpah"
+  bad "{\"format\": \"samuel-sweep\", \"master_seeds\": [1], \"configurations\": []}" "key 'configurations'"
+  ;;
+mpi_same)
+  plan p 4
+  "$samuel" sweep --plan "$tmp/p.sweep.json" --out "$tmp/local" -q > /dev/null || fail "local sweep"
+  timeout 300 mpirun -np 3 "$samuel" sweep --plan "$tmp/p.sweep.json" --out "$tmp/mpi" --threads 1 -q \
+    > "$tmp/mpi.out" 2>&1 || fail "mpirun sweep: $(tail -5 "$tmp/mpi.out")"
+  same "$tmp/local" "$tmp/mpi"
+  ;;
+kill_resume)
+  plan p 10
+  "$samuel" sweep --plan "$tmp/p.sweep.json" --out "$tmp/whole" -q > /dev/null || fail "whole sweep"
+  landed=0
+  for delay in 0.4 1.2; do
+    rm -rf "$tmp/cut"
+    "$samuel" sweep --plan "$tmp/p.sweep.json" --out "$tmp/cut" -q > /dev/null 2>&1 &
+    pid=$!
+    sleep "$delay"; kill -9 "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
+    [[ -f "$tmp/cut/sweep.csv" ]] || landed=$((landed + 1))
+    "$samuel" sweep --plan "$tmp/p.sweep.json" --out "$tmp/cut" -q > /dev/null || fail "restart after $delay s"
+    same "$tmp/whole" "$tmp/cut"
+  done
+  [[ $landed -ge 1 ]] || fail "no kill landed before the sweep ended"
+  ;;
+*) fail "no test '$test'" ;;
+esac
