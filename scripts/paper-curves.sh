@@ -1,36 +1,37 @@
 #!/usr/bin/env bash
-# Runs the paper's experiment for master seeds 1..N (default 5) and prints the Figure-2 points
-# (test200_success_rate, %) of each run at generations 0, 5, ..., 50, the champion's re-test on
-# 1000 fresh trials (summary.json), and the medians.
-#   scripts/paper-curves.sh [N] [extra samuel learn options...]
-# EXPERIMENT=path runs another experiment file (default: the paper's).
+# Runs the paper's experiment for master seeds 1..N (default 5) as one `samuel sweep` and prints
+# the Figure-2 points (%) of each run, the champion's re-test on 1000 fresh trials and the medians
+# (the sweep's summary.csv).
+#   scripts/paper-curves.sh [N] [extra samuel sweep options...]
+# EXPERIMENT=path runs another experiment file (default: the paper's); OUT=dir keeps the sweep.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 n="${1:-5}"
 shift || true
 samuel="${SAMUEL:-build/dev/app/samuel}"
-out="$(mktemp -d)"
-trap 'rm -rf "$out"' EXIT
-for s in $(seq 1 "$n"); do
-  "$samuel" learn --experiment "${EXPERIMENT:-resources/experiments/paper.experiment.json}" --out "$out/seed$s" \
-    --seed "$s" -q "$@" > /dev/null
-done
-python3 - "$out" "$n" <<'PY'
-import csv, json, statistics, sys
-out, n = sys.argv[1], int(sys.argv[2])
-curves = {}
-for s in range(1, n + 1):
-    with open(f"{out}/seed{s}/curve.csv") as f:
-        curves[s] = {int(r["generation"]): float(r["test200_success_rate"]) * 100
-                     for r in csv.DictReader(f) if r["test200_success_rate"]}
-fresh = {s: json.load(open(f"{out}/seed{s}/summary.json"))["champion"] for s in curves}
-gens = sorted(curves[1])
-print("| master seed | " + " | ".join(str(g) for g in gens) + " | champion: gen., fresh |")
+out="${OUT:-$(mktemp -d)}"
+[[ -n "${OUT:-}" ]] || trap 'rm -rf "$out"' EXIT
+experiment="$(realpath "${EXPERIMENT:-resources/experiments/paper.experiment.json}")"
+mkdir -p "$out"
+python3 - "$experiment" "$n" > "$out/curves.sweep.json" <<'PY'
+import json, os, sys
+name = os.path.basename(sys.argv[1]).split(".")[0]
+print(json.dumps({"format": "samuel-sweep", "name": name,
+                  "configurations": [{"name": name, "experiment": sys.argv[1]}],
+                  "master_seeds": list(range(1, int(sys.argv[2]) + 1))}, indent=1))
+PY
+"$samuel" sweep --plan "$out/curves.sweep.json" --out "$out/runs" -q "$@" > /dev/null
+python3 - "$out/runs" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(f"{sys.argv[1]}/sweep.csv")))
+summary = next(csv.DictReader(open(f"{sys.argv[1]}/summary.csv")))
+gens = [c[len("fig2_g"):] for c in rows[0] if c.startswith("fig2_g")]
+pct = lambda v: f"{100 * float(v):.1f}" if v else "-"
+print("| master seed | " + " | ".join(gens) + " | champion: gen., fresh |")
 print("|---|" + "---|" * (len(gens) + 1))
-for s, c in curves.items():
-    f = fresh[s]
-    print(f"| {s} | " + " | ".join(f"{c[g]:.1f}" for g in gens) +
-          f" | {f['generation']}, {100 * f['fresh_success_rate']:.1f} |")
-med = statistics.median(100 * f["fresh_success_rate"] for f in fresh.values())
-print("| **median** | " + " | ".join(f"**{statistics.median(c[g] for c in curves.values()):.1f}**" for g in gens) + f" | **{med:.1f}** |")
+for r in rows:
+    print(f"| {r['master_seed']} | " + " | ".join(pct(r['fig2_g' + g]) for g in gens) +
+          f" | {r['champion_generation']}, {pct(r['champion_fresh'])} |")
+print("| **median** | " + " | ".join(f"**{pct(summary[f'fig2_g{g}_median'])}**" for g in gens) +
+      f" | **{pct(summary['champion_fresh_median'])}** |")
 PY
