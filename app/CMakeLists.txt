@@ -34,6 +34,8 @@ if(SAMUEL_WITH_QT)
     studio/chart_export.cpp
     studio/export_size_dialog.cpp
     studio/compare_learners_window.cpp
+    studio/sweep_window.cpp
+    studio/main_window_sweep.cpp
     studio/population_model.cpp
     studio/instruments_panel.cpp
     studio/rule_editor_window.cpp

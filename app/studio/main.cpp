@@ -19,6 +19,7 @@
 #include "app/studio/learning_curve_chart.h"
 #include "app/studio/main_window.h"
 #include "app/studio/rule_editor_window.h"
+#include "app/studio/sweep_window.h"
 #include "app/studio/test_drive_panel.h"
 #include "app/studio/user_guide_window.h"
 #include "core/allocator.h"
@@ -102,10 +103,11 @@ int main(int argc, char** argv) {
                                "Open Compare learners with this run directory (repeat for more; "
                                "with --screenshot: save that window and exit).",
                                "dir");
+    QCommandLineOption sweep("sweep", "Open a sweep directory (as --compare).", "dir");
     QCommandLineOption compareAxis(
         "compare-axis", "Compare learners' x axis: episodes or generations.", "axis", "episodes");
     cli.addOptions({run, out, exitWhenDone, paused, openRun, robot, guide, threads, watch, shot,
-                    shotAt, shotDelay, tab, edit, drive, policy, compare, compareAxis});
+                    shotAt, shotDelay, tab, edit, drive, policy, compare, compareAxis, sweep});
     cli.process(app);
     if (cli.isSet(paused) && cli.isSet(exitWhenDone)) {
         std::fprintf(stderr,
@@ -217,6 +219,16 @@ int main(int argc, char** argv) {
         }
         tabs->setCurrentIndex(std::max(0, int(names.indexOf(name))));
     }
+    // --screenshot of a window of its own (compare, sweep): save it, exit.
+    auto shootWindow = [&](QWidget* window) {
+        const QString file = cli.value(shot);
+        QTimer::singleShot(cli.value(shotDelay).toInt() + 500, window, [window, file] {
+            window->grab().save(file);
+            std::fprintf(stderr, "screenshot saved to %s\n", qPrintable(file));
+            QApplication::exit(0);
+        });
+        return app.exec();
+    };
     if (cli.isSet(compare)) {
         auto* cmp = w.compareLearners(cli.values(compare));
         const QString axis = cli.value(compareAxis).toLower();
@@ -227,15 +239,16 @@ int main(int argc, char** argv) {
         }
         cmp->setAxis(axis == "episodes" ? samuel::app::CompareLearnersWindow::Axis::Episodes
                                         : samuel::app::CompareLearnersWindow::Axis::Generations);
-        const QString file = cli.value(shot);
-        if (!file.isEmpty()) {
-            QTimer::singleShot(cli.value(shotDelay).toInt() + 500, cmp, [cmp, file] {
-                cmp->grab().save(file);
-                std::fprintf(stderr, "screenshot saved to %s\n", qPrintable(file));
-                QApplication::exit(0);
-            });
-            return app.exec();
+        if (!cli.value(shot).isEmpty()) return shootWindow(cmp);
+    }
+    if (cli.isSet(sweep)) {
+        QString error;
+        auto* sw = w.openSweep(cli.value(sweep), &error);
+        if (!sw) {
+            std::fprintf(stderr, "samuel-studio: --sweep: %s\n", qPrintable(error));
+            return 1;
         }
+        if (!cli.value(shot).isEmpty()) return shootWindow(sw);
     }
     if (cli.isSet(policy) && !w.watchPolicyFile(cli.value(policy), true)) {
         std::fprintf(stderr, "samuel-studio: --policy: cannot read %s\n",

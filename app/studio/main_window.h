@@ -21,6 +21,7 @@ class QTableView;
 namespace samuel::app {
 
 class CompareLearnersWindow;
+class SweepWindow;
 class EpisodePlayer;
 class LearningCurveChart;
 class PopulationModel;
@@ -65,6 +66,9 @@ public:
     /// Opens the learner comparison (File → Compare learners) with these run directories;
     /// directories that cannot be read are reported.
     CompareLearnersWindow* compareLearners(const QStringList& dirs = {});
+    /// The sweep window on a sweep directory (asks for one when dir is empty); nullptr when
+    /// none was opened: the reason goes to *error when given, else to a message box.
+    SweepWindow* openSweep(const QString& dir = {}, QString* error = nullptr);
 
     /// Opens a rule-set file in a new editor window (an empty path: a new rule set).
     RuleEditorWindow* openRuleEditor(const QString& path = {});
@@ -185,6 +189,7 @@ private:
     int selectedRow_ = -1;
     int watchedChampion_ = -1;  // generation of the champion on show
     CompareLearnersWindow* compare_ = nullptr;
+    SweepWindow* sweep_ = nullptr;
     QLabel* runLink_ = nullptr;     // the run directory, a link that opens it
     BackgroundThread baselineJob_;  // measures the experiment's baselines for the chart
     BackgroundThread openJob_;      // reads a past run's files

@@ -137,6 +137,10 @@ void MainWindow::buildActions() {
         if (!p.isEmpty()) watchPolicyFile(p);
     });
     file->addAction("Compare &learners…", this, [this] { compareLearners(); });
+    file->addAction("Open s&weep…", this, [this] { openSweep(); })
+        ->setToolTip(
+            "A samuel sweep directory: each configuration's Figure-2 median and "
+            "interquartile band across master seeds");
     file->addSeparator();
     exportChartAct_ = file->addAction("Export chart (PNG or SVG)…", this, &MainWindow::exportChart);
     exportCsvAct_ = file->addAction("Export curve data (CSV)…", this, &MainWindow::exportCsv);

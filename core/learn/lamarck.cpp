@@ -69,7 +69,9 @@ std::optional<PolishStep> polishFittest(const Experiment& e, LearnerState& s, in
         const std::string line = gainLine(r, s.generation);
         m.rules = std::move(parsed.ruleSet);
         m.rules.name = name;
-        m.rules.origin = origin.empty() ? line : origin + "; " + line;
+        m.rules.origin = origin;
+        if (!origin.empty()) m.rules.origin += "; ";
+        m.rules.origin += line;
         m.fitness += r.searchedFresh.meanPayoff - r.inputFresh.meanPayoff;
         ++step.improved;
     }

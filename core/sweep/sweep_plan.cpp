@@ -62,9 +62,10 @@ Grid readGrid(const nlohmann::json& set, const std::string& where, ConfigErrors&
     }
     for (const auto& [key, v] : set.items()) {
         if (!v.is_array() || v.empty()) {
-            errors.messages.push_back("key '" + where + "." + key +
-                                      "': expected a non-empty list of values (an empty grid "
-                                      "runs nothing)");
+            std::string m = "key '" + where;
+            m += "." + key;
+            m += "': expected a non-empty list of values (an empty grid runs nothing)";
+            errors.messages.push_back(m);
             continue;
         }
         g.keys.push_back(key);
@@ -115,10 +116,11 @@ void expandConfiguration(const nlohmann::json& c, std::size_t i,
         for (std::size_t v = 0; v < values.size(); ++v) setPath(j, grid.keys[v], values[v]);
         ConfigErrors e;
         Experiment x = experimentFromJson(j, file.parent_path(), e);
-        for (const std::string& m : e.messages)
-            errors.messages.push_back(where + " (" + name +
-                                      (values.empty() ? "" : ", " + overridesText(grid, values)) +
-                                      "): " + m);
+        std::string prefix = where;  // "configurations[0] (tuned, ga.alpha=0.01): "
+        prefix += " (" + name;
+        if (!values.empty()) prefix += ", " + overridesText(grid, values);
+        prefix += "): ";
+        for (const std::string& m : e.messages) errors.messages.push_back(prefix + m);
         if (!e.empty()) continue;
         for (std::uint64_t seed : seeds) {
             SweepRun run{name, overridesText(grid, values), seed, "", x};

@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <stdexcept>
 
 #include "core/rules/rule_text.h"
 
@@ -39,6 +40,37 @@ double pointAt(const SweepRow& r, int g) {
 }
 
 }  // namespace
+
+std::vector<std::map<std::string, std::string>> readCsvTable(const std::string& text) {
+    // Cells by line, quotes undone (a quoted cell may hold commas, quotes and line breaks).
+    std::vector<std::vector<std::string>> lines(1, std::vector<std::string>(1));
+    bool quoted = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (quoted && c == '"' && i + 1 < text.size() && text[i + 1] == '"')
+            lines.back().back() += '"', ++i;
+        else if (c == '"')
+            quoted = !quoted;
+        else if (!quoted && c == ',')
+            lines.back().emplace_back();
+        else if (!quoted && c == '\n')
+            lines.emplace_back(1);
+        else if (c != '\r' || quoted)
+            lines.back().back() += c;
+    }
+    while (!lines.empty() && lines.back().size() == 1 && lines.back()[0].empty()) lines.pop_back();
+    std::vector<std::map<std::string, std::string>> rows;
+    for (std::size_t l = 1; l < lines.size(); ++l) {
+        if (lines[l].size() != lines[0].size())
+            throw std::runtime_error("line " + std::to_string(l + 1) + ": " +
+                                     std::to_string(lines[l].size()) + " cells for " +
+                                     std::to_string(lines[0].size()) + " columns");
+        std::map<std::string, std::string> row;
+        for (std::size_t c = 0; c < lines[0].size(); ++c) row[lines[0][c]] = lines[l][c];
+        rows.push_back(std::move(row));
+    }
+    return rows;
+}
 
 double quantile(std::vector<double> values, double q) {
     values.erase(std::remove_if(values.begin(), values.end(),

@@ -1,0 +1,33 @@
+// The main window's way to a sweep: File -> Open sweep... and --sweep DIR.
+#include <QFileDialog>
+#include <QMessageBox>
+
+#include "app/studio/main_window.h"
+#include "app/studio/sweep_window.h"
+
+namespace samuel::app {
+
+SweepWindow* MainWindow::openSweep(const QString& dir, QString* error) {
+    QString path = dir;
+    if (path.isEmpty())
+        path =
+            QFileDialog::getExistingDirectory(this, "Open a sweep directory (samuel sweep --out)");
+    if (path.isEmpty()) return nullptr;
+    if (!sweep_) {
+        sweep_ = new SweepWindow(this);
+        sweep_->setAttribute(Qt::WA_DeleteOnClose, false);
+    }
+    QString why;
+    if (!sweep_->openSweep(path, &why)) {
+        if (error)
+            *error = why;
+        else
+            QMessageBox::warning(this, "Cannot open the sweep", why);
+        return nullptr;
+    }
+    sweep_->show();
+    sweep_->raise();
+    return sweep_;
+}
+
+}  // namespace samuel::app
