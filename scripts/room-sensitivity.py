@@ -2,9 +2,10 @@
 """Does the room decide how far SAMUEL climbs? One experiment, several rooms.
 
 For each room variant (task keys laid over the base experiment's), prints the best seed's and
-the side-aware seed's success on 1000 trials (`samuel test --seed 5`) and the medians of
-`scripts/paper-curves.sh N` on that room: the Figure-2 points at generations 0, 25 and 50 and
-the champions' fresh re-test.
+the side-aware seed's success on 1000 trials (`samuel test --seed 5`) and, from one `samuel
+sweep` of every room on master seeds 1..N (resources/sweeps/rooms.sweep.json is that plan for
+all rooms), the medians of the Figure-2 points at generations 0, 25 and 50 and of the champions'
+fresh re-test.
 
   python3 scripts/room-sensitivity.py                 # every variant below
   python3 scripts/room-sensitivity.py asis,steps120   # some of them
@@ -12,7 +13,7 @@ the champions' fresh re-test.
 EXPERIMENT names the base experiment (default tuned.experiment.json), N the master seeds (10),
 SAMUEL the program (default build/dev/app/samuel).
 """
-import json, os, statistics, subprocess, sys, tempfile
+import csv, json, os, subprocess, sys, tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SAM = os.environ.get("SAMUEL", os.path.join(ROOT, "build/dev/app/samuel"))
@@ -37,16 +38,31 @@ def success(rules, experiment):
     return json.loads(out)["successes"] / 10
 
 
-def medians(experiment):
-    """Medians of paper-curves.sh's table: generations 0, 25, 50 and the fresh re-test."""
-    out = subprocess.run([os.path.join(ROOT, "scripts/paper-curves.sh"), N], capture_output=True,
-                         text=True, check=True,
-                         env=dict(os.environ, EXPERIMENT=experiment, SAMUEL=SAM)).stdout
-    header = next(l for l in out.splitlines() if l.startswith("| master seed"))
-    row = next(l for l in out.splitlines() if "median" in l)
-    cols = [c.strip() for c in header.split("|")[2:-1]]
-    cells = [c.strip().strip("*") for c in row.split("|")[2:-1]]
-    return [cells[cols.index(g)] for g in ("0", "25", "50")] + [cells[-1]]
+def flat(task, prefix="task"):
+    """Task keys as the sweep plan's key paths: {"obstacles": {"clearance_in": 37}} ->
+    {"task.obstacles.clearance_in": [37]}."""
+    out = {}
+    for k, v in task.items():
+        if isinstance(v, dict):
+            out.update(flat(v, f"{prefix}.{k}"))
+        else:
+            out[f"{prefix}.{k}"] = [v]
+    return out
+
+
+def sweep(names, tmp):
+    """Every room on master seeds 1..N as one `samuel sweep`: summary.csv's rows by room."""
+    plan = os.path.join(tmp, "rooms.sweep.json")
+    with open(plan, "w") as f:
+        json.dump({"format": "samuel-sweep", "name": "rooms",
+                   "configurations": [{"name": n, "experiment": os.path.abspath(BASE),
+                                       "set": flat(VARIANTS[n])} for n in names],
+                   "master_seeds": list(range(1, int(N) + 1))}, f, indent=1)
+    out = os.path.join(tmp, "rooms")
+    subprocess.run([SAM, "sweep", "--plan", plan, "--out", out, "-q"], check=True,
+                   stdout=subprocess.DEVNULL)
+    with open(os.path.join(out, "summary.csv")) as f:
+        return {r["configuration"]: r for r in csv.DictReader(f)}
 
 
 def main():
@@ -57,9 +73,9 @@ def main():
     print("| room | task keys | dodge-and-seek | side-aware | gen. 0 | gen. 25 | gen. 50 | fresh |")
     print("|---|---|---|---|---|---|---|---|")
     with tempfile.TemporaryDirectory() as tmp:
+        rooms = sweep(names, tmp)
         for name in names:
             e = json.loads(json.dumps(base))
-            e["name"] = f"room-{name}"
             e["task"] = VARIANTS[name]
             # The temporary file lives elsewhere: its seed paths must not be relative.
             e["seeds"] = [os.path.normpath(os.path.join(here, s)) for s in e["seeds"]]
@@ -68,11 +84,12 @@ def main():
                 json.dump(e, f, indent=1)
             a = success(os.path.join(seeds, "dodge-and-seek.rules"), path)
             b = success(os.path.join(seeds, "side-aware.rules"), path)
-            g0, g25, g50, fresh = medians(path)
+            r = rooms[name]
+            pct = lambda k: f"{100 * float(r[k]):.1f}" if r.get(k) else "-"
             keys = json.dumps(VARIANTS[name]) if VARIANTS[name] else "(spec §4)"
-            print(f"| {name} | `{keys}` | {a:.1f} | {b:.1f} | {g0} | {g25} | {g50} | {fresh} |",
-                  flush=True)
-
+            print(f"| {name} | `{keys}` | {a:.1f} | {b:.1f} | {pct('fig2_g0_median')} | "
+                  f"{pct('fig2_g25_median')} | {pct('fig2_g50_median')} | "
+                  f"{pct('champion_fresh_median')} |", flush=True)
 
 if __name__ == "__main__":
     main()

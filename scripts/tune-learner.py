@@ -6,14 +6,15 @@ crossover, how many rules the operators make and which operators, selection, the
 baseline, conflict resolution's specificity bid, common layouts, the rule-set size limit). Each
 candidate is `paper.experiment.json` with those keys set — population 50, fitness on 20 trials,
 50 generations, no screening or paired-parent runs, so exactly the paper's 51,000 training
-episodes — run by `samuel learn` for the search's master seeds; its score is the mean of its
+episodes — run for the search's master seeds (each iteration one `samuel sweep`); its score is the mean of its
 Figure-2 points at generations 40, 45 and 50 over those seeds. The best mean found is then run
 on ten other master seeds (101-110) beside the paper's defaults, and written to
 resources/experiments/tuned.experiment.json.
 
   python3 scripts/tune-learner.py [ITERATIONS [CANDIDATES [SEEDS]]]   (defaults 12, 16, 4)
 
-TUNE_WORKERS (default 2) parallel runs of one thread each; TUNE_WORK a scratch folder, where
+Each iteration's candidates run as one `samuel sweep`, TUNE_WORKERS (default 2) runs at once of
+one thread each; TUNE_WORK a scratch folder, where
 state.json keeps the search's state after every iteration (a rerun continues from it). SAMUEL
 names the program (default build/dev/app/samuel; point it at a copy while rebuilding).
 
@@ -22,7 +23,7 @@ credit prior, the shift operator, SAMUEL-97's four phases, tie-breaks by episode
 search from TUNE_BASE's settings (default the paper's) instead of SAMUEL-97's defaults; TUNE_OUT
 names the file written (default resources/experiments/tuned.experiment.json).
 """
-import concurrent.futures as cf, csv, json, math, os, random, shutil, statistics, subprocess, sys
+import csv, json, math, os, random, shutil, statistics, subprocess, sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SAM = os.environ.get("SAMUEL", os.path.join(ROOT, "build/dev/app/samuel"))
 WORK = os.environ.get("TUNE_WORK", "/tmp/tune-learner")
@@ -93,29 +94,34 @@ def experiment(xs, name):
     return e
 
 
-def run(args):
-    e, seed, tag = args
+def sweep(experiments, seeds, tag):
+    """Every experiment on every seed as one `samuel sweep` (WORKERS runs at once, a thread
+    each): per experiment, its runs' Figure-2 points by generation and champions' fresh scores."""
     d = os.path.join(WORK, tag)
     shutil.rmtree(d, ignore_errors=True)
     os.makedirs(d)
-    path = os.path.join(d, "e.experiment.json")
-    json.dump(e, open(path, "w"))
-    subprocess.run([SAM, "learn", "--experiment", path, "--seed", str(seed), "--out",
-                    os.path.join(d, "run"), "--threads", "1", "-q", "--save-every", "1000"],
+    configs = []
+    for k, e in enumerate(experiments):
+        path = os.path.join(d, f"c{k}.experiment.json")
+        json.dump(e, open(path, "w"))
+        configs.append({"name": f"c{k}", "experiment": path})
+    plan = os.path.join(d, "plan.sweep.json")
+    json.dump({"format": "samuel-sweep", "configurations": configs, "master_seeds": seeds},
+              open(plan, "w"))
+    subprocess.run([SAM, "sweep", "--plan", plan, "--out", os.path.join(d, "out"), "--threads",
+                    str(WORKERS), "--jobs", str(WORKERS), "-q"],
                    check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    pts = {}
-    for r in csv.DictReader(open(os.path.join(d, "run", "curve.csv"))):
-        if r["test200_success_rate"]:
-            pts[int(r["generation"])] = float(r["test200_success_rate"])
-    fresh = json.load(open(os.path.join(d, "run", "summary.json")))["champion"]["fresh_success_rate"]
+    res = [[] for _ in experiments]
+    for r in csv.DictReader(open(os.path.join(d, "out", "sweep.csv"))):
+        pts = {int(c[len("fig2_g"):]): float(v) for c, v in r.items() if c.startswith("fig2_g") and v}
+        res[int(r["configuration"][1:])].append((pts, float(r["champion_fresh"])))
     shutil.rmtree(d, ignore_errors=True)
-    return pts, fresh
+    return res
 
 
-def score(pool, e, seeds, tag):
-    res = list(pool.map(run, [(e, s, f"{tag}-s{s}") for s in seeds]))
-    late = [statistics.mean(p[g] for g in (40, 45, 50)) for p, _ in res]
-    return statistics.mean(late), res
+def late(res):
+    """The mean over seeds of each run's mean Figure-2 point at generations 40, 45 and 50."""
+    return statistics.mean(statistics.mean(p[g] for g in (40, 45, 50)) for p, _ in res)
 
 
 def main():
@@ -158,41 +164,43 @@ def main():
         st = json.load(open(state))
         mu, sd, best, first = st["mu"], st["sd"], tuple(st["best"]), st["iteration"] + 1
         rng.seed(first)
-    with cf.ThreadPoolExecutor(WORKERS) as pool:
-        for it in range(first, iters):
-            xs = [[min(max(rng.gauss(m, s), 0), 1) for m, s in zip(mu, sd)] for _ in range(cands)]
-            if it == 0:
-                xs[0] = list(mu)
-            scored = []
-            for k, x in enumerate(xs):
-                sc, _ = score(pool, experiment(x, f"tune-{it}-{k}"), seeds, f"i{it}c{k}")
-                scored.append((sc, x))
-                if sc > best[0]:
-                    best = (sc, x)
-            scored.sort(key=lambda t: -t[0])
-            elite = [x for _, x in scored[:max(2, cands // 4)]]
-            mu = [statistics.mean(x[j] for x in elite) for j in range(len(P))]
-            sd = [max(0.05, statistics.pstdev(x[j] for x in elite)) for j in range(len(P))]
-            json.dump({"mu": mu, "sd": sd, "best": list(best), "iteration": it}, open(state, "w"))
-            print(f"iteration {it}: best {100 * scored[0][0]:.1f} %, elite mean "
-                  f"{100 * statistics.mean(s for s, _ in scored[:len(elite)]):.1f} %, "
-                  f"so far {100 * best[0]:.1f} %", flush=True)
-        # The search mean and the best single candidate, against the defaults, on new seeds.
-        held = list(range(101, 111))
-        report = {}
-        rows = [("paper defaults", None)] + ([("base", None)] if BASE != PAPER else [])
-        for name, x in rows + [("search mean", mu), ("best candidate", best[1])]:
-            e = experiment(x, "tuned") if x else load(PAPER if name == "paper defaults" else BASE)
-            _, res = score(pool, e, held, "held-" + name.replace(" ", "-"))
-            g0 = statistics.median(p[0] for p, _ in res)
-            g25 = statistics.median(p[25] for p, _ in res)
-            g50 = statistics.median(p[50] for p, _ in res)
-            fr = statistics.median(f for _, f in res)
-            report[name] = (e, g0, g25, g50, fr)
-            print(json.dumps(e["ga"]), flush=True)
-            print(f"{name:15s} master seeds 101-110: median Figure-2 point gen 0 {100 * g0:.1f} %, "
-                  f"gen 25 {100 * g25:.1f} %, gen 50 {100 * g50:.1f} %, champions fresh "
-                  f"{100 * fr:.1f} %", flush=True)
+    for it in range(first, iters):
+        xs = [[min(max(rng.gauss(m, s), 0), 1) for m, s in zip(mu, sd)] for _ in range(cands)]
+        if it == 0:
+            xs[0] = list(mu)
+        # The iteration's candidates on the search's seeds: one sweep.
+        results = sweep([experiment(x, f"tune-{it}-{k}") for k, x in enumerate(xs)], seeds,
+                        f"i{it}")
+        scored = []
+        for x, res in zip(xs, results):
+            sc = late(res)
+            scored.append((sc, x))
+            if sc > best[0]:
+                best = (sc, x)
+        scored.sort(key=lambda t: -t[0])
+        elite = [x for _, x in scored[:max(2, cands // 4)]]
+        mu = [statistics.mean(x[j] for x in elite) for j in range(len(P))]
+        sd = [max(0.05, statistics.pstdev(x[j] for x in elite)) for j in range(len(P))]
+        json.dump({"mu": mu, "sd": sd, "best": list(best), "iteration": it}, open(state, "w"))
+        print(f"iteration {it}: best {100 * scored[0][0]:.1f} %, elite mean "
+              f"{100 * statistics.mean(s for s, _ in scored[:len(elite)]):.1f} %, "
+              f"so far {100 * best[0]:.1f} %", flush=True)
+    # The search mean and the best single candidate, against the defaults, on new seeds.
+    held = list(range(101, 111))
+    report = {}
+    rows = [("paper defaults", None)] + ([("base", None)] if BASE != PAPER else [])
+    for name, x in rows + [("search mean", mu), ("best candidate", best[1])]:
+        e = experiment(x, "tuned") if x else load(PAPER if name == "paper defaults" else BASE)
+        res = sweep([e], held, "held-" + name.replace(" ", "-"))[0]
+        g0 = statistics.median(p[0] for p, _ in res)
+        g25 = statistics.median(p[25] for p, _ in res)
+        g50 = statistics.median(p[50] for p, _ in res)
+        fr = statistics.median(f for _, f in res)
+        report[name] = (e, g0, g25, g50, fr)
+        print(json.dumps(e["ga"]), flush=True)
+        print(f"{name:15s} master seeds 101-110: median Figure-2 point gen 0 {100 * g0:.1f} %, "
+              f"gen 25 {100 * g25:.1f} %, gen 50 {100 * g50:.1f} %, champions fresh "
+              f"{100 * fr:.1f} %", flush=True)
     name = max(("search mean", "best candidate"), key=lambda n: report[n][3])
     if "base" in report and report["base"][3] >= report[name][3]:
         print(f"the base holds: {BASE} ahead of the search's {name} on master seeds 101-110; "

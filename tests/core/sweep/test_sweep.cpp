@@ -63,6 +63,16 @@ private slots:
         }
     }
 
+    void theShippedPlansRead() {
+        int plans = 0;
+        for (const auto& f : std::filesystem::directory_iterator(resourcePath("sweeps"))) {
+            const SweepPlan plan = loadSweepPlan(f.path());
+            QVERIFY2(plan.runs.size() >= 10, f.path().c_str());
+            ++plans;
+        }
+        QVERIFY(plans >= 3);
+    }
+
     void quantilesInterpolateAndTheTablesAgree() {
         QCOMPARE(quantile({1, 2, 3, 4}, 0.5), 2.5);
         QCOMPARE(quantile({4, 1, 3, 2}, 0.25), 1.75);
