@@ -168,9 +168,15 @@ void RuleTextEditor::jumpTo(int line, int column) {
 }
 
 void RuleTextEditor::highlightRange(int begin, int end) {
-    highlightBegin_ = begin;
+    highlightRanges(begin >= 0 && end > begin ? QList<QPair<int, int>>{{begin, end}}
+                                              : QList<QPair<int, int>>{});
+}
+
+void RuleTextEditor::highlightRanges(const QList<QPair<int, int>>& ranges) {
+    highlightBegin_ = ranges.isEmpty() ? -1 : ranges.front().first;
     QList<QTextEdit::ExtraSelection> marks;
-    if (begin >= 0 && end > begin) {
+    for (const auto& [begin, end] : ranges) {
+        if (begin < 0 || end <= begin) continue;
         QTextEdit::ExtraSelection mark;
         mark.cursor = QTextCursor(edit_->document());
         mark.cursor.setPosition(begin);
@@ -178,13 +184,15 @@ void RuleTextEditor::highlightRange(int begin, int end) {
                                 QTextCursor::KeepAnchor);
         mark.format.setBackground(QColor(0xcf, 0xe2, 0xff));
         marks << mark;
-        // Show it without moving the user's cursor.
+    }
+    if (!marks.isEmpty()) {
+        // Show the first without moving the user's cursor.
         QTextCursor show(edit_->document());
-        show.setPosition(begin);
+        show.setPosition(ranges.front().first);
         const QRect r = edit_->cursorRect(show);
         if (!edit_->viewport()->rect().contains(r)) {
             // A plain-text edit scrolls by lines: put the rule in the middle.
-            const int line = edit_->document()->findBlock(begin).blockNumber();
+            const int line = edit_->document()->findBlock(ranges.front().first).blockNumber();
             const int visible =
                 edit_->viewport()->height() / std::max(1, edit_->fontMetrics().height());
             edit_->verticalScrollBar()->setValue(std::max(0, line - visible / 2));

@@ -3,6 +3,8 @@
 /// action names, and live validation whose problems are underlined where they are, shown on
 /// hover and listed below the text (a click jumps to the place).
 
+#include <QList>
+#include <QPair>
 #include <QWidget>
 #include <vector>
 
@@ -44,6 +46,9 @@ public:
     /// Marks the text in [begin, end) (QString positions) as the rule firing now, and shows
     /// it; begin < 0 clears the mark.
     void highlightRange(int begin, int end);
+    /// Marks every [begin, end) of ranges (e.g. the numbers a polish changed) and shows the
+    /// first; an empty list clears the marks.
+    void highlightRanges(const QList<QPair<int, int>>& ranges);
     /// The marked range's start, or -1.
     int highlightedAt() const { return highlightBegin_; }
     /// The message at a 1-based line and column, or an empty string.

@@ -129,11 +129,8 @@ RuleEditorWindow::RuleEditorWindow(QWidget* parent) : QMainWindow(parent) {
     addToRun_->setToolTip("The edited rule set joins the next generation as one more member");
     setRunActive(false);
     runMenu->addSeparator();
-    drive_ = new TestDrivePanel([this] {
-        return experiment_
-                   ? experiment_()
-                   : core::loadExperiment(core::resourcePath("experiments/paper.experiment.json"));
-    });
+    addPolishAction(runMenu);
+    drive_ = new TestDrivePanel([this] { return currentExperiment(); });
     auto* dock = new QDockWidget("Test drive", this);
     dock->setObjectName("testDriveDock");
     dock->setWidget(drive_);

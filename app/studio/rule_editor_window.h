@@ -12,6 +12,7 @@
 #include "core/learn/experiment.h"
 #include "core/rules/rule_set.h"
 
+class QMenu;
 class QTabWidget;
 
 namespace samuel::editor {
@@ -22,6 +23,7 @@ class RuleTextEditor;
 
 namespace samuel::app {
 
+class PolishDialog;
 class TestDrivePanel;
 
 /// One rule set in its own window. GUI thread only.
@@ -64,6 +66,12 @@ public:
     /// Test-drives the rule set on `trials` test trials (the pane opens); false with errors.
     bool testDrive(int trials);
     TestDrivePanel* testDrivePanel() const { return drive_; }
+    /// Opens Run -> Polish the numbers... on the current text (nullptr, said in the status bar,
+    /// when the text has errors); a win arrives through applyPolish().
+    PolishDialog* polishNumbers();
+    /// Replaces `before` by the polished `after` as one undoable step and marks the changed
+    /// numbers; refused (false, said) when the text is no longer `before`.
+    bool applyPolish(const QString& before, const QString& after, const QString& summary);
     /// Highlights rule `row` in the text and the table (-1: none).
     void highlightRule(int row);
     /// The editor's keyboard shortcuts for Help → Keyboard shortcuts, e.g. ("Editor: File →
@@ -91,6 +99,8 @@ protected:
 
 private:
     bool maybeDiscard();
+    void addPolishAction(QMenu* run);
+    core::Experiment currentExperiment() const;
     void updateTitle();
     void updateModified();
 

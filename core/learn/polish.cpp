@@ -1,6 +1,8 @@
 // Polish: pagmo2's CMA-ES (or xNES) over a rule set's numbers on common layouts (spec §6a).
 #include "core/learn/polish.h"
 
+#include <cctype>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -235,6 +237,30 @@ PolishResult polishRuleText(const std::string& text, const Experiment& e,
     out.improved =
         parseRuleSet(out.searched).ok() && out.searchedFresh.successes > out.inputFresh.successes;
     if (out.improved) out.text = out.searched;
+    return out;
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> changedNumbers(const std::string& before,
+                                                                const std::string& after) {
+    auto numeric = [](char c) { return std::isdigit(static_cast<unsigned char>(c)) || c == '.'; };
+    std::vector<std::pair<std::size_t, std::size_t>> out;
+    std::size_t i = 0, j = 0;
+    while (i < before.size() && j < after.size()) {
+        if (before[i] == after[j]) {
+            ++i, ++j;
+            continue;
+        }
+        // Back to the start of the number both stand in (a sign belongs to it), then past it.
+        while (i > 0 && j > 0 && numeric(after[j - 1]) && numeric(before[i - 1])) --i, --j;
+        if (j > 0 && after[j - 1] == '-' && i > 0 && before[i - 1] == '-') --i, --j;
+        const std::size_t begin = j;
+        if (i < before.size() && before[i] == '-') ++i;
+        if (j < after.size() && after[j] == '-') ++j;
+        while (i < before.size() && numeric(before[i])) ++i;
+        while (j < after.size() && numeric(after[j])) ++j;
+        out.emplace_back(begin, j);
+        if (j == begin) ++i, ++j;  // not a number after all: step on rather than stall
+    }
     return out;
 }
 

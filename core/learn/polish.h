@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/learn/settings.h"
 #include "core/learn/trials.h"
@@ -69,5 +71,10 @@ PolishResult polishRuleText(const std::string& text, const Experiment& e,
                             const PolishSettings& settings, int threads = 0,
                             const std::atomic<bool>* cancel = nullptr,
                             const std::function<void(const PolishProgress&)>& progress = {});
+
+/// Where polish changed a number: [begin, end) byte ranges in `after` of the number tokens that
+/// differ from `before`'s (the two texts alike but for numbers, as polish writes them).
+std::vector<std::pair<std::size_t, std::size_t>> changedNumbers(const std::string& before,
+                                                                const std::string& after);
 
 }  // namespace samuel::core

@@ -1,0 +1,186 @@
+/// The polish dialog: the search on its own thread, its progress, and its outcome said.
+#include "app/studio/polish_dialog.h"
+
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QFormLayout>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+#include "core/sim/profile.h"
+
+namespace samuel::app {
+
+namespace {
+QString pct(double rate) {
+    return QString::number(100 * rate, 'f', 1) + " %";
+}
+}  // namespace
+
+PolishDialog::PolishDialog(QString text, std::function<core::Experiment()> experiment,
+                           QWidget* parent)
+    : QDialog(parent), text_(std::move(text)), experiment_(std::move(experiment)) {
+    setWindowTitle("Polish the numbers");
+    auto* intro = new QLabel(
+        "An evolution strategy (CMA-ES) moves the rule set's numbers — interval bounds and "
+        "action values, equal numbers as one — on their grids; every candidate plays the same "
+        "training layouts. At the end the result and your rule set play the same 1000 fresh "
+        "trials, and your rule set is kept unless the result wins. Structure, order and "
+        "comments stay as written.");
+    intro->setWordWrap(true);
+    episodes_ = new QSpinBox;
+    episodes_->setRange(1000, 2000000);
+    episodes_->setSingleStep(10000);
+    episodes_->setValue(50000);
+    episodes_->setSuffix(" episodes");
+    episodes_->setToolTip("The training budget; 200,000 episodes take 20-40 s on two cores");
+    profile_ = new QComboBox;
+    const QString own = QString::fromStdString(experiment_().trainingProfileName);
+    profile_->addItem(own + " (the experiment's)", own);
+    for (const char* p : {"paper", "reality", "general"})
+        if (own != p) profile_->addItem(p, QString(p));
+    profile_->setToolTip(
+        "The simulator the search trains in; general randomises what the robot's "
+        "world may differ in (docs/robot-transfer.md)");
+    bar_ = new QProgressBar;
+    bar_->setRange(0, 100);
+    bar_->setValue(0);
+    status_ = new QLabel("Not started");
+    status_->setObjectName("polishStatus");
+    status_->setWordWrap(true);
+    startButton_ = new QPushButton("Polish");
+    cancelButton_ = new QPushButton("Cancel");
+    cancelButton_->setEnabled(false);
+    auto* close = new QPushButton("Close");
+    auto* form = new QFormLayout;
+    form->addRow("Budget", episodes_);
+    form->addRow("Training profile", profile_);
+    auto* buttons = new QDialogButtonBox;
+    buttons->addButton(startButton_, QDialogButtonBox::ActionRole);
+    buttons->addButton(cancelButton_, QDialogButtonBox::ActionRole);
+    buttons->addButton(close, QDialogButtonBox::RejectRole);
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(intro);
+    layout->addLayout(form);
+    layout->addWidget(bar_);
+    layout->addWidget(status_);
+    layout->addWidget(buttons);
+    connect(startButton_, &QPushButton::clicked, this, &PolishDialog::start);
+    connect(cancelButton_, &QPushButton::clicked, this, &PolishDialog::cancel);
+    connect(close, &QPushButton::clicked, this, [this] {
+        cancel();
+        reject();
+    });
+    resize(520, 320);
+}
+
+PolishDialog::~PolishDialog() {
+    cancel_ = true;
+    if (worker_.joinable()) worker_.join();
+}
+
+void PolishDialog::setEpisodes(int episodes) {
+    episodes_->setValue(episodes);
+}
+
+void PolishDialog::setProfile(const QString& name) {
+    const int i = profile_->findData(name);
+    if (i >= 0) profile_->setCurrentIndex(i);
+}
+
+bool PolishDialog::start() {
+    if (running()) return false;
+    if (worker_.joinable()) worker_.join();
+    core::Experiment e = experiment_();
+    const std::string profile = profile_->currentData().toString().toStdString();
+    try {
+        if (profile != e.trainingProfileName) {
+            e.trainingProfile = core::loadProfile(profile);
+            e.trainingProfileName = profile;
+        }
+    } catch (const std::exception& ex) {
+        status_->setText(QString::fromStdString(ex.what()));
+        return false;
+    }
+    core::PolishSettings s;
+    s.episodes = episodes_->value();
+    cancel_ = false;
+    done_ = false;
+    result_.reset();
+    bar_->setValue(0);
+    status_->setText("Polishing under " + QString::fromStdString(profile) + "…");
+    startButton_->setEnabled(false);
+    cancelButton_->setEnabled(true);
+    const std::string text = text_.toStdString();
+    worker_ = std::thread([this, text, e, s] {
+        core::PolishResult r;
+        try {
+            r = core::polishRuleText(
+                text, e, s, 0, &cancel_, [this](const core::PolishProgress& p) {
+                    QMetaObject::invokeMethod(
+                        this, [this, p] { onProgress(p); }, Qt::QueuedConnection);
+                });
+        } catch (const std::exception& ex) {
+            r.text = text;
+            r.searched = ex.what();  // said below: nothing was polished
+            r.genes = -1;
+        }
+        QMetaObject::invokeMethod(
+            this, [this, r] { onFinished(r); }, Qt::QueuedConnection);
+    });
+    return true;
+}
+
+void PolishDialog::cancel() {
+    if (running()) {
+        cancel_ = true;
+        status_->setText("Stopping after this candidate; the best so far is still compared…");
+    }
+}
+
+void PolishDialog::onProgress(const core::PolishProgress& p) {
+    bar_->setValue(p.iterations > 0 ? 100 * (p.iteration + 1) / p.iterations : 0);
+    status_->setText(QString("Iteration %1 of %2: best %3 on its training layouts, %4 episodes, "
+                             "%5 numbers moved")
+                         .arg(p.iteration + 1)
+                         .arg(p.iterations)
+                         .arg(pct(p.best))
+                         .arg(p.episodes)
+                         .arg(p.moved));
+}
+
+void PolishDialog::onFinished(const core::PolishResult& r) {
+    done_ = true;
+    result_ = r;
+    startButton_->setEnabled(true);
+    cancelButton_->setEnabled(false);
+    bar_->setValue(100);
+    if (r.genes < 0) {
+        status_->setText("Not polished: " + QString::fromStdString(r.searched));
+    } else if (r.improved) {
+        const QString line = QString(
+                                 "Polished: %1 → %2 on the same %3 fresh trials (%4 numbers, "
+                                 "%5 episodes%6)")
+                                 .arg(pct(r.inputFresh.successRate()))
+                                 .arg(pct(r.searchedFresh.successRate()))
+                                 .arg(r.inputFresh.trials)
+                                 .arg(r.genes)
+                                 .arg(r.episodes)
+                                 .arg(r.cancelled ? ", stopped early" : "");
+        status_->setText(line + ". The new numbers are in the editor, marked; Ctrl+Z undoes them.");
+        emit polished(QString::fromStdString(r.text), line);
+    } else {
+        status_->setText(QString("Kept your rule set: it scored %1 against the search's %2 on the "
+                                 "same %3 fresh trials%4")
+                             .arg(pct(r.inputFresh.successRate()))
+                             .arg(pct(r.searchedFresh.successRate()))
+                             .arg(r.inputFresh.trials)
+                             .arg(r.cancelled ? " (stopped early)" : ""));
+    }
+    emit finished();
+}
+
+}  // namespace samuel::app
