@@ -28,6 +28,7 @@ const KeyTable<ReferenceSettings> kReferenceKeys = {
 // clang-format off
 const KeyTable<LamarckSettings> kLamarckKeys = {
     integerKey<LamarckSettings>("every", SAMUEL_FIELD(every), 0, 100000),
+    integerKey<LamarckSettings>("from", SAMUEL_FIELD(from), -1, 100000),
     integerKey<LamarckSettings>("top", SAMUEL_FIELD(top), 1, 100000),
     integerKey<LamarckSettings>("episodes", SAMUEL_FIELD(episodes), 0, 2000000000),
     integerKey<LamarckSettings>("population", SAMUEL_FIELD(population), 4, 10000),

@@ -40,8 +40,10 @@ std::string gainLine(const PolishResult& r, int generation) {
 }  // namespace
 
 bool polishDue(const Experiment& e, int generation) {
-    return e.learner == LearnerKind::Samuel && e.polish.every > 0 && generation > 0 &&
-           generation % e.polish.every == 0;
+    const LamarckSettings& p = e.polish;
+    const int from = p.from >= 0 ? p.from : p.every;
+    return e.learner == LearnerKind::Samuel && p.every > 0 && generation >= from &&
+           (generation - from) % p.every == 0;
 }
 
 std::optional<PolishStep> polishFittest(const Experiment& e, LearnerState& s, int threads,

@@ -93,6 +93,7 @@ struct ProtocolSettings {
 /// Figure-2 point and breeding. Its episodes count in the run's.
 struct LamarckSettings {
     int every = 0;                ///< generations between polishes (0: never)
+    int from = -1;                ///< the first generation polished (-1: `every`)
     int top = 1;                  ///< fittest members polished each time
     int episodes = 10000;         ///< training episodes of each polish
     int population = 30;          ///< candidates per iteration

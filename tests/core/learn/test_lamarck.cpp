@@ -51,6 +51,10 @@ private slots:
         QVERIFY(a[2].episodes - b[2].episodes >= 600 + 40);
         QVERIFY(polishDue(polishing(), 2) && !polishDue(polishing(), 0) &&
                 !polishDue(polishing(), 3) && !polishDue(plain, 2));
+        Experiment early = polishing();
+        early.polish.from = 0;
+        early.polish.every = 3;
+        QVERIFY(polishDue(early, 0) && polishDue(early, 3) && !polishDue(early, 2));
     }
 
     void polishedRunIsTheSameForAnyThreadsAndAfterResume() {
