@@ -8,6 +8,7 @@ add_executable(samuel
   cli/cmd_polish.cpp
   cli/cmd_learn.cpp
   cli/cmd_sweep.cpp
+  cli/interrupt.cpp
   cli/cmd_replay.cpp
   cli/trial_subject.cpp
 )

@@ -1,11 +1,11 @@
 // samuel learn: an experiment headless into a run directory (either learner), and resume.
 #include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <iostream>
 
 #include "app/cli/commands.h"
+#include "app/cli/interrupt.h"
 #include "core/learn/run_directory.h"
 #include "core/reference/reference_run.h"
 #include "core/rules/rule_text.h"
@@ -13,14 +13,6 @@
 namespace samuel::app::cli {
 
 namespace {
-// Ctrl-C (or SIGTERM) stops the run between or within generations; what is done is saved.
-// A second Ctrl-C kills at once.
-std::atomic<bool> interrupted{false};
-extern "C" void onInterrupt(int sig) {
-    interrupted = true;
-    std::signal(sig, SIG_DFL);
-}
-
 std::string clock(double s) {
     char buf[32];
     const int t = static_cast<int>(s + 0.5);
@@ -49,9 +41,8 @@ template <class L, class Start, class Record, class Finish, class Flush>
 int runLoop(L& learner, core::RunDirectory& dir, const Opts& o, int last, Start start,
             Record record, Finish finish, Flush flush) {
     using namespace core;
-    interrupted = false;
-    std::signal(SIGINT, onInterrupt);
-    std::signal(SIGTERM, onInterrupt);
+    // Ctrl-C (or SIGTERM) stops the run between or within generations; what is done is saved.
+    std::atomic<bool>& interrupted = catchInterrupts();
     // A resumed run counts its time on from what the log says it had taken.
     const double before =
         o.resume ? RunDirectory::loggedElapsed(o.out, learner.generation() - 1) : 0.0;

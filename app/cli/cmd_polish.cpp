@@ -1,6 +1,5 @@
 // samuel polish: move a rule set's numbers together with an evolution strategy (spec §6a).
 #include <atomic>
-#include <csignal>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -8,6 +7,7 @@
 #include <sstream>
 
 #include "app/cli/commands.h"
+#include "app/cli/interrupt.h"
 #include "core/learn/experiment.h"
 #include "core/learn/polish.h"
 #include "core/resources.h"
@@ -16,13 +16,6 @@
 namespace samuel::app::cli {
 
 namespace {
-// Ctrl-C stops the search; the best so far is compared and written. A second one kills.
-std::atomic<bool> stopPolish{false};
-extern "C" void onPolishInterrupt(int sig) {
-    stopPolish = true;
-    std::signal(sig, SIG_DFL);
-}
-
 struct PolishOpts {
     std::string rules, out, experiment, profile, fitness = "success", algorithm = "cmaes";
     core::PolishSettings s;
@@ -49,8 +42,8 @@ int runPolish(PolishOpts& o) {
     o.s.algorithm =
         o.algorithm == "xnes" ? core::PolishAlgorithm::Xnes : core::PolishAlgorithm::Cmaes;
     const std::string text = readText(o.rules);
-    stopPolish = false;
-    std::signal(SIGINT, onPolishInterrupt);
+    // Ctrl-C stops the search; the best so far is compared and written. A second one kills.
+    std::atomic<bool>& stopPolish = catchInterrupts();
     auto progress = [](const core::PolishProgress& p) {
         std::cerr << "iteration " << p.iteration + 1 << "/" << p.iterations << "  best "
                   << std::fixed << std::setprecision(3) << p.best << "  episodes " << p.episodes
@@ -58,7 +51,7 @@ int runPolish(PolishOpts& o) {
     };
     const core::PolishResult r =
         core::polishRuleText(text, e, o.s, o.threads, &stopPolish, progress);
-    std::signal(SIGINT, SIG_DFL);
+    releaseInterrupts();
     std::ofstream(o.out, std::ios::binary) << r.text;
     const double before = r.inputFresh.successRate(), after = r.searchedFresh.successRate();
     if (o.json) {

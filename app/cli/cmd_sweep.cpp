@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <mutex>
@@ -12,7 +11,9 @@
 #include <thread>
 
 #include "app/cli/commands.h"
+#include "app/cli/interrupt.h"
 #include "core/resources.h"
+#include "core/sweep/sweep_run.h"
 #include "core/sweep/sweep_table.h"
 #ifdef SAMUEL_HAVE_MPI
 #include "app/cli/sweep_mpi.h"
@@ -21,12 +22,6 @@
 namespace samuel::app::cli {
 
 namespace {
-
-std::atomic<bool> interrupted{false};
-extern "C" void onSweepInterrupt(int sig) {
-    interrupted = true;
-    std::signal(sig, SIG_DFL);
-}
 
 struct Opts {
     std::string plan;
@@ -69,7 +64,7 @@ private:
 
 // Several runs at once on this machine's threads, each with its share of them.
 bool localSweep(const core::SweepPlan& plan, const std::filesystem::path& out, const Opts& o,
-                Progress& progress) {
+                std::atomic<bool>& interrupted) {
     std::vector<std::size_t> todo;
     for (std::size_t i = 0; i < plan.runs.size(); ++i)
         if (!core::sweepRunFinished(out / plan.runs[i].dirName)) todo.push_back(i);
@@ -80,6 +75,7 @@ bool localSweep(const core::SweepPlan& plan, const std::filesystem::path& out, c
     std::atomic<std::size_t> next{0};
     std::atomic<int> done{int(plan.runs.size() - todo.size())}, running{0};
     std::atomic<bool> stopped{false};
+    Progress progress(o.quiet, jobs);
     progress(done, 0, int(todo.size()));
     std::exception_ptr failure;
     std::mutex failureMutex;
@@ -159,9 +155,8 @@ Action addSweep(CLI::App& app) {
         const core::SweepPlan plan = core::loadSweepPlan(o->plan);  // every error before a run
         const std::filesystem::path out(o->out);
         std::filesystem::create_directories(out);
-        interrupted = false;
-        std::signal(SIGINT, onSweepInterrupt);
-        std::signal(SIGTERM, onSweepInterrupt);
+        core::checkSweepRuns(plan, out);  // a changed plan never mixes with older runs
+        std::atomic<bool>& interrupted = catchInterrupts();
 #ifdef SAMUEL_HAVE_MPI
         if (launchedByMpi()) {
             MpiSession mpi;
@@ -175,8 +170,7 @@ Action addSweep(CLI::App& app) {
             }
         }
 #endif
-        Progress progress(o->quiet, o->jobs > 0 ? o->jobs : 1);
-        const bool complete = localSweep(plan, out, *o, progress);
+        const bool complete = localSweep(plan, out, *o, interrupted);
         return finishSweep(plan, out, *o, complete);
     };
 }

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "core/learn/experiment.h"
 #include "core/learn/run_directory.h"
 #include "core/resources.h"
 
@@ -31,6 +32,29 @@ std::string loggedHost(const std::filesystem::path& dir) {
 }
 
 }  // namespace
+
+void checkSweepRuns(const SweepPlan& plan, const std::filesystem::path& out) {
+    std::string bad;
+    for (const SweepRun& run : plan.runs) {
+        const std::filesystem::path file = out / run.dirName / "experiment.json";
+        if (!std::filesystem::exists(file)) continue;
+        nlohmann::json held;
+        try {
+            held = readJsonFile(file);
+        } catch (const std::exception&) {
+            // Unreadable: the run never got past its first write; it starts again.
+            continue;
+        }
+        if (held == experimentToJson(run.experiment)) continue;
+        bad += "\n  ";
+        bad += file.string();
+    }
+    if (!bad.empty())
+        throw std::runtime_error(out.string() +
+                                 ": these runs hold other experiments than the plan's (was the "
+                                 "plan changed?); give the sweep another --out:" +
+                                 bad);
+}
 
 bool sweepRunFinished(const std::filesystem::path& dir) {
     return std::filesystem::exists(dir / "summary.json");

@@ -29,6 +29,11 @@ struct SweepRow {
     std::string host;    ///< where it ran last (timing)
 };
 
+/// Checks that every run directory of plan already under out holds the plan's experiment
+/// for that run; throws std::runtime_error naming each that holds another (a changed plan
+/// resumed into an old sweep) before anything runs.
+void checkSweepRuns(const SweepPlan& plan, const std::filesystem::path& out);
+
 /// Whether the run in dir has finished (its summary.json is written).
 bool sweepRunFinished(const std::filesystem::path& dir);
 

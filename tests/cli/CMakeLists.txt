@@ -7,7 +7,7 @@ endforeach()
 
 # samuel sweep: bad plans, resume after a kill, and the same files under mpirun as without.
 set(sweep_script ${CMAKE_CURRENT_SOURCE_DIR}/sweep_tests.sh)
-set(sweep_tests bad_plans kill_resume)
+set(sweep_tests bad_plans kill_resume changed_plan)
 find_program(SAMUEL_MPIRUN mpirun)
 # Under sanitizers Open MPI's own allocations would be reported; its test runs elsewhere.
 if(MPI_CXX_FOUND AND SAMUEL_MPIRUN AND NOT SAMUEL_SANITIZE)

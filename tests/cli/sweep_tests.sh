@@ -83,5 +83,17 @@ kill_resume)
   done
   [[ $landed -ge 1 ]] || fail "no kill landed before the sweep ended"
   ;;
+changed_plan)
+  # A plan changed after its sweep ran is refused, naming the runs, and nothing is touched.
+  plan p 2
+  "$samuel" sweep --plan "$tmp/p.sweep.json" --out "$tmp/s" -q > /dev/null || fail "first sweep"
+  cp "$tmp/s/sweep.csv" "$tmp/before.csv"
+  sed -i 's/"ga.alpha": \[0.002, 0.01\]/"ga.alpha": [0.002, 0.02]/' "$tmp/p.sweep.json"
+  "$samuel" sweep --plan "$tmp/p.sweep.json" --out "$tmp/s" -q > /dev/null 2> "$tmp/err" &&
+    fail "a changed plan was run into the old sweep"
+  grep -q "tuned-2-s1/experiment.json" "$tmp/err" || fail "the run is not named: $(cat "$tmp/err")"
+  grep -q "tuned-1-s1" "$tmp/err" && fail "an unchanged run was named: $(cat "$tmp/err")"
+  cmp -s "$tmp/s/sweep.csv" "$tmp/before.csv" || fail "sweep.csv was touched"
+  ;;
 *) fail "no test '$test'" ;;
 esac
