@@ -7,10 +7,12 @@
 #include <QWaitCondition>
 #include <atomic>
 #include <chrono>
+#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "core/learn/run_directory.h"
 #include "core/reference/reference_run.h"
+#include "core/resources.h"
 
 namespace samuel::app {
 
@@ -144,8 +146,12 @@ protected:
                 pacedFor += std::chrono::steady_clock::now() - paceStart;
             }
             const core::TrialSummary fresh = dir_->finish(*learner_);
+            // With what summary.json adds: the transfer, and a seed that beats the champion.
+            const nlohmann::json summary = core::readJsonFile(dir_->path() / "summary.json");
             emit completed(
-                QString::fromStdString(core::RunDirectory::championLine(*learner_, fresh)));
+                QString::fromStdString(core::RunDirectory::championLine(*learner_, fresh) +
+                                       core::RunDirectory::retestLine(
+                                           summary.value("champion", nlohmann::json::object()))));
         } catch (const std::exception& e) {
             emit failed(QString::fromStdString(e.what()));
         }

@@ -50,8 +50,10 @@ PastRun readPastRun(const QString& dirPath) {
             fresh.successes = int(double(c.at("fresh_success_rate")) * fresh.trials + 0.5);
             p.freshTrials = fresh.trials;
             p.freshSuccessRate = c.at("fresh_success_rate");
-            p.championLine = QString::fromStdString(core::RunDirectory::championLine(
-                c.at("generation"), c.at("test_trials"), c.at("test_success_rate"), fresh));
+            p.championLine = QString::fromStdString(
+                core::RunDirectory::championLine(c.at("generation"), c.at("test_trials"),
+                                                 c.at("test_success_rate"), fresh) +
+                core::RunDirectory::retestLine(c));
         } catch (const std::exception& e) {
             throw std::runtime_error(dirPath.toStdString() + "/summary.json: " + e.what());
         }

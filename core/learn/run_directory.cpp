@@ -69,9 +69,11 @@ void RunDirectory::writeBaselines(const Experiment& e, const std::vector<Baselin
 std::vector<BaselineScore> startRun(RunDirectory& dir, const Experiment& e,
                                     const nlohmann::json& checkpoint,
                                     const std::vector<GenerationRecord>& curve, int threads) {
-    dir.begin(e, checkpoint, curve);
+    // The baselines before the checkpoint: a run killed between the two starts again, where
+    // one resumed from the checkpoint would never write them.
     std::vector<BaselineScore> scores = measureBaselines(e, threads);
     dir.writeBaselines(e, scores);
+    dir.begin(e, checkpoint, curve);
     return scores;
 }
 
@@ -169,15 +171,25 @@ void RunDirectory::summarize(int generation, int testTrials, double testRate,
     if (retest) j["champion"].update(*retest);
     writeFileAtomic(dir_ / "summary.json", j.dump(2) + "\n");
     std::string line = "run finished: " + championLine(generation, testTrials, testRate, fresh);
-    if (retest && retest->contains("transfer"))
-        line += "; under " + retest->at("transfer").at("profile").get<std::string>() + " " +
-                percent(retest->at("transfer").at("success_rate").get<double>());
-    if (retest && retest->contains("best_seed") &&
-        retest->at("best_seed").at("beats_champion").get<bool>())
-        line += "; the seed " + retest->at("best_seed").at("name").get<std::string>() +
-                " does better on the same trials (" +
-                percent(retest->at("best_seed").at("fresh_success_rate").get<double>()) + ")";
+    if (retest) line += retestLine(*retest);
     log(line);
+}
+
+std::string RunDirectory::retestLine(const nlohmann::json& champion) {
+    std::string line;
+    // A seed that beats the champion first: what matters most is said where it is seen.
+    if (champion.contains("best_seed") && champion.at("best_seed").value("beats_champion", false)) {
+        const nlohmann::json& b = champion.at("best_seed");
+        line += "; the seed " + b.value("name", std::string("?"));
+        line += " does better on those fresh trials (";
+        line += percent(b.value("fresh_success_rate", 0.0)) + ")";
+    }
+    if (champion.contains("transfer")) {
+        const nlohmann::json& t = champion.at("transfer");
+        line += "; under " + t.value("profile", std::string("the transfer profile"));
+        line += " " + percent(t.value("success_rate", 0.0));
+    }
+    return line;
 }
 
 TrialSummary RunDirectory::finish(const Learner& learner, int freshTrials) {

@@ -60,6 +60,10 @@ public:
     /// seen (its 200-trial score is the best of many on the same layouts, so biased upward),
     /// writes summary.json and logs the result. Returns the fresh test.
     TrialSummary finish(const Learner& learner, int freshTrials = 1000);
+    /// What summary.json's `champion` adds to championLine(): the seed that beats it when one
+    /// does, and its fresh score under the transfer profile ("; the seed dodge-and-seek does
+    /// better on those fresh trials (74.2 %); under reality 66.5 %"); "" without either.
+    static std::string retestLine(const nlohmann::json& champion);
     /// One line for people: the champion's generation, test score and fresh score.
     static std::string championLine(const Learner& learner, const TrialSummary& fresh);
     /// Rewrites operators.csv, strengths.csv and lineage.csv from the learner's ledger.

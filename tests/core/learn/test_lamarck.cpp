@@ -155,6 +155,16 @@ private slots:
         QVERIFY(std::abs(c.at("transfer").at("difference").get<double>() - d) < 1e-12);
         QVERIFY(c.at("best_seed").at("beats_champion").is_boolean());
         QVERIFY(c.at("fresh_wilson95").size() == 2);
+        // The line people read says the transfer, and names a seed that beats the champion.
+        QVERIFY(RunDirectory::retestLine(c).rfind("; under reality ", 0) == 0);
+        nlohmann::json beaten = c;
+        beaten["best_seed"] = {
+            {"name", "dodge"}, {"fresh_success_rate", 0.9}, {"beats_champion", true}};
+        QVERIFY(RunDirectory::retestLine(beaten).find(
+                    "; the seed dodge does better on those fresh trials (90.0 %); under reality") ==
+                0);
+        beaten["best_seed"]["beats_champion"] = false;
+        QVERIFY(RunDirectory::retestLine(beaten).find("the seed") == std::string::npos);
     }
 };
 
