@@ -21,7 +21,7 @@ install(TARGETS samuel RUNTIME DESTINATION bin)
 # Sweeps across ranks (samuel sweep under mpirun or srun) when MPI is here; without it the
 # same command runs on one machine's threads.
 if(MPI_CXX_FOUND)
-  target_sources(samuel PRIVATE cli/sweep_mpi.cpp)
+  target_sources(samuel PRIVATE cli/mpi_job.cpp cli/sweep_mpi.cpp)
   target_link_libraries(samuel PRIVATE MPI::MPI_CXX)
   target_compile_definitions(samuel PRIVATE SAMUEL_HAVE_MPI)
 endif()

@@ -7,6 +7,7 @@
 #include <tbb/task_arena.h>
 
 #include <atomic>
+#include <stdexcept>
 #include <thread>
 
 namespace samuel::core {
@@ -36,6 +37,50 @@ void parallelFor(std::size_t n, int threads, const std::function<void(std::size_
                           });
     });
     (void)handOff.load(std::memory_order_acquire);
+}
+
+namespace {
+ProcessGroup* group = nullptr;
+}  // namespace
+
+void joinProcessGroup(ProcessGroup* g) {
+    group = g;
+}
+
+ProcessGroup* processGroup() {
+    return group;
+}
+
+const char* ByteReader::take(std::size_t n) {
+    if (n > rest_.size())
+        throw std::runtime_error("a process sent fewer result bytes than its items need");
+    const char* p = rest_.data();
+    rest_.remove_prefix(n);
+    return p;
+}
+
+void distributedFor(std::size_t n, int threads, const std::function<void(std::size_t)>& body,
+                    const std::function<void(std::size_t, std::string&)>& pack,
+                    const std::function<void(std::size_t, ByteReader&)>& unpack) {
+    if (!group || group->size() <= 1) {
+        parallelFor(n, threads, body);
+        return;
+    }
+    // Interleaved, not blocks: neighbouring items (one rule set's trials) differ in length
+    // together, so every process gets a share of each.
+    const auto size = static_cast<std::size_t>(group->size());
+    const auto rank = static_cast<std::size_t>(group->rank());
+    const std::size_t mine = n > rank ? (n - rank + size - 1) / size : 0;
+    parallelFor(mine, threads, [&](std::size_t j) { body(rank + j * size); });
+    std::string bytes;
+    for (std::size_t i = rank; i < n; i += size) pack(i, bytes);
+    const std::vector<std::string> all = group->allGather(bytes);
+    for (std::size_t r = 0; r < size; ++r) {
+        if (r == rank) continue;
+        ByteReader in(all[r]);
+        for (std::size_t i = r; i < n; i += size) unpack(i, in);
+        if (!in.done()) throw std::runtime_error("a process sent more result bytes than asked");
+    }
 }
 
 }  // namespace samuel::core

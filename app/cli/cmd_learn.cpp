@@ -8,7 +8,12 @@
 #include "app/cli/interrupt.h"
 #include "core/learn/run_directory.h"
 #include "core/reference/reference_run.h"
+#include "core/parallel.h"
 #include "core/rules/rule_text.h"
+
+#ifdef SAMUEL_HAVE_MPI
+#include "app/cli/mpi_job.h"
+#endif
 
 namespace samuel::app::cli {
 
@@ -33,7 +38,15 @@ struct Opts {
     bool quiet = false;
     std::string interventions;
     double saveEvery = 1.0;
+    bool mpi = false;
 };
+
+// Whether any rank of the job was interrupted (all call it, between the same generations).
+bool anyRankInterrupted(core::ProcessGroup& group, bool mine) {
+    for (const std::string& flag : group.allGather(mine ? "1" : "0"))
+        if (flag == "1") return true;
+    return false;
+}
 
 // The generation loop both learners share: start (or log the resume), step, record, finish;
 // on Ctrl-C, save and say how to go on.
@@ -43,6 +56,10 @@ int runLoop(L& learner, core::RunDirectory& dir, const Opts& o, int last, Start 
     using namespace core;
     // Ctrl-C (or SIGTERM) stops the run between or within generations; what is done is saved.
     std::atomic<bool>& interrupted = catchInterrupts();
+    // Across ranks every rank must stop at the same place, so they agree between generations
+    // rather than each stopping within one.
+    ProcessGroup* group = processGroup();
+    const std::atomic<bool>* cancel = group ? nullptr : &interrupted;
     // A resumed run counts its time on from what the log says it had taken.
     const double before =
         o.resume ? RunDirectory::loggedElapsed(o.out, learner.generation() - 1) : 0.0;
@@ -67,12 +84,15 @@ int runLoop(L& learner, core::RunDirectory& dir, const Opts& o, int last, Start 
     for (const auto& r : learner.curve())
         if (r.checkpoint) lastPoint = r.test200SuccessRate;
     while (!learner.finished()) {
-        const auto rec = learner.step(&interrupted);
+        const bool stop = group && anyRankInterrupted(*group, interrupted.load());
+        const auto rec = stop ? std::nullopt : learner.step(cancel);
         if (!rec) {
             flush();
             dir.log("interrupted before generation " + std::to_string(learner.generation()));
-            std::cerr << "interrupted: generations up to " << learner.generation() - 1
-                      << " are saved; go on with samuel learn --out " << o.out << " --resume\n";
+            if (dir.writes())
+                std::cerr << "interrupted: generations up to " << learner.generation() - 1
+                          << " are saved; go on with samuel learn --out " << o.out
+                          << " --resume\n";
             return 130;
         }
         const double session =
@@ -94,9 +114,95 @@ int runLoop(L& learner, core::RunDirectory& dir, const Opts& o, int last, Start 
             std::cerr << line << "\n";
         }
     }
-    std::cout << finish() << "\n";
+    const std::string line = finish();
+    if (dir.writes()) std::cout << line << "\n";
     return 0;
 }
+
+// One run of either learner into o.out (a new one, or resumed).
+int learn(const Opts& o) {
+    using namespace core;
+    // The other ranks of a --mpi job compute every step with rank 0 and write nothing.
+    const ProcessGroup* group = processGroup();
+    RunDirectory dir = group && group->rank() != 0 ? RunDirectory::readOnly(o.out)
+                                                   : RunDirectory(o.out, o.resume);
+    dir.setSaveInterval(o.saveEvery);
+    if (o.resume && !o.interventions.empty())
+        throw std::runtime_error(
+            "--interventions replays into a new run; a resumed run keeps its own");
+    std::optional<Experiment> e;
+    if (!o.resume) {
+        if (o.experiment.empty())
+            throw std::runtime_error("--experiment is required (or --resume)");
+        e = loadExperiment(o.experiment);
+        if (o.seed) e->masterSeed = *o.seed;
+        if (o.generations) {
+            if (e->learner == LearnerKind::CmaesMlp)
+                e->reference.generations = *o.generations;
+            else
+                e->ga.generations = *o.generations;
+        }
+        if (!o.seeds.empty()) e->seedFiles = o.seeds, e->seedWeights.clear();
+    }
+    const bool reference =
+        o.resume ? isReferenceRun(o.out) : e->learner == LearnerKind::CmaesMlp;
+    if (reference) {
+        if (!o.interventions.empty())
+            throw std::runtime_error("--interventions needs a SAMUEL run, not a reference one");
+        auto learner = o.resume ? resumeReferenceRun(o.out, o.threads)
+                                 : ReferenceLearner(std::move(*e), o.threads);
+        return runLoop(
+            learner, dir, o, learner.lastGeneration(),
+            [&] { return startReferenceRun(dir, learner); },
+            [&](const GenerationRecord& r, double t) {
+                recordReferenceRun(dir, learner, r, t);
+            },
+            [&] {
+                const TrialSummary fresh = finishReferenceRun(dir, learner);
+                return referenceChampionLine(learner, fresh) + " -> " +
+                       (dir.path() / "champion.policy.json").string();
+            },
+            [] {});  // a reference run writes every generation
+    }
+    std::optional<Learner> learner;
+    if (o.resume) {
+        learner.emplace(RunDirectory::resume(o.out, o.threads));
+    } else {
+        learner.emplace(std::move(*e), std::vector<RuleSet>{}, o.threads);
+        if (!o.interventions.empty())
+            for (Intervention& iv : loadInterventions(o.interventions))
+                learner->planIntervention(std::move(iv));
+    }
+    return runLoop(
+        *learner, dir, o, learner->experiment().ga.generations,
+        [&] { return startRun(dir, *learner); },
+        [&](const GenerationRecord& r, double t) { dir.record(*learner, r, t); },
+        [&] {
+            const TrialSummary fresh = dir.finish(*learner);
+            return RunDirectory::championLine(*learner, fresh) + " -> " +
+                   (dir.path() / "champion.rules").string();
+        },
+        [&] { dir.flush(*learner); });
+}
+
+#ifdef SAMUEL_HAVE_MPI
+// learn() across the ranks mpirun or srun started: each generation's trials spread over
+// them; an error on any rank ends the job.
+int learnAcrossRanks(Opts o) {
+    MpiSession mpi;
+    const auto group = worldGroup(mpi);
+    core::joinProcessGroup(group.get());
+    if (mpi.rank() != 0) o.quiet = true;
+    try {
+        const int code = learn(o);
+        core::joinProcessGroup(nullptr);
+        return code;
+    } catch (const std::exception& e) {
+        std::cerr << "samuel learn --mpi (rank " << mpi.rank() << "): " << e.what() << "\n";
+        mpi.abort(1);
+    }
+}
+#endif
 
 }  // namespace
 
@@ -118,66 +224,16 @@ Action addLearn(CLI::App& app) {
                     "Seconds between writes of the checkpoint and the run's files (0 = every "
                     "generation); the last generation, Ctrl-C and the end always write them")
         ->check(CLI::NonNegativeNumber);
+    cmd->add_flag("--mpi", o->mpi,
+                  "Spread each generation's trials over the ranks mpirun or srun started (each "
+                  "with --threads); rank 0 writes the run directory, the result is the same");
     return [=]() {
-        using namespace core;
-        RunDirectory dir(o->out, o->resume);
-        dir.setSaveInterval(o->saveEvery);
-        if (o->resume && !o->interventions.empty())
-            throw std::runtime_error(
-                "--interventions replays into a new run; a resumed run keeps its own");
-        std::optional<Experiment> e;
-        if (!o->resume) {
-            if (o->experiment.empty())
-                throw std::runtime_error("--experiment is required (or --resume)");
-            e = loadExperiment(o->experiment);
-            if (o->seed) e->masterSeed = *o->seed;
-            if (o->generations) {
-                if (e->learner == LearnerKind::CmaesMlp)
-                    e->reference.generations = *o->generations;
-                else
-                    e->ga.generations = *o->generations;
-            }
-            if (!o->seeds.empty()) e->seedFiles = o->seeds, e->seedWeights.clear();
-        }
-        const bool reference =
-            o->resume ? isReferenceRun(o->out) : e->learner == LearnerKind::CmaesMlp;
-        if (reference) {
-            if (!o->interventions.empty())
-                throw std::runtime_error("--interventions needs a SAMUEL run, not a reference one");
-            auto learner = o->resume ? resumeReferenceRun(o->out, o->threads)
-                                     : ReferenceLearner(std::move(*e), o->threads);
-            return runLoop(
-                learner, dir, *o, learner.lastGeneration(),
-                [&] { return startReferenceRun(dir, learner); },
-                [&](const GenerationRecord& r, double t) {
-                    recordReferenceRun(dir, learner, r, t);
-                },
-                [&] {
-                    const TrialSummary fresh = finishReferenceRun(dir, learner);
-                    return referenceChampionLine(learner, fresh) + " -> " +
-                           (dir.path() / "champion.policy.json").string();
-                },
-                [] {});  // a reference run writes every generation
-        }
-        std::optional<Learner> learner;
-        if (o->resume) {
-            learner.emplace(RunDirectory::resume(o->out, o->threads));
-        } else {
-            learner.emplace(std::move(*e), std::vector<RuleSet>{}, o->threads);
-            if (!o->interventions.empty())
-                for (Intervention& iv : loadInterventions(o->interventions))
-                    learner->planIntervention(std::move(iv));
-        }
-        return runLoop(
-            *learner, dir, *o, learner->experiment().ga.generations,
-            [&] { return startRun(dir, *learner); },
-            [&](const GenerationRecord& r, double t) { dir.record(*learner, r, t); },
-            [&] {
-                const TrialSummary fresh = dir.finish(*learner);
-                return RunDirectory::championLine(*learner, fresh) + " -> " +
-                       (dir.path() / "champion.rules").string();
-            },
-            [&] { dir.flush(*learner); });
+        if (!o->mpi) return learn(*o);
+#ifdef SAMUEL_HAVE_MPI
+        return learnAcrossRanks(*o);
+#else
+        throw std::runtime_error("--mpi: this samuel was built without MPI");
+#endif
     };
 }
 

@@ -4,7 +4,6 @@
 #include <mpi.h>
 
 #include <chrono>
-#include <cstdlib>
 #include <deque>
 #include <thread>
 
@@ -18,22 +17,6 @@ constexpr int kTag = 7;
 // kInterrupted. From rank 0: a run's index, or kStop.
 constexpr int kReady = -1, kStop = -2, kInterrupted = -3;
 }  // namespace
-
-bool launchedByMpi() {
-    for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "MPI_LOCALNRANKS"})
-        if (std::getenv(v)) return true;
-    return false;
-}
-
-MpiSession::MpiSession() {
-    MPI_Init(nullptr, nullptr);
-    MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
-    MPI_Comm_size(MPI_COMM_WORLD, &size_);
-}
-
-MpiSession::~MpiSession() {
-    MPI_Finalize();
-}
 
 bool mpiSweep(const MpiSession& mpi, const core::SweepPlan& plan, const std::filesystem::path& out,
               int threads, const std::atomic<bool>* cancel, const SweepProgress& progress) {

@@ -6,27 +6,10 @@
 #include <filesystem>
 #include <functional>
 
+#include "app/cli/mpi_job.h"
 #include "core/sweep/sweep_plan.h"
 
 namespace samuel::app::cli {
-
-/// True when mpirun or srun started this process (its environment says so).
-bool launchedByMpi();
-
-/// MPI for the life of the object: MPI_Init and MPI_Finalize.
-class MpiSession {
-public:
-    MpiSession();
-    ~MpiSession();
-    MpiSession(const MpiSession&) = delete;
-    MpiSession& operator=(const MpiSession&) = delete;
-    int rank() const { return rank_; }
-    int size() const { return size_; }
-
-private:
-    int rank_ = 0;
-    int size_ = 1;
-};
 
 /// What the coordinator reports as runs end: (runs done, running, left).
 using SweepProgress = std::function<void(int done, int running, int left)>;

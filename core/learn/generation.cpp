@@ -2,6 +2,7 @@
 #include "core/learn/generation.h"
 
 #include <algorithm>
+#include <cstring>
 #include <numeric>
 
 #include "core/learn/lamarck.h"
@@ -16,6 +17,39 @@ namespace {
 // of each member's evidence sampling during credit in the breeding stream.
 constexpr std::uint64_t kScreenPhase = 9;
 constexpr std::uint64_t kCreditDraw = 7;
+
+// A result's bytes between the processes of a job (distributedFor).
+template <class T>
+void packValue(std::string& out, const T& v) {
+    putBytes(out, v);
+}
+template <class T>
+void unpackValue(ByteReader& in, T& v) {
+    v = in.get<T>();
+}
+template <class T>
+void packVector(std::string& out, const std::vector<T>& v) {
+    putBytes(out, v.size());
+    out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+}
+template <class T>
+void unpackVector(ByteReader& in, std::vector<T>& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    v.resize(in.get<std::size_t>());
+    if (!v.empty()) std::memcpy(v.data(), in.take(v.size() * sizeof(T)), v.size() * sizeof(T));
+}
+void packValue(std::string& out, const TrialRecord& r) {
+    putBytes(out, r.result);
+    packVector(out, r.active);
+    packVector(out, r.matched);
+    packVector(out, r.firings);
+}
+void unpackValue(ByteReader& in, TrialRecord& r) {
+    r.result = in.get<EpisodeResult>();
+    unpackVector(in, r.active);
+    unpackVector(in, r.matched);
+    unpackVector(in, r.firings);
+}
 
 // The steps of one generation, on a state of its own.
 class Generation {
@@ -39,17 +73,22 @@ private:
     bool screenChildren(const std::atomic<bool>* cancel);
     // Runs each member's primary parent on the member's trials of `phase` (the instrument).
     bool evaluateParents(int phase, const std::atomic<bool>* cancel);
-    // fn(k) for every k < count on the worker threads; false when cancel became true first.
-    template <class Fn>
-    bool cancellableFor(std::size_t count, const std::atomic<bool>* cancel, Fn&& fn) {
+    // out[k] = fn(k) for every k < out.size() on the worker threads (and the job's other
+    // processes); false when cancel became true first.
+    template <class T, class Fn>
+    bool cancellableFill(std::vector<T>& out, const std::atomic<bool>* cancel, Fn&& fn) {
         std::atomic<bool> cancelled{false};
-        parallelFor(count, threads_, [&](std::size_t k) {
-            if (cancel && cancel->load()) {
-                cancelled = true;
-                return;
-            }
-            fn(k);
-        });
+        distributedFor(
+            out.size(), threads_,
+            [&](std::size_t k) {
+                if (cancel && cancel->load()) {
+                    cancelled = true;
+                    return;
+                }
+                out[k] = fn(k);
+            },
+            [&](std::size_t k, std::string& bytes) { packValue(bytes, out[k]); },
+            [&](std::size_t k, ByteReader& in) { unpackValue(in, out[k]); });
         return !cancelled;
     }
 
@@ -78,10 +117,10 @@ bool Generation::evaluate(int phase, bool learn, bool record, const std::atomic<
     std::vector<TrialRecord> records(static_cast<std::size_t>(n) * trials);
     // One parallel loop over (rule set, trial) pairs. Strengths are read-only during the
     // loop; profit sharing is applied afterwards in trial order, so threads never matter.
-    if (!cancellableFor(records.size(), cancel, [&](std::size_t k) {
+    if (!cancellableFill(records, cancel, [&](std::size_t k) {
             const auto i = k / trials, t = k % trials;
             const TrialSeeds seeds = trainingSeeds(std::uint64_t(phase), int(i), t);
-            records[k] = runTrial(s_.population[i].rules, e_.task, e_.trainingProfile, seeds, opts);
+            return runTrial(s_.population[i].rules, e_.task, e_.trainingProfile, seeds, opts);
         }))
         return false;
     s_.episodes += static_cast<long long>(records.size());
@@ -113,15 +152,15 @@ bool Generation::screenChildren(const std::atomic<bool>* cancel) {
     }
     const auto pairTrials = 2 * static_cast<std::size_t>(trials);
     std::vector<double> payoff(members.size() * pairTrials);
-    if (!cancellableFor(payoff.size(), cancel, [&](std::size_t k) {
+    if (!cancellableFill(payoff, cancel, [&](std::size_t k) {
             const int i = members[k / pairTrials];
             const bool parent = (k / trials) % 2 == 1;
             const auto t = k % trials;
             const TrialSeeds seeds = trainingSeeds(kScreenPhase, i, t);
             const RuleSet& rs =
                 parent ? s_.population[i].breeding.parentRules : s_.population[i].rules;
-            payoff[k] =
-                runTrial(rs, e_.task, e_.trainingProfile, seeds, e_.ga.interpreter).result.payoff;
+            return runTrial(rs, e_.task, e_.trainingProfile, seeds, e_.ga.interpreter)
+                .result.payoff;
         }))
         return false;
     s_.episodes += static_cast<long long>(payoff.size());
@@ -165,13 +204,13 @@ bool Generation::evaluateParents(int phase, const std::atomic<bool>* cancel) {
         }
     }
     std::vector<EpisodeResult> results(jobs.size() * trials);
-    if (!cancellableFor(results.size(), cancel, [&](std::size_t k) {
+    if (!cancellableFill(results, cancel, [&](std::size_t k) {
             const int i = jobs[k / trials];
             const auto t = k % trials;
             const TrialSeeds seeds = trainingSeeds(std::uint64_t(phase), i, t);
-            results[k] = runTrial(s_.population[i].breeding.parentRules, e_.task,
-                                  e_.trainingProfile, seeds, e_.ga.interpreter)
-                             .result;
+            return runTrial(s_.population[i].breeding.parentRules, e_.task, e_.trainingProfile,
+                            seeds, e_.ga.interpreter)
+                .result;
         }))
         return false;
     s_.episodes += static_cast<long long>(results.size());

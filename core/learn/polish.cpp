@@ -55,9 +55,9 @@ TrialSummary playTrials(const RuleSet& rs, const Experiment& e, const Profile& p
                         int threads, const std::function<TrialSeeds(std::size_t)>& seeds,
                         const std::atomic<bool>* cancel) {
     std::vector<EpisodeResult> results(static_cast<std::size_t>(n));
-    parallelFor(results.size(), threads, [&](std::size_t t) {
-        if (cancel && cancel->load()) return;
-        results[t] = runTrial(rs, e.task, p, seeds(t), e.ga.interpreter).result;
+    distributedFill(results, threads, [&](std::size_t t) {
+        if (cancel && cancel->load()) return EpisodeResult{};
+        return runTrial(rs, e.task, p, seeds(t), e.ga.interpreter).result;
     });
     TrialSummary s;
     for (const EpisodeResult& r : results) s.add(r);

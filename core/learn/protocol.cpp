@@ -15,11 +15,11 @@ std::vector<EpisodeResult> playControllerTrials(
     const Experiment& e, const Profile& p, Stream stream, int n, int threads,
     const std::atomic<bool>* cancel, const std::function<std::unique_ptr<Controller>()>& make) {
     std::vector<EpisodeResult> results(std::size_t(std::max(n, 0)));
-    parallelFor(results.size(), threads, [&](std::size_t t) {
-        if (cancel && cancel->load()) return;
+    distributedFill(results, threads, [&](std::size_t t) {
+        if (cancel && cancel->load()) return EpisodeResult{};
         const TrialSeeds seeds = trialSeeds(e.masterSeed, stream, {std::uint64_t(t)});
         auto controller = make();
-        results[t] = runTrial(*controller, e.task, p, seeds);
+        return runTrial(*controller, e.task, p, seeds);
     });
     return results;
 }

@@ -34,7 +34,18 @@ RunDirectory::RunDirectory(std::filesystem::path dir, bool resuming) : dir_(std:
             ": already holds a run (checkpoint.json); use --resume or another --out");
 }
 
+RunDirectory::RunDirectory(std::filesystem::path dir) : dir_(std::move(dir)), writes_(false) {}
+
+RunDirectory RunDirectory::readOnly(std::filesystem::path dir) {
+    return RunDirectory(std::move(dir));
+}
+
+void RunDirectory::put(const char* name, const std::string& text) const {
+    if (writes_) writeFileAtomic(dir_ / name, text);
+}
+
 void RunDirectory::log(const std::string& line) {
+    if (!writes_) return;
     std::ofstream f(dir_ / "run.log", std::ios::app);
     const auto now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
     char stamp[32];
@@ -44,9 +55,9 @@ void RunDirectory::log(const std::string& line) {
 
 void RunDirectory::begin(const Experiment& e, const nlohmann::json& checkpoint,
                          const std::vector<GenerationRecord>& curve) {
-    writeFileAtomic(dir_ / "experiment.json", experimentToJson(e).dump(2) + "\n");
-    writeFileAtomic(dir_ / "checkpoint.json", checkpoint.dump() + "\n");
-    writeFileAtomic(dir_ / "curve.csv", curveCsv(curve));
+    put("experiment.json", experimentToJson(e).dump(2) + "\n");
+    put("checkpoint.json", checkpoint.dump() + "\n");
+    put("curve.csv", curveCsv(curve));
     log("run started: experiment '" + e.name + "', master seed " + std::to_string(e.masterSeed));
     lastSave_ = std::chrono::steady_clock::now();
 }
@@ -62,7 +73,7 @@ void RunDirectory::writeBaselines(const Experiment& e, const std::vector<Baselin
                                   {"timeouts", b.summary.timeouts}});
         line += " " + b.name + " " + percent(b.summary.successRate());
     }
-    writeFileAtomic(dir_ / "baselines.json", j.dump(2) + "\n");
+    put("baselines.json", j.dump(2) + "\n");
     log(line);
 }
 
@@ -85,8 +96,8 @@ std::vector<BaselineScore> startRun(RunDirectory& dir, const Learner& learner) {
 void RunDirectory::progress(const nlohmann::json& checkpoint,
                             const std::vector<GenerationRecord>& curve) {
     // The checkpoint goes first: whatever a crash interrupts after it is rewritten on resume.
-    writeFileAtomic(dir_ / "checkpoint.json", checkpoint.dump() + "\n");
-    writeFileAtomic(dir_ / "curve.csv", curveCsv(curve));
+    put("checkpoint.json", checkpoint.dump() + "\n");
+    put("curve.csv", curveCsv(curve));
 }
 
 void RunDirectory::logGeneration(const GenerationRecord& rec, double elapsed) {
@@ -137,7 +148,7 @@ void RunDirectory::flush(const Learner& learner) {
         std::string header = "# champion of run '" + learner.experiment().name + "': generation " +
                              std::to_string(c.generation) + ", " +
                              formatNumber(100 * c.successRate) + " % success on the final trials\n";
-        writeFileAtomic(dir_ / "champion.rules", header + printRuleSet(rs));
+        put("champion.rules", header + printRuleSet(rs));
     }
     unsaved_ = false;
     lastSave_ = std::chrono::steady_clock::now();
@@ -145,11 +156,11 @@ void RunDirectory::flush(const Learner& learner) {
 
 void RunDirectory::writeInstruments(const Learner& learner) {
     const Ledger& l = learner.ledger();
-    writeFileAtomic(dir_ / "operators.csv", Ledger::rowsCsv(l.rows()));
-    writeFileAtomic(dir_ / "strengths.csv", Ledger::strengthsCsv(l.strengths()));
+    put("operators.csv", Ledger::rowsCsv(l.rows()));
+    put("strengths.csv", Ledger::strengthsCsv(l.strengths()));
     const Champion& c = learner.champion();
     if (c.generation >= 0)
-        writeFileAtomic(dir_ / "lineage.csv", Ledger::lineageCsv(l.lineage(c.rules.name)));
+        put("lineage.csv", Ledger::lineageCsv(l.lineage(c.rules.name)));
 }
 
 std::string percent(double rate) {
@@ -169,7 +180,7 @@ void RunDirectory::summarize(int generation, int testTrials, double testRate,
                           {"fresh_collisions", fresh.collisions},
                           {"fresh_timeouts", fresh.timeouts}}}};
     if (retest) j["champion"].update(*retest);
-    writeFileAtomic(dir_ / "summary.json", j.dump(2) + "\n");
+    put("summary.json", j.dump(2) + "\n");
     std::string line = "run finished: " + championLine(generation, testTrials, testRate, fresh);
     if (retest) line += retestLine(*retest);
     log(line);
@@ -224,7 +235,7 @@ std::string RunDirectory::championLine(const Learner& learner, const TrialSummar
 void RunDirectory::writeInterventions(const Learner& learner) {
     if (learner.interventions().empty() && !std::filesystem::exists(dir_ / "interventions.json"))
         return;
-    writeFileAtomic(dir_ / "interventions.json",
+    put("interventions.json",
                     interventionsToJson(learner.interventions()).dump(1) + "\n");
 }
 

@@ -27,6 +27,11 @@ public:
     /// Opens dir (creating it). A folder that already holds a checkpoint is refused unless
     /// resuming, so a finished run is never overwritten by accident.
     RunDirectory(std::filesystem::path dir, bool resuming);
+    /// A run directory that measures as the others do and writes nothing: the other ranks of
+    /// a `samuel learn --mpi` job, which compute every step with rank 0, which writes.
+    static RunDirectory readOnly(std::filesystem::path dir);
+    /// False for readOnly() ones.
+    bool writes() const { return writes_; }
 
     /// Writes what a new run of any learner starts with: experiment.json, checkpoint.json,
     /// curve.csv, and the log's first line.
@@ -89,7 +94,12 @@ public:
     static std::vector<GenerationRecord> curveFromCsv(const std::string& text);
 
 private:
+    explicit RunDirectory(std::filesystem::path dir);
+    // Writes dir/name atomically unless read-only.
+    void put(const char* name, const std::string& text) const;
+
     std::filesystem::path dir_;
+    bool writes_ = true;
     double saveInterval_ = 1.0;
     std::chrono::steady_clock::time_point lastSave_ = std::chrono::steady_clock::now();
     bool unsaved_ = false;

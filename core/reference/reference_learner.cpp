@@ -61,12 +61,12 @@ struct PolicyProblem {
         const int n = e.reference.trialsPerEvaluation;
         const MlpPolicy policy = shapedPolicy(e.reference, x, "candidate");
         std::vector<EpisodeResult> results(static_cast<std::size_t>(n));
-        parallelFor(results.size(), ctx->threads, [&](std::size_t t) {
-            if (ctx->cancel && ctx->cancel->load()) return;
+        distributedFill(results, ctx->threads, [&](std::size_t t) {
+            if (ctx->cancel && ctx->cancel->load()) return EpisodeResult{};
             PolicyController controller(policy);
             const TrialSeeds seeds =
                 trialSeeds(e.masterSeed, Stream::ReferenceTrain, {ctx->epoch, std::uint64_t(t)});
-            results[t] = runTrial(controller, e.task, e.trainingProfile, seeds);
+            return runTrial(controller, e.task, e.trainingProfile, seeds);
         });
         if (ctx->cancel && ctx->cancel->load()) throw Cancelled{};
         Evaluated ev{x, 0, 0};

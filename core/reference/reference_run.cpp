@@ -25,7 +25,7 @@ void recordReferenceRun(RunDirectory& dir, const ReferenceLearner& l, const Gene
             {"test_trials", l.experiment().protocol.finalTrials},
             {"test_success_rate",
              c.successRate}}.dump();
-        savePolicy(p, dir.path() / "champion.policy.json");
+        if (dir.writes()) savePolicy(p, dir.path() / "champion.policy.json");
     }
     dir.logGeneration(rec, elapsedSeconds);
 }

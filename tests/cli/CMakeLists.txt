@@ -18,3 +18,14 @@ foreach(t ${sweep_tests})
   set_tests_properties(sweep_${t} PROPERTIES ENVIRONMENT "SAMUEL_RESOURCES=${SAMUEL_RESOURCE_DIR}"
                        TIMEOUT 600)
 endforeach()
+
+# samuel learn --mpi: the same files on 1, 2 and 3 ranks as threaded, after a killed job's
+# resume, and one rank's error ends the job.
+if(MPI_CXX_FOUND AND SAMUEL_MPIRUN AND NOT SAMUEL_SANITIZE)
+  foreach(t same kill_resume error)
+    add_test(NAME learn_mpi_${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/learn_mpi_tests.sh ${t}
+                                         $<TARGET_FILE:samuel> ${SAMUEL_RESOURCE_DIR})
+    set_tests_properties(learn_mpi_${t} PROPERTIES ENVIRONMENT "SAMUEL_RESOURCES=${SAMUEL_RESOURCE_DIR}"
+                         TIMEOUT 600)
+  endforeach()
+endif()

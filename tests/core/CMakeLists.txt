@@ -1,3 +1,4 @@
+samuel_add_test(test_parallel test_parallel.cpp samuel_core)
 samuel_add_test(test_layout sim/test_layout.cpp samuel_core)
 samuel_add_test(test_sensors sim/test_sensors.cpp samuel_core)
 samuel_add_test(test_episode sim/test_episode.cpp samuel_core)
