@@ -74,13 +74,24 @@ void distributedFor(std::size_t n, int threads, const std::function<void(std::si
                     const std::function<void(std::size_t, std::string&)>& pack,
                     const std::function<void(std::size_t, ByteReader&)>& unpack);
 
+/// A trivially copyable result's bytes; results of other types overload both beside their type.
+template <class T>
+void packResult(std::string& out, const T& v) {
+    putBytes(out, v);
+}
+/// Reads what packResult() appended.
+template <class T>
+void unpackResult(ByteReader& in, T& v) {
+    v = in.get<T>();
+}
+
 /// out[i] = fn(i) for every i < out.size(), spread as distributedFor spreads it.
 template <class T, class Fn>
 void distributedFill(std::vector<T>& out, int threads, Fn&& fn) {
     distributedFor(
         out.size(), threads, [&](std::size_t i) { out[i] = fn(i); },
-        [&](std::size_t i, std::string& bytes) { putBytes(bytes, out[i]); },
-        [&](std::size_t i, ByteReader& in) { out[i] = in.get<T>(); });
+        [&](std::size_t i, std::string& bytes) { packResult(bytes, out[i]); },
+        [&](std::size_t i, ByteReader& in) { unpackResult(in, out[i]); });
 }
 
 }  // namespace samuel::core

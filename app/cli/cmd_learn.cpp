@@ -7,8 +7,8 @@
 #include "app/cli/commands.h"
 #include "app/cli/interrupt.h"
 #include "core/learn/run_directory.h"
-#include "core/reference/reference_run.h"
 #include "core/parallel.h"
+#include "core/reference/reference_run.h"
 #include "core/rules/rule_text.h"
 
 #ifdef SAMUEL_HAVE_MPI
@@ -91,8 +91,7 @@ int runLoop(L& learner, core::RunDirectory& dir, const Opts& o, int last, Start 
             dir.log("interrupted before generation " + std::to_string(learner.generation()));
             if (dir.writes())
                 std::cerr << "interrupted: generations up to " << learner.generation() - 1
-                          << " are saved; go on with samuel learn --out " << o.out
-                          << " --resume\n";
+                          << " are saved; go on with samuel learn --out " << o.out << " --resume\n";
             return 130;
         }
         const double session =
@@ -124,8 +123,8 @@ int learn(const Opts& o) {
     using namespace core;
     // The other ranks of a --mpi job compute every step with rank 0 and write nothing.
     const ProcessGroup* group = processGroup();
-    RunDirectory dir = group && group->rank() != 0 ? RunDirectory::readOnly(o.out)
-                                                   : RunDirectory(o.out, o.resume);
+    RunDirectory dir =
+        group && group->rank() != 0 ? RunDirectory::readOnly(o.out) : RunDirectory(o.out, o.resume);
     dir.setSaveInterval(o.saveEvery);
     if (o.resume && !o.interventions.empty())
         throw std::runtime_error(
@@ -144,19 +143,16 @@ int learn(const Opts& o) {
         }
         if (!o.seeds.empty()) e->seedFiles = o.seeds, e->seedWeights.clear();
     }
-    const bool reference =
-        o.resume ? isReferenceRun(o.out) : e->learner == LearnerKind::CmaesMlp;
+    const bool reference = o.resume ? isReferenceRun(o.out) : e->learner == LearnerKind::CmaesMlp;
     if (reference) {
         if (!o.interventions.empty())
             throw std::runtime_error("--interventions needs a SAMUEL run, not a reference one");
         auto learner = o.resume ? resumeReferenceRun(o.out, o.threads)
-                                 : ReferenceLearner(std::move(*e), o.threads);
+                                : ReferenceLearner(std::move(*e), o.threads);
         return runLoop(
             learner, dir, o, learner.lastGeneration(),
             [&] { return startReferenceRun(dir, learner); },
-            [&](const GenerationRecord& r, double t) {
-                recordReferenceRun(dir, learner, r, t);
-            },
+            [&](const GenerationRecord& r, double t) { recordReferenceRun(dir, learner, r, t); },
             [&] {
                 const TrialSummary fresh = finishReferenceRun(dir, learner);
                 return referenceChampionLine(learner, fresh) + " -> " +

@@ -67,7 +67,8 @@ public:
             offsets[std::size_t(r)] = static_cast<int>(total);
             total += lengths[std::size_t(r)];
         }
-        if (total > INT_MAX) throw std::runtime_error("the ranks' results exceed 2 GB in one gather");
+        if (total > INT_MAX)
+            throw std::runtime_error("the ranks' results exceed 2 GB in one gather");
         std::string all(std::size_t(total), '\0');
         MPI_Iallgatherv(mine.data(), length, MPI_CHAR, all.data(), lengths.data(), offsets.data(),
                         MPI_CHAR, MPI_COMM_WORLD, &request);

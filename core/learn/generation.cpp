@@ -2,7 +2,6 @@
 #include "core/learn/generation.h"
 
 #include <algorithm>
-#include <cstring>
 #include <numeric>
 
 #include "core/learn/lamarck.h"
@@ -17,39 +16,6 @@ namespace {
 // of each member's evidence sampling during credit in the breeding stream.
 constexpr std::uint64_t kScreenPhase = 9;
 constexpr std::uint64_t kCreditDraw = 7;
-
-// A result's bytes between the processes of a job (distributedFor).
-template <class T>
-void packValue(std::string& out, const T& v) {
-    putBytes(out, v);
-}
-template <class T>
-void unpackValue(ByteReader& in, T& v) {
-    v = in.get<T>();
-}
-template <class T>
-void packVector(std::string& out, const std::vector<T>& v) {
-    putBytes(out, v.size());
-    out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
-}
-template <class T>
-void unpackVector(ByteReader& in, std::vector<T>& v) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    v.resize(in.get<std::size_t>());
-    if (!v.empty()) std::memcpy(v.data(), in.take(v.size() * sizeof(T)), v.size() * sizeof(T));
-}
-void packValue(std::string& out, const TrialRecord& r) {
-    putBytes(out, r.result);
-    packVector(out, r.active);
-    packVector(out, r.matched);
-    packVector(out, r.firings);
-}
-void unpackValue(ByteReader& in, TrialRecord& r) {
-    r.result = in.get<EpisodeResult>();
-    unpackVector(in, r.active);
-    unpackVector(in, r.matched);
-    unpackVector(in, r.firings);
-}
 
 // The steps of one generation, on a state of its own.
 class Generation {
@@ -78,17 +44,10 @@ private:
     template <class T, class Fn>
     bool cancellableFill(std::vector<T>& out, const std::atomic<bool>* cancel, Fn&& fn) {
         std::atomic<bool> cancelled{false};
-        distributedFor(
-            out.size(), threads_,
-            [&](std::size_t k) {
-                if (cancel && cancel->load()) {
-                    cancelled = true;
-                    return;
-                }
-                out[k] = fn(k);
-            },
-            [&](std::size_t k, std::string& bytes) { packValue(bytes, out[k]); },
-            [&](std::size_t k, ByteReader& in) { unpackValue(in, out[k]); });
+        distributedFill(out, threads_, [&](std::size_t k) {
+            if (cancel && cancel->load()) cancelled = true;
+            return cancelled ? T{} : fn(k);
+        });
         return !cancelled;
     }
 

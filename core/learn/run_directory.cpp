@@ -159,8 +159,7 @@ void RunDirectory::writeInstruments(const Learner& learner) {
     put("operators.csv", Ledger::rowsCsv(l.rows()));
     put("strengths.csv", Ledger::strengthsCsv(l.strengths()));
     const Champion& c = learner.champion();
-    if (c.generation >= 0)
-        put("lineage.csv", Ledger::lineageCsv(l.lineage(c.rules.name)));
+    if (c.generation >= 0) put("lineage.csv", Ledger::lineageCsv(l.lineage(c.rules.name)));
 }
 
 std::string percent(double rate) {
@@ -235,8 +234,7 @@ std::string RunDirectory::championLine(const Learner& learner, const TrialSummar
 void RunDirectory::writeInterventions(const Learner& learner) {
     if (learner.interventions().empty() && !std::filesystem::exists(dir_ / "interventions.json"))
         return;
-    put("interventions.json",
-                    interventionsToJson(learner.interventions()).dump(1) + "\n");
+    put("interventions.json", interventionsToJson(learner.interventions()).dump(1) + "\n");
 }
 
 Learner RunDirectory::resume(const std::filesystem::path& dir, int threads) {

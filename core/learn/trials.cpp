@@ -1,7 +1,37 @@
 // Trials: the one place a trial becomes an episode, and their summaries.
 #include "core/learn/trials.h"
 
+#include <cstring>
+
 namespace samuel::core {
+
+namespace {
+template <class T>
+void packVector(std::string& out, const std::vector<T>& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    putBytes(out, v.size());
+    out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+}
+template <class T>
+void unpackVector(ByteReader& in, std::vector<T>& v) {
+    v.resize(in.get<std::size_t>());
+    if (!v.empty()) std::memcpy(v.data(), in.take(v.size() * sizeof(T)), v.size() * sizeof(T));
+}
+}  // namespace
+
+void packResult(std::string& out, const TrialRecord& r) {
+    putBytes(out, r.result);
+    packVector(out, r.active);
+    packVector(out, r.matched);
+    packVector(out, r.firings);
+}
+
+void unpackResult(ByteReader& in, TrialRecord& r) {
+    r.result = in.get<EpisodeResult>();
+    unpackVector(in, r.active);
+    unpackVector(in, r.matched);
+    unpackVector(in, r.firings);
+}
 
 TrialSeeds trialSeeds(std::uint64_t master, Stream layoutStream,
                       std::initializer_list<std::uint64_t> path) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/learn/interpreter.h"
+#include "core/parallel.h"
 #include "core/random.h"
 #include "core/sim/episode.h"
 
@@ -29,6 +30,11 @@ struct TrialRecord {
     std::vector<std::uint8_t> matched;  ///< per rule
     std::vector<Firing> firings;        ///< when recorded
 };
+
+/// Appends a trial record's bytes, for the job's other processes (distributedFill).
+void packResult(std::string& out, const TrialRecord& r);
+/// Reads what packResult() appended.
+void unpackResult(ByteReader& in, TrialRecord& r);
 
 /// Runs any controller on one trial: the trial's layout, noise and decision seeds.
 EpisodeResult runTrial(Controller& controller, const Task& task, const Profile& profile,

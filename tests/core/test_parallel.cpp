@@ -14,7 +14,8 @@ namespace {
 // Rank `rank` of `size`; the other ranks' bytes are given, what this one sends is kept.
 class StandInGroup : public ProcessGroup {
 public:
-    StandInGroup(int rank, std::vector<std::string> others) : rank_(rank), parts_(std::move(others)) {}
+    StandInGroup(int rank, std::vector<std::string> others)
+        : rank_(rank), parts_(std::move(others)) {}
     int rank() const override { return rank_; }
     int size() const override { return int(parts_.size()); }
     std::vector<std::string> allGather(const std::string& mine) override {
@@ -89,7 +90,7 @@ private slots:
             if (extra.empty())
                 other.pop_back();  // a byte short
             else
-                other += extra;    // a byte too many
+                other += extra;  // a byte too many
             StandInGroup g(1, {other, ""});
             const Joined joined(&g);
             std::vector<std::int64_t> out(5);
