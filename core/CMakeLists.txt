@@ -11,6 +11,7 @@ add_library(samuel_core STATIC
   learn/interpreter.cpp
   learn/trials.cpp
   learn/stats.cpp
+  learn/transfer.cpp
   learn/experiment.cpp
   learn/experiment_file.cpp
   learn/operators.cpp

@@ -7,19 +7,14 @@
 #include "app/cli/commands.h"
 #include "app/cli/trial_subject.h"
 #include "core/learn/stats.h"
+#include "core/learn/transfer.h"
 #include "core/learn/trials.h"
-#include "core/parallel.h"
 
 namespace samuel::app::cli {
 
 namespace {
 
-// One profile's trials, in the order of the seeds.
-struct ProfileRun {
-    std::string name;
-    std::vector<core::EpisodeResult> results;
-    core::TrialSummary sum;
-};
+using core::ProfileTrials;
 
 struct TestOpts {
     TrialSubjectOptions subject;
@@ -30,30 +25,34 @@ struct TestOpts {
     int threads = 0;
 };
 
-ProfileRun runProfile(const TrialSubject& subject, const core::Profile& profile,
-                      const std::vector<core::TrialSeeds>& seeds, const TestOpts& o) {
-    ProfileRun run;
-    run.name = profile.name;
-    run.results.resize(seeds.size());
-    if (o.learn) {
-        // Each profile learns from the file's strengths, so the profiles stay comparable.
+// The subject on seeds under every profile: learning between trials as an experiment's
+// generation does (each profile from the file's strengths, sequentially), or frozen.
+std::vector<ProfileTrials> runProfiles(const TrialSubject& subject,
+                                       const std::vector<core::TrialSeeds>& seeds,
+                                       const TestOpts& o) {
+    if (!o.learn)
+        return core::playOnProfiles(
+            [&](const core::TrialSeeds& s, const core::Profile& p) { return subject.run(s, p); },
+            subject.profiles, seeds, o.threads);
+    std::vector<ProfileTrials> runs;
+    for (const core::Profile& profile : subject.profiles) {
+        ProfileTrials run;
+        run.profile = profile.name;
         core::RuleSet rules = subject.rules;
         core::InterpreterOptions learning = subject.interpreter;
         learning.sampleStrengths = subject.explore;
-        for (std::size_t t = 0; t < seeds.size(); ++t) {
-            auto rec = core::runTrial(rules, subject.task, profile, seeds[t], learning);
+        for (const core::TrialSeeds& s : seeds) {
+            auto rec = core::runTrial(rules, subject.task, profile, s, learning);
             core::learnFromTrial(rules, rec, subject.credit);
-            run.results[t] = rec.result;
+            run.results.push_back(rec.result);
+            run.summary.add(rec.result);
         }
-    } else {
-        core::parallelFor(run.results.size(), o.threads,
-                          [&](std::size_t t) { run.results[t] = subject.run(seeds[t], profile); });
+        runs.push_back(std::move(run));
     }
-    for (const auto& r : run.results) run.sum.add(r);
-    return run;
+    return runs;
 }
 
-nlohmann::json perTrialJson(const ProfileRun& run, const std::vector<core::TrialSeeds>& seeds) {
+nlohmann::json perTrialJson(const ProfileTrials& run, const std::vector<core::TrialSeeds>& seeds) {
     nlohmann::json per = nlohmann::json::array();
     for (std::size_t t = 0; t < seeds.size(); ++t)
         per.push_back({{"trial", t},
@@ -64,48 +63,35 @@ nlohmann::json perTrialJson(const ProfileRun& run, const std::vector<core::Trial
     return per;
 }
 
-nlohmann::json profileJson(const ProfileRun& run) {
-    const core::Interval w = core::wilson(run.sum.successes, run.sum.trials);
-    return {{"profile", run.name},
-            {"trials", run.sum.trials},
-            {"successes", run.sum.successes},
-            {"success_rate", run.sum.successRate()},
+nlohmann::json profileJson(const ProfileTrials& run) {
+    const core::Interval w = core::wilson(run.summary.successes, run.summary.trials);
+    return {{"profile", run.profile},
+            {"trials", run.summary.trials},
+            {"successes", run.summary.successes},
+            {"success_rate", run.summary.successRate()},
             {"wilson95", {w.lo, w.hi}},
-            {"collisions", run.sum.collisions},
-            {"timeouts", run.sum.timeouts},
-            {"mean_payoff", run.sum.meanPayoff},
-            {"mean_steps", run.sum.meanSteps}};
+            {"collisions", run.summary.collisions},
+            {"timeouts", run.summary.timeouts},
+            {"mean_payoff", run.summary.meanPayoff},
+            {"mean_steps", run.summary.meanSteps}};
 }
 
-// The 2x2 table of run against versus, trial by trial: first = run, second = versus.
-core::PairedTable pairTable(const ProfileRun& run, const ProfileRun& versus) {
-    core::PairedTable t;
-    for (std::size_t i = 0; i < run.results.size(); ++i) {
-        const bool a = run.results[i].outcome == core::Outcome::Success;
-        const bool b = versus.results[i].outcome == core::Outcome::Success;
-        (a && b ? t.both : a ? t.firstOnly : b ? t.secondOnly : t.neither) += 1;
-    }
-    return t;
+nlohmann::json pairedJson(const core::PairedComparison& c) {
+    return {{"profile", c.profile},
+            {"versus", c.versus},
+            {"trials", c.table.n()},
+            {"difference", c.table.difference()},
+            {"newcombe95", {c.newcombe95.lo, c.newcombe95.hi}},
+            {"mcnemar_p", c.mcnemarP},
+            {"discordant", {c.table.secondOnly, c.table.firstOnly}}};
 }
 
-nlohmann::json pairedJson(const ProfileRun& run, const ProfileRun& versus) {
-    const core::PairedTable t = pairTable(run, versus);
-    const core::Interval ci = core::newcombePaired(t);
-    return {{"profile", run.name},
-            {"versus", versus.name},
-            {"trials", t.n()},
-            {"difference", t.difference()},
-            {"newcombe95", {ci.lo, ci.hi}},
-            {"mcnemar_p", core::mcnemarExact(t.secondOnly, t.firstOnly)},
-            {"discordant", {t.secondOnly, t.firstOnly}}};
-}
-
-nlohmann::json resultJson(const TrialSubject& subject, const std::vector<ProfileRun>& runs,
+nlohmann::json resultJson(const TrialSubject& subject, const std::vector<ProfileTrials>& runs,
                           const std::vector<core::TrialSeeds>& seeds, const TestOpts& o) {
-    const core::TrialSummary& sum = runs.front().sum;
+    const core::TrialSummary& sum = runs.front().summary;
     // The first profile's figures at the top, as before profiles could repeat.
     nlohmann::json j = {{subject.controller.empty() ? "rules" : "controller", subject.name},
-                        {"profile", runs.front().name},
+                        {"profile", runs.front().profile},
                         {"seed", o.seed},
                         {"trials", sum.trials},
                         {"successes", sum.successes},
@@ -117,21 +103,22 @@ nlohmann::json resultJson(const TrialSubject& subject, const std::vector<Profile
                         {"per_trial", perTrialJson(runs.front(), seeds)}};
     j["profiles"] = nlohmann::json::array();
     j["paired"] = nlohmann::json::array();
-    for (const ProfileRun& run : runs) {
+    for (const ProfileTrials& run : runs) {
         nlohmann::json p = profileJson(run);
         if (runs.size() > 1) p["per_trial"] = perTrialJson(run, seeds);
         j["profiles"].push_back(p);
-        if (&run != &runs.front()) j["paired"].push_back(pairedJson(run, runs.front()));
     }
+    for (const core::PairedComparison& c : core::compareWithFirst(runs))
+        j["paired"].push_back(pairedJson(c));
     return j;
 }
 
-void printText(const TrialSubject& subject, const std::vector<ProfileRun>& runs,
+void printText(const TrialSubject& subject, const std::vector<ProfileTrials>& runs,
                const TestOpts& o) {
-    for (const ProfileRun& run : runs) {
-        const core::TrialSummary& sum = run.sum;
+    for (const ProfileTrials& run : runs) {
+        const core::TrialSummary& sum = run.summary;
         std::cout << std::fixed << std::setprecision(1) << subject.name << " on " << sum.trials
-                  << " trials (" << run.name << " profile, seed " << o.seed << "):\n"
+                  << " trials (" << run.profile << " profile, seed " << o.seed << "):\n"
                   << "  successes  " << sum.successes << " (" << 100 * sum.successRate() << " %)\n";
         if (runs.size() > 1) {
             const core::Interval w = core::wilson(sum.successes, sum.trials);
@@ -143,18 +130,16 @@ void printText(const TrialSubject& subject, const std::vector<ProfileRun>& runs,
                   << std::setprecision(1) << "  mean steps  " << sum.meanSteps << "\n";
     }
     if (runs.size() < 2) return;
-    std::cout << "paired against " << runs.front().name << " (the same " << runs.front().sum.trials
+    std::cout << "paired against " << runs.front().profile << " (the same " << runs.front().summary.trials
               << " layouts and random streams):\n";
-    for (std::size_t i = 1; i < runs.size(); ++i) {
-        const core::PairedTable t = pairTable(runs[i], runs.front());
-        const core::Interval ci = core::newcombePaired(t);
-        std::cout << std::setprecision(1) << "  " << runs[i].name << ": " << std::showpos
+    for (const core::PairedComparison& c : core::compareWithFirst(runs)) {
+        const core::PairedTable& t = c.table;
+        std::cout << std::setprecision(1) << "  " << c.profile << ": " << std::showpos
                   << 100 * t.difference() << " points" << std::noshowpos << ", 95 % interval "
-                  << 100 * ci.lo << " to " << 100 * ci.hi << " (Newcombe), McNemar exact p "
-                  << std::defaultfloat << std::setprecision(2)
-                  << core::mcnemarExact(t.secondOnly, t.firstOnly) << std::fixed << "; "
-                  << t.secondOnly << " trials succeed under " << runs.front().name << " only, "
-                  << t.firstOnly << " under " << runs[i].name << " only\n";
+                  << 100 * c.newcombe95.lo << " to " << 100 * c.newcombe95.hi
+                  << " (Newcombe), McNemar exact p " << std::defaultfloat << std::setprecision(2)
+                  << c.mcnemarP << std::fixed << "; " << t.secondOnly << " trials succeed under "
+                  << c.versus << " only, " << t.firstOnly << " under " << c.profile << " only\n";
     }
 }
 
@@ -178,12 +163,8 @@ Action addTest(CLI::App& app) {
                 "--learn needs --rules: a baseline or a policy has no strengths");
         const TrialSubject subject = resolveTrialSubject(o->subject);
         // One list of seeds for every profile: the pairing.
-        std::vector<core::TrialSeeds> seeds(o->trials);
-        for (int t = 0; t < o->trials; ++t)
-            seeds[t] = core::trialSeeds(o->seed, core::Stream::User, {std::uint64_t(t)});
-        std::vector<ProfileRun> runs;
-        for (const core::Profile& p : subject.profiles)
-            runs.push_back(runProfile(subject, p, seeds, *o));
+        const std::vector<core::TrialSeeds> seeds = core::userTrialSeeds(o->seed, o->trials);
+        const std::vector<ProfileTrials> runs = runProfiles(subject, seeds, *o);
         if (o->json)
             std::cout << resultJson(subject, runs, seeds, *o).dump(2) << "\n";
         else

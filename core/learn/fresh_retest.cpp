@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/learn/protocol.h"
+#include "core/learn/transfer.h"
 #include "core/rules/rule_text.h"
 
 namespace samuel::core {
@@ -26,14 +27,7 @@ FreshRetest freshRetest(const Experiment& e, const RuleSet& champion, int n, int
         const auto there =
             playTestTrials(e, e.transferProfile, champion, Stream::FreshTest, n, threads);
         out.transfer = summaryOf(there);
-        for (std::size_t t = 0; t < here.size(); ++t) {
-            const bool a = here[t].outcome == Outcome::Success;
-            const bool b = there[t].outcome == Outcome::Success;
-            (a && b ? out.paired.both
-             : a    ? out.paired.firstOnly
-             : b    ? out.paired.secondOnly
-                    : out.paired.neither) += 1;
-        }
+        out.paired = pairedTable(here, there);
     }
     for (const std::string& file : e.seedFiles) {
         try {
