@@ -36,9 +36,13 @@ if(SAMUEL_WITH_QT)
     studio/export_size_dialog.cpp
     studio/compare_learners_window.cpp
     studio/sweep_window.cpp
+    studio/transfer_window.cpp
+    studio/transfer_window_chart.cpp
     studio/polish_dialog.cpp
     studio/rule_editor_polish.cpp
     studio/main_window_sweep.cpp
+    studio/main_window_transfer.cpp
+    studio/own_windows.cpp
     studio/population_model.cpp
     studio/instruments_panel.cpp
     studio/rule_editor_window.cpp

@@ -130,8 +130,8 @@ void printText(const TrialSubject& subject, const std::vector<ProfileTrials>& ru
                   << std::setprecision(1) << "  mean steps  " << sum.meanSteps << "\n";
     }
     if (runs.size() < 2) return;
-    std::cout << "paired against " << runs.front().profile << " (the same " << runs.front().summary.trials
-              << " layouts and random streams):\n";
+    std::cout << "paired against " << runs.front().profile << " (the same "
+              << runs.front().summary.trials << " layouts and random streams):\n";
     for (const core::PairedComparison& c : core::compareWithFirst(runs)) {
         const core::PairedTable& t = c.table;
         std::cout << std::setprecision(1) << "  " << c.profile << ": " << std::showpos

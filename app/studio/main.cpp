@@ -15,11 +15,10 @@
 #include <memory>
 #include <string>
 
-#include "app/studio/compare_learners_window.h"
 #include "app/studio/learning_curve_chart.h"
 #include "app/studio/main_window.h"
+#include "app/studio/own_windows.h"
 #include "app/studio/rule_editor_window.h"
-#include "app/studio/sweep_window.h"
 #include "app/studio/test_drive_panel.h"
 #include "app/studio/user_guide_window.h"
 #include "core/allocator.h"
@@ -104,10 +103,16 @@ int main(int argc, char** argv) {
                                "with --screenshot: save that window and exit).",
                                "dir");
     QCommandLineOption sweep("sweep", "Open a sweep directory (as --compare).", "dir");
+    QCommandLineOption transfer("transfer",
+                                "Open the transfer view on the champion (of --open's run) and "
+                                "measure it under these comma-separated profiles (with "
+                                "--screenshot: save that window once measured and exit).",
+                                "profiles");
     QCommandLineOption compareAxis(
         "compare-axis", "Compare learners' x axis: episodes or generations.", "axis", "episodes");
-    cli.addOptions({run, out, exitWhenDone, paused, openRun, robot, guide, threads, watch, shot,
-                    shotAt, shotDelay, tab, edit, drive, policy, compare, compareAxis, sweep});
+    cli.addOptions({run,     out,    exitWhenDone, paused,      openRun,   robot,   guide,
+                    threads, watch,  shot,         shotAt,      shotDelay, tab,     edit,
+                    drive,   policy, compare,      compareAxis, sweep,     transfer});
     cli.process(app);
     if (cli.isSet(paused) && cli.isSet(exitWhenDone)) {
         std::fprintf(stderr,
@@ -219,37 +224,7 @@ int main(int argc, char** argv) {
         }
         tabs->setCurrentIndex(std::max(0, int(names.indexOf(name))));
     }
-    // --screenshot of a window of its own (compare, sweep): save it, exit.
-    auto shootWindow = [&](QWidget* window) {
-        const QString file = cli.value(shot);
-        QTimer::singleShot(cli.value(shotDelay).toInt() + 500, window, [window, file] {
-            window->grab().save(file);
-            std::fprintf(stderr, "screenshot saved to %s\n", qPrintable(file));
-            QApplication::exit(0);
-        });
-        return app.exec();
-    };
-    if (cli.isSet(compare)) {
-        auto* cmp = w.compareLearners(cli.values(compare));
-        const QString axis = cli.value(compareAxis).toLower();
-        if (axis != "episodes" && axis != "generations") {
-            std::fprintf(stderr,
-                         "samuel-studio: --compare-axis: expected episodes or generations\n");
-            return 1;
-        }
-        cmp->setAxis(axis == "episodes" ? samuel::app::CompareLearnersWindow::Axis::Episodes
-                                        : samuel::app::CompareLearnersWindow::Axis::Generations);
-        if (!cli.value(shot).isEmpty()) return shootWindow(cmp);
-    }
-    if (cli.isSet(sweep)) {
-        QString error;
-        auto* sw = w.openSweep(cli.value(sweep), &error);
-        if (!sw) {
-            std::fprintf(stderr, "samuel-studio: --sweep: %s\n", qPrintable(error));
-            return 1;
-        }
-        if (!cli.value(shot).isEmpty()) return shootWindow(sw);
-    }
+    if (const auto code = samuel::app::openOwnWindows(w, cli)) return *code;
     if (cli.isSet(policy) && !w.watchPolicyFile(cli.value(policy), true)) {
         std::fprintf(stderr, "samuel-studio: --policy: cannot read %s\n",
                      qPrintable(cli.value(policy)));
@@ -288,7 +263,7 @@ int main(int argc, char** argv) {
                      });
     if (cli.isSet(run) && !w.startRun(cli.value(out))) return 1;
     if (cli.isSet(openRun)) {
-        if (!shotFile.isEmpty())
+        if (!shotFile.isEmpty() && !cli.isSet(transfer))
             QObject::connect(&w, &samuel::app::MainWindow::runShown, &w, [&] {
                 QTimer::singleShot(800 + shotWait, &w, [&] {
                     takeShot();

@@ -22,6 +22,7 @@ namespace samuel::app {
 
 class CompareLearnersWindow;
 class SweepWindow;
+class TransferWindow;
 class EpisodePlayer;
 class LearningCurveChart;
 class PopulationModel;
@@ -69,6 +70,10 @@ public:
     /// The sweep window on a sweep directory (asks for one when dir is empty); nullptr when
     /// none was opened: the reason goes to *error when given, else to a message box.
     SweepWindow* openSweep(const QString& dir = {}, QString* error = nullptr);
+    /// The transfer view (Run → Measure transfer…) on the champion on show, when there is
+    /// one, with these profiles ticked when given (names or paths); nullptr, the reason in
+    /// *error, when a profile cannot be read.
+    TransferWindow* openTransfer(const QStringList& profiles = {}, QString* error = nullptr);
 
     /// Opens a rule-set file in a new editor window (an empty path: a new rule set).
     RuleEditorWindow* openRuleEditor(const QString& path = {});
@@ -190,6 +195,7 @@ private:
     int watchedChampion_ = -1;  // generation of the champion on show
     CompareLearnersWindow* compare_ = nullptr;
     SweepWindow* sweep_ = nullptr;
+    TransferWindow* transfer_ = nullptr;
     QLabel* runLink_ = nullptr;     // the run directory, a link that opens it
     BackgroundThread baselineJob_;  // measures the experiment's baselines for the chart
     BackgroundThread openJob_;      // reads a past run's files

@@ -183,6 +183,14 @@ void MainWindow::buildActions() {
     stopAct_ = run->addAction("S&top", QKeySequence(Qt::SHIFT | Qt::Key_F5), controller_,
                               &LearnerController::stop);
     run->addSeparator();
+    QAction* measureTransfer =
+        run->addAction("Measure &transfer…", QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_T), this,
+                       [this] { openTransfer(); });
+    measureTransfer->setObjectName("transferAction");
+    measureTransfer->setToolTip(
+        "The champion (or any rule set, policy or controller) on the same "
+        "trials under several profiles: paper against reality, paired");
+    run->addSeparator();
     continueAct_ = run->addAction("&Continue this run", this, [this] {
         if (showingPastRun() && !pastFinished_) resumeRun(runDir_);
     });

@@ -42,9 +42,8 @@ std::vector<ProfileTrials> playOnProfiles(const PlayTrial& play,
         run.results.resize(seeds.size());
         for (std::size_t from = 0; from < seeds.size(); from += kChunk) {
             const std::size_t n = std::min(kChunk, seeds.size() - from);
-            parallelFor(n, threads, [&](std::size_t k) {
-                run.results[from + k] = play(seeds[from + k], p);
-            });
+            parallelFor(n, threads,
+                        [&](std::size_t k) { run.results[from + k] = play(seeds[from + k], p); });
             done += int(n);
             if (progress && !progress(done, total)) return {};
         }
