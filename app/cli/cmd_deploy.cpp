@@ -173,14 +173,19 @@ Action addDeploy(CLI::App& app) {
                              {"simulated_successes", tally.simulatedSuccesses},
                              {"interrupted", tally.interrupted},
                              {"not_run", tally.notRun},
+                             {"compared", comparedJson(record)},
                              {"per_trial", per}};
             if (rc != 0) j["error"] = failure;
             if (!saved.isEmpty()) j["saved"] = saved.toStdString();
             std::cout << j.dump(2) << "\n";
         } else {
-            std::cout << "robot: " << tally.successes << " / " << done.size()
-                      << " trials reached the goal (simulation, reality profile, same layouts: "
-                      << tally.simulatedSuccesses << " / " << done.size() << ")";
+            // Each with its Wilson 95 % interval, over the trials that ended on their own.
+            std::cout << "robot: "
+                      << tallyWithInterval(tally.successes, tally.completed).toStdString()
+                      << " trials reached the goal (simulation, " << record.simulationProfile
+                      << " profile, same layouts: "
+                      << tallyWithInterval(tally.simulatedSuccesses, tally.completed).toStdString()
+                      << "; 95 % Wilson intervals)";
             if (rc != 0)
                 std::cout << "; " << tally.interrupted << " interrupted, " << tally.notRun
                           << " not run of " << o->trials;

@@ -22,8 +22,13 @@ DeployTally DeployRecord::tally() const {
             ++t.stopped;
         } else {
             ++t.completed;
-            t.successes += d.outcome == "success";
-            t.simulatedSuccesses += d.simulatedOutcome == "success";
+            const bool robot = d.outcome == "success", sim = d.simulatedOutcome == "success";
+            t.successes += robot;
+            t.simulatedSuccesses += sim;
+            (robot && sim ? t.paired.both
+             : robot      ? t.paired.firstOnly
+             : sim        ? t.paired.secondOnly
+                          : t.paired.neither) += 1;
         }
     }
     t.notRun = std::max(0, wanted - int(trials.size()));
@@ -44,6 +49,24 @@ QString newDeployRecordPath(const QString& dir, const QDateTime& started) {
     QString path = base + ".json";
     for (int k = 2; QFile::exists(path); ++k) path = base + QString("-%1.json").arg(k);
     return path;
+}
+
+nlohmann::json comparedJson(const DeployRecord& r) {
+    const DeployTally t = r.tally();
+    const core::Interval robot = core::wilson(t.successes, t.completed);
+    const core::Interval sim = core::wilson(t.simulatedSuccesses, t.completed);
+    const core::Interval d = core::newcombePaired(t.paired);
+    return {
+        {"trials", t.completed},
+        {"robot_success_rate", t.completed ? double(t.successes) / t.completed : 0.0},
+        {"robot_wilson95", {robot.lo, robot.hi}},
+        {"simulation_profile", r.simulationProfile},
+        {"simulated_success_rate", t.completed ? double(t.simulatedSuccesses) / t.completed : 0.0},
+        {"simulated_wilson95", {sim.lo, sim.hi}},
+        {"difference", t.paired.difference()},
+        {"newcombe95", {d.lo, d.hi}},
+        {"mcnemar_p", core::mcnemarExact(t.paired.secondOnly, t.paired.firstOnly)},
+        {"discordant", {t.paired.secondOnly, t.paired.firstOnly}}};
 }
 
 nlohmann::json perTrialJson(const DeployRecord& r) {
@@ -86,7 +109,8 @@ bool writeDeployRecord(const QString& path, const DeployRecord& r, QString* erro
           {"stopped", t.stopped},
           {"interrupted", t.interrupted},
           {"not_run", t.notRun}}},
-        {"simulated_tally", {{"successes", t.simulatedSuccesses}, {"trials", t.completed}}}};
+        {"simulated_tally", {{"successes", t.simulatedSuccesses}, {"trials", t.completed}}},
+        {"compared", comparedJson(r)}};
     QSaveFile f(path);
     const std::string text = j.dump(2) + "\n";
     if (!f.open(QIODevice::WriteOnly) || f.write(text.data(), qint64(text.size())) < 0 ||

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/learn/stats.h"
 #include "core/rules/rule_set.h"
 #include "core/sim/profile.h"
 #include "core/sim/task.h"
@@ -32,6 +33,7 @@ struct DeployedTrial {
 struct DeployTally {
     int successes = 0, completed = 0, stopped = 0, interrupted = 0, notRun = 0;
     int simulatedSuccesses = 0;  ///< over the completed trials' layouts
+    core::PairedTable paired;    ///< completed trials: first the robot, second the simulation
 };
 
 /// A whole deploy.
@@ -55,6 +57,11 @@ struct DeployRecord {
 /// its steps go into `trial`.
 void simulateSameLayout(DeployedTrial& trial, const core::RuleSet& rs, const core::Task& task,
                         const core::Profile& profile, std::uint64_t masterSeed);
+
+/// The robot's and the simulation's tallies on the same completed layouts, each with its
+/// Wilson 95 % interval, and paired: the robot's rate minus the simulation's with Newcombe's
+/// interval and McNemar's exact p (`samuel deploy --json`'s and the deploy file's "compared").
+nlohmann::json comparedJson(const DeployRecord& record);
 
 /// Every trial of a record as JSON (the deploy file's and `samuel deploy --json`'s per_trial).
 nlohmann::json perTrialJson(const DeployRecord& record);

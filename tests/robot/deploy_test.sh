@@ -18,6 +18,14 @@ assert d["trials"] == 2, d
 assert all(t["outcome"] in ("success", "collision", "timeout") for t in d["per_trial"]), d
 assert all(t["decisions"] > 0 for t in d["per_trial"]), d
 assert 0 <= d["successes"] <= 2 and 0 <= d["simulated_successes"] <= 2
+# The robot beside the simulation on the same layouts: Wilson intervals, paired difference.
+c = d["compared"]
+assert c["trials"] == 2 and c["simulation_profile"] == "reality", c
+assert abs(c["robot_success_rate"] - d["successes"] / 2) < 1e-12, c
+assert c["robot_wilson95"][0] <= c["robot_success_rate"] <= c["robot_wilson95"][1], c
+assert c["simulated_wilson95"][0] <= c["simulated_success_rate"] <= c["simulated_wilson95"][1], c
+assert abs(c["difference"] - (c["robot_success_rate"] - c["simulated_success_rate"])) < 1e-12, c
+assert c["newcombe95"][0] <= c["difference"] <= c["newcombe95"][1] and 0 < c["mcnemar_p"] <= 1, c
 print("deploy: %d / 2 on the robot, %d / 2 simulated" % (d["successes"], d["simulated_successes"]))
 PY
 kill $pid; wait $pid 2>/dev/null || true
@@ -49,6 +57,7 @@ if wait $deploy; then echo "deploy over a lost link should fail"; exit 1; fi
 grep -q "connection lost after trial 1" err.txt || { cat err.txt; exit 1; }
 if grep -q -- "--secret" err.txt; then echo "suggested --secret on a lost link"; cat err.txt; exit 1; fi
 grep -q "1 interrupted, 2 not run of 4" out.txt || { cat out.txt; exit 1; }
+grep -q "robot: [01] / 1 (.*%) trials reached the goal (simulation, reality profile, same layouts: [01] / 1 (" out.txt || { cat out.txt; exit 1; }
 python3 - "$outdir" <<'PY'
 import glob, json, sys
 files = glob.glob(sys.argv[1] + "/deploys/*.json")
@@ -56,6 +65,7 @@ assert len(files) == 1, files
 d = json.load(open(files[0]))
 assert [t["outcome"] for t in d["per_trial"]][1] == "interrupted", d["per_trial"]
 assert d["tally"]["interrupted"] == 1 and d["tally"]["not_run"] == 2, d["tally"]
+assert d["compared"]["trials"] == 1, d["compared"]  # the completed trial only
 assert d["per_trial"][0]["simulated_outcome"] in ("success", "collision", "timeout"), d
 assert d["rules"].startswith('ruleset "dodge-and-seek"'), d["rules"][:40]
 print("lost link: saved", files[0])
