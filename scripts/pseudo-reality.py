@@ -59,14 +59,20 @@ def main():
     tmp = tempfile.mkdtemp(prefix="pseudo-reality-")
     paths = []
     for k in range(a.count):
-        p = pseudo(reality, general, rng, a.margin)
-        p["name"] = "pseudo-%d" % (k + 1)
-        path = os.path.join(tmp, p["name"] + ".json")
-        json.dump(p, open(path, "w"), indent=1)
+        # Past general's ranges a value may leave what the simulator allows (a delay and jitter
+        # beyond a decision period, a cut-off past 90 deg): samuel check says so, draw again.
+        for attempt in range(100):
+            p = pseudo(reality, general, rng, a.margin)
+            p["name"] = "pseudo-%d" % (k + 1)
+            path = os.path.join(tmp, p["name"] + ".json")
+            json.dump(p, open(path, "w"), indent=1)
+            if subprocess.run([SAMUEL, "check", "-q", path], capture_output=True).returncode == 0:
+                break
+        else:
+            sys.exit("no valid pseudo-reality in 100 draws: is the margin too wide?")
         paths.append(path)
-    subprocess.run([SAMUEL, "check", "-q"] + paths, check=True)
     print("pseudo-realities (seed %d, margin %.0f %%): %s" % (a.seed, 100 * a.margin, tmp))
-    all_drops = []
+    all_drops, all_success = [], []
     for rules in a.rules:
         cmd = [SAMUEL, "test", "--rules", rules, "--trials", str(a.trials), "--seed", str(a.test_seed),
                "--json", "--profile", "paper", "--profile", "reality"]
@@ -76,10 +82,12 @@ def main():
         rates = [p["success_rate"] for p in d["profiles"]]
         drops = [100 * (rates[0] - r) for r in rates[2:]]
         all_drops.append(statistics.median(drops))
+        all_success.append(100 * statistics.median(rates[2:]))
         print("%s: paper %.1f, reality %.1f (drop %.1f); pseudo-reality drops %s; median %.1f"
               % (rules, 100 * rates[0], 100 * rates[1], 100 * (rates[0] - rates[1]),
                  " ".join("%.1f" % x for x in drops), statistics.median(drops)))
-    print("median over the rule sets of their median drop: %.1f points" % statistics.median(all_drops))
+    print("median over the rule sets of their median drop: %.1f points; of their median success "
+          "under the pseudo-realities: %.1f %%" % (statistics.median(all_drops), statistics.median(all_success)))
 
 
 if __name__ == "__main__":
