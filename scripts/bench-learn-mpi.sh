@@ -5,6 +5,7 @@
 # medians and the speed-ups against one rank, and checks that the three runs' curve.csv and
 # champion agree.
 #   scripts/bench-learn-mpi.sh [EXPERIMENT] [REPEAT]
+# LEARN_ARGS adds options to every run (docs/results.md's robot figures: "--generations 50").
 set -euo pipefail
 cd "$(dirname "$0")/.."
 samuel="${SAMUEL:-build/dev/app/samuel}"
@@ -18,7 +19,8 @@ seconds() {  # seconds OUT COMMAND...: runs it into $tmp/OUT, prints its wall ti
   local out=$1; shift
   rm -rf "${tmp:?}/$out"
   local t0; t0=$(date +%s.%N)
-  "$@" --experiment "$experiment" --out "$tmp/$out" -q > /dev/null
+  # shellcheck disable=SC2086
+  "$@" --experiment "$experiment" --out "$tmp/$out" -q ${LEARN_ARGS:-} > /dev/null
   python3 -c 'import sys; print(float(sys.argv[2]) - float(sys.argv[1]))' "$t0" "$(date +%s.%N)"
 }
 one="" two="" threads=""
