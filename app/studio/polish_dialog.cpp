@@ -110,6 +110,7 @@ bool PolishDialog::start() {
     cancel_ = false;
     done_ = false;
     result_.reset();
+    error_.clear();
     bar_->setValue(0);
     status_->setText("Polishing under " + QString::fromStdString(profile) + "…");
     startButton_->setEnabled(false);
@@ -117,6 +118,7 @@ bool PolishDialog::start() {
     const std::string text = text_.toStdString();
     worker_ = std::thread([this, text, e, s] {
         core::PolishResult r;
+        QString error;
         try {
             r = core::polishRuleText(
                 text, e, s, 0, &cancel_, [this](const core::PolishProgress& p) {
@@ -124,12 +126,11 @@ bool PolishDialog::start() {
                         this, [this, p] { onProgress(p); }, Qt::QueuedConnection);
                 });
         } catch (const std::exception& ex) {
-            r.text = text;
-            r.searched = ex.what();  // said below: nothing was polished
-            r.genes = -1;
+            r.text = text;  // nothing was polished: said with the reason
+            error = QString::fromStdString(ex.what());
         }
         QMetaObject::invokeMethod(
-            this, [this, r] { onFinished(r); }, Qt::QueuedConnection);
+            this, [this, r, error] { onFinished(r, error); }, Qt::QueuedConnection);
     });
     return true;
 }
@@ -152,14 +153,15 @@ void PolishDialog::onProgress(const core::PolishProgress& p) {
                          .arg(p.moved));
 }
 
-void PolishDialog::onFinished(const core::PolishResult& r) {
+void PolishDialog::onFinished(const core::PolishResult& r, const QString& error) {
     done_ = true;
     result_ = r;
+    error_ = error;
     startButton_->setEnabled(true);
     cancelButton_->setEnabled(false);
     bar_->setValue(100);
-    if (r.genes < 0) {
-        status_->setText("Not polished: " + QString::fromStdString(r.searched));
+    if (!error.isEmpty()) {
+        status_->setText("Not polished: " + error);
     } else if (r.improved) {
         const QString line = QString(
                                  "Polished: %1 → %2 on the same %3 fresh trials (%4 numbers, "

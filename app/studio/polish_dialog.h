@@ -39,6 +39,9 @@ public:
     bool running() const { return worker_.joinable() && !done_; }
     /// The outcome, once finished.
     const std::optional<core::PolishResult>& result() const { return result_; }
+    /// Why nothing was polished (the rule set could not be read, …), once finished; empty
+    /// when the search ran.
+    const QString& error() const { return error_; }
     void setEpisodes(int episodes);
     /// Chooses the training profile by name ("paper", "reality", "general", ...).
     void setProfile(const QString& name);
@@ -51,7 +54,7 @@ signals:
 
 private:
     void onProgress(const core::PolishProgress& p);
-    void onFinished(const core::PolishResult& r);
+    void onFinished(const core::PolishResult& r, const QString& error);
 
     QString text_;
     std::function<core::Experiment()> experiment_;
@@ -65,6 +68,7 @@ private:
     std::atomic<bool> cancel_{false};
     bool done_ = false;
     std::optional<core::PolishResult> result_;
+    QString error_;
 };
 
 }  // namespace samuel::app

@@ -63,6 +63,18 @@ private slots:
         QVERIFY(!w.polishNumbers());
     }
 
+    void aTextThatDoesNotParseIsNotPolishedAndSaysWhy() {
+        // The dialog's own check: the search refuses it, the reason arrives, nothing changes.
+        app::PolishDialog d("IF forward_sonar < THEN\n", [] { return core::Experiment{}; });
+        QSignalSpy done(&d, &app::PolishDialog::finished);
+        QSignalSpy won(&d, &app::PolishDialog::polished);
+        QVERIFY(d.start());
+        QVERIFY(done.wait(30000));
+        QVERIFY2(d.error().contains("does not parse"), qPrintable(d.error()));
+        QCOMPARE(won.count(), 0);
+        QVERIFY(d.result() && !d.result()->improved);
+    }
+
     void changedNumbersAreFoundWhereverTheyStand() {
         const auto c = core::changedNumbers("a 30 b -20 c 5 d 1.5", "a 35 b 20 c 15 d 1.5");
         QCOMPARE(c.size(), std::size_t(3));
