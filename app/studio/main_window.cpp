@@ -86,9 +86,12 @@ MainWindow::MainWindow(QWidget* parent)
         QMessageBox::critical(this, "Run failed", m);
     });
     connect(controller_, &LearnerController::runFinished, this, [this](const QString& line) {
-        statusBar()->showMessage(
-            "Run finished — " + line + " — results in " + controller_->runDirectory(), 0);
+        // The run directory is the link beside the progress bar.
+        statusBar()->showMessage("Run finished — " + line, 0);
     });
+    // A message longer than the bar's room is cut by the widgets on its right: the whole of
+    // it is always the bar's tooltip.
+    connect(statusBar(), &QStatusBar::messageChanged, statusBar(), &QWidget::setToolTip);
     connect(player_, &EpisodePlayer::watchRequested, this,
             qOverload<const WatchTarget&>(&MainWindow::watch));
     connect(player_, &EpisodePlayer::editRequested, this,
