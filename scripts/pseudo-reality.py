@@ -5,6 +5,7 @@ drawn uniformly from general's range widened by a margin on each side (default 1
 past the range "just past it"), clipped to what the key allows — and judging rule sets on them.
 
   scripts/pseudo-reality.py [--count K] [--seed S] [--margin M] [--trials N] RULES...
+  (a RULES file ending in .policy.json is played as a reference learner's policy)
 
 Writes the K profiles to a temporary folder, plays each rule set on N paired trials
 (samuel test --profile paper --profile PR1 ... --json, the same layouts under every profile) and
@@ -74,7 +75,8 @@ def main():
     print("pseudo-realities (seed %d, margin %.0f %%): %s" % (a.seed, 100 * a.margin, tmp))
     all_drops, all_success = [], []
     for rules in a.rules:
-        cmd = [SAMUEL, "test", "--rules", rules, "--trials", str(a.trials), "--seed", str(a.test_seed),
+        kind = "--policy" if rules.endswith(".policy.json") else "--rules"
+        cmd = [SAMUEL, "test", kind, rules, "--trials", str(a.trials), "--seed", str(a.test_seed),
                "--json", "--profile", "paper", "--profile", "reality"]
         for p in paths:
             cmd += ["--profile", p]
