@@ -28,6 +28,8 @@ private slots:
         QTRY_COMPARE_WITH_TIMEOUT(w.controller()->state(), app::LearnerController::State::Paused,
                                   30000);
         QCOMPARE(w.statusBar()->currentMessage(), QString("Paused between generations"));
+        // Cut or not by the bar's width, the whole message is the bar's tooltip.
+        QCOMPARE(w.statusBar()->toolTip(), w.statusBar()->currentMessage());
         w.controller()->stop();
         QCOMPARE(w.controller()->state(), app::LearnerController::State::Idle);
         QCOMPARE(w.statusBar()->currentMessage(), QString());

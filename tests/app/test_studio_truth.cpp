@@ -128,8 +128,6 @@ private slots:
         QVERIFY(label(w, "generationLabel")->text().startsWith("Finished"));
         QVERIFY2(w.statusBar()->currentMessage().contains("champion from generation"),
                  qPrintable(w.statusBar()->currentMessage()));
-        // Cut or not by the bar's width, the whole line is its tooltip.
-        QCOMPARE(w.statusBar()->toolTip(), w.statusBar()->currentMessage());
         // A finished run has nothing to continue.
         QAction* cont = w.findChild<QAction*>("continueRunAction");
         QVERIFY(cont && !cont->isEnabled());
