@@ -3,6 +3,8 @@
 
 #include <QCoreApplication>
 #include <QEvent>
+#include <QFileDialog>
+#include <QMessageBox>
 #include <QPainter>
 #include <QPixmap>
 #include <QSvgGenerator>
@@ -46,6 +48,16 @@ bool exportWidgetImage(QWidget* w, const QString& path, const QString& title, QS
         QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
     }
     return ok;
+}
+
+void askAndExport(QWidget* parent, const QString& title, const QString& suggested,
+                  const std::function<bool(const QString&)>& image,
+                  const std::function<bool(const QString&)>& csv) {
+    const QString path = QFileDialog::getSaveFileName(parent, title, suggested,
+                                                      "PNG (*.png);;SVG (*.svg);;CSV (*.csv)");
+    if (path.isEmpty()) return;
+    const bool ok = path.endsWith(".csv", Qt::CaseInsensitive) ? csv(path) : image(path);
+    if (!ok) QMessageBox::warning(parent, "Export failed", "Could not write " + path);
 }
 
 }  // namespace samuel::app

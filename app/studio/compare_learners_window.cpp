@@ -244,12 +244,10 @@ void CompareLearnersWindow::chooseRuns() {
 }
 
 void CompareLearnersWindow::chooseExport() {
-    const QString path = QFileDialog::getSaveFileName(
-        this, "Export comparison", "compare-learners.png", "PNG (*.png);;SVG (*.svg);;CSV (*.csv)");
-    if (path.isEmpty()) return;
-    const bool ok =
-        path.endsWith(".csv", Qt::CaseInsensitive) ? exportCsv(path) : exportImage(path);
-    if (!ok) QMessageBox::warning(this, "Export failed", "Could not write " + path);
+    askAndExport(
+        this, "Export comparison", "compare-learners.png",
+        [this](const QString& p) { return exportImage(p); },
+        [this](const QString& p) { return exportCsv(p); });
 }
 
 bool CompareLearnersWindow::exportImage(const QString& path) {

@@ -254,12 +254,9 @@ bool SweepWindow::exportCsv(const QString& path) const {
 }
 
 void SweepWindow::chooseExport() {
-    const QString path = QFileDialog::getSaveFileName(this, "Export sweep", "sweep.png",
-                                                      "PNG (*.png);;SVG (*.svg);;CSV (*.csv)");
-    if (path.isEmpty()) return;
-    const bool ok =
-        path.endsWith(".csv", Qt::CaseInsensitive) ? exportCsv(path) : exportImage(path);
-    if (!ok) QMessageBox::warning(this, "Export failed", "Could not write " + path);
+    askAndExport(
+        this, "Export sweep", "sweep.png", [this](const QString& p) { return exportImage(p); },
+        [this](const QString& p) { return exportCsv(p); });
 }
 
 }  // namespace samuel::app

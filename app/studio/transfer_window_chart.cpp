@@ -170,12 +170,10 @@ void TransferWindow::chooseExport() {
         note_->setText("Nothing to export yet: measure first.");
         return;
     }
-    const QString path = QFileDialog::getSaveFileName(this, "Export transfer", "transfer.png",
-                                                      "PNG (*.png);;SVG (*.svg);;CSV (*.csv)");
-    if (path.isEmpty()) return;
-    const bool ok =
-        path.endsWith(".csv", Qt::CaseInsensitive) ? exportCsv(path) : exportImage(path);
-    if (!ok) QMessageBox::warning(this, "Export failed", "Could not write " + path);
+    askAndExport(
+        this, "Export transfer", "transfer.png",
+        [this](const QString& p) { return exportImage(p); },
+        [this](const QString& p) { return exportCsv(p); });
 }
 
 }  // namespace samuel::app
