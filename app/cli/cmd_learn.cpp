@@ -196,6 +196,9 @@ int learnAcrossRanks(Opts o) {
     } catch (const std::exception& e) {
         std::cerr << "samuel learn --mpi (rank " << mpi.rank() << "): " << e.what() << "\n";
         mpi.abort(1);
+    } catch (...) {  // whatever it is, the other ranks must not wait for this one
+        std::cerr << "samuel learn --mpi (rank " << mpi.rank() << "): unknown error\n";
+        mpi.abort(1);
     }
 }
 #endif

@@ -275,7 +275,7 @@ int main(int argc, char** argv) {
             QApplication::exit(1);
         });
         if (!w.openRun(cli.value(openRun), false, true)) return 1;
-    } else if (!cli.isSet(run) && !shotFile.isEmpty() && shotGen < 0)
+    } else if (!cli.isSet(run) && !shotFile.isEmpty() && shotGen < 0 && !cli.isSet(transfer))
         // Nothing to wait for but drawing (and the seeds' measurements): shoot, then exit.
         QTimer::singleShot(800 + shotWait, &w, [&] {
             takeShot();

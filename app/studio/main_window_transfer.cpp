@@ -4,6 +4,7 @@
 #include "app/studio/main_window.h"
 #include "app/studio/robot_panel.h"
 #include "app/studio/transfer_window.h"
+#include "core/rules/rule_text.h"
 
 namespace samuel::app {
 
@@ -18,7 +19,9 @@ TransferWindow* MainWindow::openTransfer(const QStringList& profiles, QString* e
     if (const auto d = deployableChampion()) {
         const QString label =
             d->name + (runDir_.isEmpty() ? QString() : " of " + QFileInfo(runDir_).fileName());
-        if (transfer_->subjectLabel() != label) transfer_->setRules(d->rules, experiment_, label);
+        if (transfer_->subjectLabel() != label ||
+            transfer_->subjectRules() != core::printRuleSet(d->rules))
+            transfer_->setRules(d->rules, experiment_, label);
     }
     transfer_->show();
     transfer_->raise();

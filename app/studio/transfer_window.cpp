@@ -150,6 +150,7 @@ void TransferWindow::cancelJob() {
 void TransferWindow::setSubject(core::PlayTrial play, const core::Experiment& e,
                                 const QString& label) {
     cancelJob();
+    rulesText_.clear();
     play_ = std::move(play);
     experiment_ = e;
     label_ = label;
@@ -171,6 +172,7 @@ void TransferWindow::setRules(const core::RuleSet& rs, const core::Experiment& e
             return core::runTrial(interpreter, task, p, s);
         },
         e, label);
+    rulesText_ = core::printRuleSet(rs);
 }
 
 void TransferWindow::setPolicy(const core::MlpPolicy& policy, const core::Experiment& e,
@@ -285,6 +287,7 @@ void TransferWindow::measure() {
     const QStringList names = profiles();
     if (!play_ || names.isEmpty()) {
         note_->setText(!play_ ? "Choose a subject first." : "Tick at least one profile.");
+        emit measured();  // nothing measured: results() is empty
         return;
     }
     runs_.clear();
@@ -297,6 +300,7 @@ void TransferWindow::measure() {
     redraw();
     const core::PlayTrial play = play_;
     const auto seed = std::uint64_t(seed_->value());
+    measuredSeed_ = seed;
     QPointer<TransferWindow> self(this);
     const int id = jobId_;
     job_.start([self, id, play, names, n, seed](const std::atomic<bool>& cancel) {
@@ -343,7 +347,7 @@ void TransferWindow::finished(std::vector<core::ProfileTrials> runs, const QStri
                                "differences paired against %4.")
                            .arg(label_)
                            .arg(runs_.front().summary.trials)
-                           .arg(seed_->value())
+                           .arg(measuredSeed_)
                            .arg(QString::fromStdString(runs_.front().profile)));
     redraw();
     emit measured();

@@ -43,6 +43,9 @@ public:
     void setExperiment(const core::Experiment& e) { experiment_ = e; }
     /// What is measured, as shown.
     QString subjectLabel() const { return label_; }
+    /// A rule-set subject's text as printed (empty for a policy or a controller): what tells
+    /// two champions with the same label apart.
+    const std::string& subjectRules() const { return rulesText_; }
     /// The profiles measured, in order: names of shipped profiles or paths (the first is what
     /// the others are compared with). Unknown ones are refused with the reason in *error.
     bool setProfiles(const QStringList& profiles, QString* error = nullptr);
@@ -63,7 +66,8 @@ public:
     bool exportCsv(const QString& path) const;
 
 signals:
-    /// A measurement ended (results() holds it) or was cancelled (results() empty).
+    /// A measurement ended: results() holds it, or is empty when there was nothing to
+    /// measure (no subject, no profile) or it failed (the window says why). Not after Cancel.
     void measured();
 
 private:
@@ -80,9 +84,11 @@ private:
     core::PlayTrial play_;
     core::Experiment experiment_;
     QString label_;
+    std::string rulesText_;
     std::vector<core::ProfileTrials> runs_;
     bool busy_ = false;
     int jobId_ = 0;  // the measurement under way; reports of others are dropped
+    std::uint64_t measuredSeed_ = 0;
     QLabel* subject_ = nullptr;
     QListWidget* profileList_ = nullptr;
     QSpinBox* trials_ = nullptr;

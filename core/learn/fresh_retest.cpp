@@ -29,16 +29,22 @@ FreshRetest freshRetest(const Experiment& e, const RuleSet& champion, int n, int
         out.transfer = summaryOf(there);
         out.paired = pairedTable(here, there);
     }
+    // The seeds are read first and played after: a play's error is not a missing seed, and
+    // the ranks of a job (which all read the same files) enter the same loops.
+    std::vector<RuleSet> seeds;
     for (const std::string& file : e.seedFiles) {
         try {
-            const RuleSet seed = loadRuleSet(file);
-            const TrialSummary s =
-                summaryOf(playTestTrials(e, e.testProfile, seed, Stream::FreshTest, n, threads));
-            if (out.bestSeed.empty() || s.successes > out.bestSeedFresh.successes)
-                out.bestSeed = seed.name.empty() ? file : seed.name, out.bestSeedFresh = s;
+            seeds.push_back(loadRuleSet(file));
+            if (seeds.back().name.empty()) seeds.back().name = file;
         } catch (const std::exception&) {
             // A seed file moved since the run began: the champion's figures stand alone.
         }
+    }
+    for (const RuleSet& seed : seeds) {
+        const TrialSummary s =
+            summaryOf(playTestTrials(e, e.testProfile, seed, Stream::FreshTest, n, threads));
+        if (out.bestSeed.empty() || s.successes > out.bestSeedFresh.successes)
+            out.bestSeed = seed.name, out.bestSeedFresh = s;
     }
     return out;
 }

@@ -15,7 +15,8 @@ files="curve.csv champion.rules checkpoint.json summary.json baselines.json expe
 cat > "$tmp/small.experiment.json" <<JSON
 { "name": "small-mpi", "master_seed": 31,
   "training_profile": "general",
-  "ga": { "generations": 8, "population_size": 12, "trials_per_evaluation": 6, "screen_trials": 3 },
+  "ga": { "generations": 8, "population_size": 12, "trials_per_evaluation": 6, "screen_trials": 3,
+          "paired_parents": true },
   "polish": { "every": 4, "from": 4, "top": 1, "episodes": 300, "validation_trials": 30,
               "final_trials": 40 },
   "protocol": { "every": 2, "candidates": 3, "screen_trials": 10, "final_trials": 60 },
@@ -44,6 +45,14 @@ same)
     # One champion line, from rank 0 only.
     [[ $(grep -c '^champion from generation' "$tmp/out$n") -eq 1 ]] || fail "$n ranks printed: $(cat "$tmp/out$n")"
   done
+  # SAMUEL-97's four phases (experience phases with their own trials) on 3 ranks.
+  sed 's/"paired_parents": true/"paired_parents": true, "generation_mode": "four_phase"/' \
+    "$tmp/small.experiment.json" > "$tmp/four.experiment.json"
+  "$samuel" learn --experiment "$tmp/four.experiment.json" --out "$tmp/four" --threads 2 -q > /dev/null ||
+    fail "four-phase run"
+  timeout 300 mpirun -np 3 "$samuel" learn --mpi --experiment "$tmp/four.experiment.json" --out "$tmp/four3" \
+    --threads 1 -q > /dev/null 2> "$tmp/fourerr" || fail "four phases on 3 ranks: $(tail -5 "$tmp/fourerr")"
+  same "$tmp/four" "$tmp/four3" $files
   # The reference learner: a generation's candidates x trials over the ranks.
   cat > "$tmp/ref.experiment.json" <<JSON
 { "name": "ref-mpi", "master_seed": 2, "learner": "cmaes-mlp",
@@ -70,12 +79,16 @@ kill_resume)
   "$samuel" learn --experiment "$tmp/small.experiment.json" --out "$tmp/whole" --threads 2 -q > /dev/null ||
     fail "whole run"
   landed=0
-  for delay in 0.8 1.8; do
+  for at in 3 15; do
     rm -rf "$tmp/cut"
     mpirun -np 3 "$samuel" learn --mpi --experiment "$tmp/small.experiment.json" --out "$tmp/cut" \
       --threads 1 -q --save-every 0 > /dev/null 2>&1 &
     pid=$!
-    sleep "$delay"
+    # Killed once generation $at is saved (not after a fixed time: machines differ).
+    for _ in $(seq 600); do
+      [[ -f "$tmp/cut/curve.csv" && $(wc -l < "$tmp/cut/curve.csv") -gt $at ]] && break
+      sleep 0.05
+    done
     # One rank dies (not mpirun): MPI ends the rest of the job.
     victim=$(pgrep -f "^$samuel learn --mpi --experiment $tmp/small" | tail -1)
     [[ -n "$victim" ]] && kill -KILL "$victim"
@@ -83,14 +96,10 @@ kill_resume)
     wait "$pid" 2>/dev/null
     (( SECONDS - t0 < 60 )) || fail "the job went on $((SECONDS - t0)) s after a rank died"
     pgrep -f "^$samuel learn --mpi --experiment $tmp/small" > /dev/null && fail "ranks outlived the job"
+    [[ -f "$tmp/cut/checkpoint.json" ]] || fail "no checkpoint after generation $at"
     [[ -f "$tmp/cut/summary.json" ]] || landed=$((landed + 1))
-    if [[ -f "$tmp/cut/checkpoint.json" ]]; then
-      timeout 300 mpirun -np 2 "$samuel" learn --mpi --out "$tmp/cut" --resume --threads 1 -q \
-        > /dev/null 2> "$tmp/err" || fail "resume after $delay s: $(tail -5 "$tmp/err")"
-    else  # killed before its first checkpoint: start again
-      rm -rf "$tmp/cut"
-      "$samuel" learn --experiment "$tmp/small.experiment.json" --out "$tmp/cut" -q > /dev/null || fail "restart"
-    fi
+    timeout 300 mpirun -np 2 "$samuel" learn --mpi --out "$tmp/cut" --resume --threads 1 -q \
+      > /dev/null 2> "$tmp/err" || fail "resume after generation $at: $(tail -5 "$tmp/err")"
     same "$tmp/whole" "$tmp/cut" curve.csv champion.rules checkpoint.json summary.json
   done
   [[ $landed -ge 1 ]] || fail "no kill landed before the run ended"
