@@ -41,10 +41,12 @@ void parallelFor(std::size_t n, int threads, const std::function<void(std::size_
 
 namespace {
 ProcessGroup* group = nullptr;
+std::thread::id groupThread;  // the thread that joined: the only one that may gather
 }  // namespace
 
 void joinProcessGroup(ProcessGroup* g) {
     group = g;
+    groupThread = std::this_thread::get_id();
 }
 
 ProcessGroup* processGroup() {
@@ -66,6 +68,10 @@ void distributedFor(std::size_t n, int threads, const std::function<void(std::si
         parallelFor(n, threads, body);
         return;
     }
+    // A loop started on a worker thread would gather in an order no other rank shares (and
+    // call MPI off its thread): a bug to report, not a job to hang.
+    if (std::this_thread::get_id() != groupThread)
+        throw std::logic_error("a distributed loop started off the thread that joined the job");
     // Interleaved, not blocks: neighbouring items (one rule set's trials) differ in length
     // together, so every process gets a share of each.
     const auto size = static_cast<std::size_t>(group->size());

@@ -33,7 +33,8 @@ public:
     virtual std::vector<std::string> allGather(const std::string& mine) = 0;
 };
 
-/// Installs the job's processes (nullptr: this process alone); call before any loop runs.
+/// Installs the job's processes (nullptr: this process alone); call before any loop runs, on
+/// the thread that will start every distributed loop (a loop started on another throws).
 void joinProcessGroup(ProcessGroup* group);
 /// The installed group, or nullptr.
 ProcessGroup* processGroup();

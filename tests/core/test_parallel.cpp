@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cstdint>
 #include <stdexcept>
+#include <thread>
 
 #include "core/parallel.h"
 
@@ -101,6 +102,23 @@ private slots:
                 QVERIFY2(QString(e.what()).contains(extra.empty() ? "fewer" : "more"), e.what());
             }
         }
+    }
+
+    void aLoopOffTheJoiningThreadIsRefused() {
+        StandInGroup g(0, {"", partOf(1, 2, 4)});
+        const Joined joined(&g);
+        bool refused = false;
+        std::thread other([&] {
+            std::vector<std::int64_t> out(4);
+            try {
+                distributedFill(out, 1, [](std::size_t i) { return std::int64_t(i); });
+            } catch (const std::logic_error&) {
+                refused = true;
+            }
+        });
+        other.join();
+        QVERIFY(refused);
+        QCOMPARE(g.gathers, 0);
     }
 
     void aloneItIsTheThreadedLoop() {
