@@ -51,11 +51,8 @@ void putIfEdited(nlohmann::json& j, const char* key, const QDoubleSpinBox* s, do
 QComboBox* profileBox(const std::string& current) {
     auto* c = new QComboBox;
     c->setEditable(true);  // a profile file of one's own may be typed in
-    std::error_code ec;
-    for (const auto& f : std::filesystem::directory_iterator(core::resourcePath("profiles"), ec))
-        if (f.path().extension() == ".json")
-            c->addItem(QString::fromStdString(f.path().stem().string()));
-    c->model()->sort(0);
+    for (const std::string& name : core::shippedProfileNames())
+        c->addItem(QString::fromStdString(name));
     if (c->findText(QString::fromStdString(current)) < 0)
         c->addItem(QString::fromStdString(current));
     c->setCurrentText(QString::fromStdString(current));

@@ -40,8 +40,9 @@ PolishDialog::PolishDialog(QString text, std::function<core::Experiment()> exper
     profile_ = new QComboBox;
     const QString own = QString::fromStdString(experiment_().trainingProfileName);
     profile_->addItem(own + " (the experiment's)", own);
-    for (const char* p : {"paper", "reality", "general"})
-        if (own != p) profile_->addItem(p, QString(p));
+    for (const std::string& name : core::shippedProfileNames())
+        if (own.toStdString() != name)
+            profile_->addItem(QString::fromStdString(name), QString::fromStdString(name));
     profile_->setToolTip(
         "The simulator the search trains in; general randomises what the robot's "
         "world may differ in (docs/robot-transfer.md)");

@@ -33,10 +33,8 @@ namespace {
 // The shipped profiles, by name.
 QStringList shippedProfiles() {
     QStringList names;
-    std::error_code ec;
-    for (const auto& f : std::filesystem::directory_iterator(core::resourcePath("profiles"), ec))
-        if (f.path().extension() == ".json") names << QString::fromStdString(f.path().stem());
-    names.sort();
+    for (const std::string& name : core::shippedProfileNames())
+        names << QString::fromStdString(name);
     // The paper's profile first: it is what the others are compared with by default.
     if (names.removeAll("paper")) names.prepend("paper");
     return names;

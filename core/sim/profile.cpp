@@ -249,6 +249,15 @@ Profile drawProfile(const Profile& p, std::uint64_t seed) {
     return out;
 }
 
+std::vector<std::string> shippedProfileNames() {
+    std::vector<std::string> names;
+    std::error_code ec;
+    for (const auto& f : std::filesystem::directory_iterator(resourcePath("profiles"), ec))
+        if (f.path().extension() == ".json") names.push_back(f.path().stem().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
 Profile loadProfile(const std::string& nameOrPath) {
     std::filesystem::path path(nameOrPath);
     if (!std::filesystem::exists(path) && path.extension().empty() && !path.has_parent_path())

@@ -79,4 +79,7 @@ Profile drawProfile(const Profile& p, std::uint64_t seed);
 /// Throws std::runtime_error naming the file and key on any problem.
 Profile loadProfile(const std::string& nameOrPath);
 
+/// The names loadProfile() finds in resources/profiles/, sorted.
+std::vector<std::string> shippedProfileNames();
+
 }  // namespace samuel::core

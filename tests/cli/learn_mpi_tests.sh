@@ -2,12 +2,8 @@
 # learn_mpi_tests.sh TEST SAMUEL RESOURCES: one test of samuel learn --mpi; exit 0 when it passes.
 set -uo pipefail
 test="$1" samuel="$2" res="$3"
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
-# Open MPI in a container: as root, more ranks than cores, shared memory only.
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader \
-  OMPI_MCA_rmaps_base_oversubscribe=1
+# shellcheck source=mpi_env.sh
+source "$(dirname "$0")/mpi_env.sh"
 files="curve.csv champion.rules checkpoint.json summary.json baselines.json experiment.json operators.csv lineage.csv strengths.csv"
 
 # A short SAMUEL run with screening, paired parents, a ranged profile and polish: every
