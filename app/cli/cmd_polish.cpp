@@ -17,10 +17,11 @@ namespace samuel::app::cli {
 
 namespace {
 struct PolishOpts {
-    std::string rules, out, experiment, profile, fitness = "success", algorithm = "cmaes";
+    std::string rules, out, experiment, profile, fitness = "success", algorithm = "cmaes",
+                                                 link = "equal";
     core::PolishSettings s;
     int threads = 0;
-    bool json = false;
+    bool json = false, unlink = false;
 };
 
 std::string readText(const std::string& path) {
@@ -41,6 +42,9 @@ int runPolish(PolishOpts& o) {
         o.fitness == "success" ? core::PolishFitness::Success : core::PolishFitness::Payoff;
     o.s.algorithm =
         o.algorithm == "xnes" ? core::PolishAlgorithm::Xnes : core::PolishAlgorithm::Cmaes;
+    o.s.linking = o.unlink || o.link == "none" ? core::GeneLinking::None
+                  : o.link == "mirror"         ? core::GeneLinking::Mirror
+                                               : core::GeneLinking::Equal;
     const std::string text = readText(o.rules);
     // Ctrl-C stops the search; the best so far is compared and written. A second one kills.
     std::atomic<bool>& stopPolish = catchInterrupts();
@@ -90,7 +94,11 @@ Action addPolish(CLI::App& app) {
     cmd->add_option("--seed", o->s.seed, "Seed of the layouts and the strategy");
     cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)");
     cmd->add_flag("--json", o->json, "Print one JSON object");
-    cmd->add_flag("--unlink", o->s.unlink, "One gene per number, not one per distinct number");
+    cmd->add_option("--link", o->link,
+                    "Numbers moved as one: equal (of one attribute), mirror (also left/right "
+                    "twins and bearing/turn up to sign) or none")
+        ->check(CLI::IsMember({"equal", "mirror", "none"}));
+    cmd->add_flag("--unlink", o->unlink, "One gene per number (--link none)");
     cmd->add_option("--population", o->s.population,
                     "Candidates per iteration (0: 4 + 3 ln genes)");
     cmd->add_option("--trials", o->s.trialsPerCandidate, "Common layouts per candidate")

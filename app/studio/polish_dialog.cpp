@@ -26,7 +26,7 @@ PolishDialog::PolishDialog(QString text, std::function<core::Experiment()> exper
     setWindowTitle("Polish the numbers");
     auto* intro = new QLabel(
         "An evolution strategy (CMA-ES) moves the rule set's numbers — interval bounds and "
-        "action values, equal numbers as one — on their grids; every candidate plays the same "
+        "action values, linked numbers as one — on their grids; every candidate plays the same "
         "training layouts. At the end the result and your rule set play the same 1000 fresh "
         "trials, and your rule set is kept unless the result wins. Structure, order and "
         "comments stay as written.");
@@ -46,6 +46,14 @@ PolishDialog::PolishDialog(QString text, std::function<core::Experiment()> exper
     profile_->setToolTip(
         "The simulator the search trains in; general randomises what the robot's "
         "world may differ in (docs/robot-transfer.md)");
+    link_ = new QComboBox;
+    link_->addItem("Equal numbers of one attribute", int(core::GeneLinking::Equal));
+    link_->addItem("Equal and mirror images", int(core::GeneLinking::Mirror));
+    link_->addItem("None: every number on its own", int(core::GeneLinking::None));
+    link_->setToolTip(
+        "Mirror images: a left_ number with the same right_ number, and bearing and turn "
+        "values that differ only in sign, move together, so a left-right symmetric rule set "
+        "stays symmetric (docs/results.md#polish)");
     bar_ = new QProgressBar;
     bar_->setRange(0, 100);
     bar_->setValue(0);
@@ -59,6 +67,7 @@ PolishDialog::PolishDialog(QString text, std::function<core::Experiment()> exper
     auto* form = new QFormLayout;
     form->addRow("Budget", episodes_);
     form->addRow("Training profile", profile_);
+    form->addRow("Linked numbers", link_);
     auto* buttons = new QDialogButtonBox;
     buttons->addButton(startButton_, QDialogButtonBox::ActionRole);
     buttons->addButton(cancelButton_, QDialogButtonBox::ActionRole);
@@ -92,6 +101,11 @@ void PolishDialog::setProfile(const QString& name) {
     if (i >= 0) profile_->setCurrentIndex(i);
 }
 
+void PolishDialog::setLinking(core::GeneLinking linking) {
+    const int i = link_->findData(int(linking));
+    if (i >= 0) link_->setCurrentIndex(i);
+}
+
 bool PolishDialog::start() {
     if (running()) return false;
     if (worker_.joinable()) worker_.join();
@@ -108,6 +122,7 @@ bool PolishDialog::start() {
     }
     core::PolishSettings s;
     s.episodes = episodes_->value();
+    s.linking = core::GeneLinking(link_->currentData().toInt());
     cancel_ = false;
     done_ = false;
     result_.reset();

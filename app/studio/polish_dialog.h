@@ -45,6 +45,8 @@ public:
     void setEpisodes(int episodes);
     /// Chooses the training profile by name ("paper", "reality", "general", ...).
     void setProfile(const QString& name);
+    /// Chooses which numbers move as one (equal ones by default).
+    void setLinking(core::GeneLinking linking);
 
 signals:
     /// The polished text won: text, and a line saying by how much.
@@ -60,6 +62,7 @@ private:
     std::function<core::Experiment()> experiment_;
     QSpinBox* episodes_ = nullptr;
     QComboBox* profile_ = nullptr;
+    QComboBox* link_ = nullptr;
     QProgressBar* bar_ = nullptr;
     QLabel* status_ = nullptr;
     QPushButton* startButton_ = nullptr;

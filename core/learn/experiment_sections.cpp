@@ -30,6 +30,8 @@ const KeyTable<LamarckSettings> kLamarckKeys = {
     integerKey<LamarckSettings>("every", SAMUEL_FIELD(every), 0, 100000),
     integerKey<LamarckSettings>("from", SAMUEL_FIELD(from), -1, 100000),
     integerKey<LamarckSettings>("top", SAMUEL_FIELD(top), 1, 100000),
+    integerKey<LamarckSettings>("pick", SAMUEL_FIELD(pick), 1, 100000),
+    integerKey<LamarckSettings>("pick_trials", SAMUEL_FIELD(pickTrials), 1, 1000000),
     integerKey<LamarckSettings>("episodes", SAMUEL_FIELD(episodes), 0, 2000000000),
     integerKey<LamarckSettings>("population", SAMUEL_FIELD(population), 4, 10000),
     integerKey<LamarckSettings>("trials", SAMUEL_FIELD(trials), 1, 100000),
@@ -37,6 +39,11 @@ const KeyTable<LamarckSettings> kLamarckKeys = {
     integerKey<LamarckSettings>("checkpoints", SAMUEL_FIELD(checkpoints), 0, 1000),
     integerKey<LamarckSettings>("validation_trials", SAMUEL_FIELD(validationTrials), 1, 1000000),
     integerKey<LamarckSettings>("final_trials", SAMUEL_FIELD(finalTrials), 1, 1000000),
+    choiceKey<LamarckSettings>("link", SAMUEL_FIELD(linking),
+                               std::vector<std::pair<std::string, GeneLinking>>{
+                                   {"equal", GeneLinking::Equal},
+                                   {"mirror", GeneLinking::Mirror},
+                                   {"none", GeneLinking::None}}),
 };
 // clang-format on
 

@@ -12,6 +12,9 @@ namespace samuel::core {
 
 namespace {
 
+// The path of a pick's layouts under Stream::LamarckianPolish, beside each polish's {g, member}.
+constexpr std::uint64_t kPickPath = 1ULL << 32;
+
 PolishSettings polishSettings(const Experiment& e, int generation, int member) {
     const LamarckSettings& l = e.polish;
     PolishSettings p;
@@ -22,6 +25,7 @@ PolishSettings polishSettings(const Experiment& e, int generation, int member) {
     p.checkpoints = l.checkpoints;
     p.validationTrials = l.validationTrials;
     p.finalTrials = l.finalTrials;
+    p.linking = l.linking;
     // Each polish its own seed: a resume or another thread count draws the same layouts.
     p.seed = deriveSeed(e.masterSeed, Stream::LamarckianPolish,
                         {std::uint64_t(generation), std::uint64_t(member)});
@@ -46,15 +50,44 @@ bool polishDue(const Experiment& e, int generation) {
            (generation - from) % p.every == 0;
 }
 
-std::optional<PolishStep> polishFittest(const Experiment& e, LearnerState& s, int threads,
-                                        const std::atomic<bool>* cancel) {
+std::vector<int> membersToPolish(const Experiment& e, LearnerState& s, int threads,
+                                 const std::atomic<bool>* cancel) {
     std::vector<int> order(s.population.size());
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-        return s.population[a].fitness > s.population[b].fitness;
+        return s.population[std::size_t(a)].fitness > s.population[std::size_t(b)].fitness;
     });
+    const LamarckSettings& l = e.polish;
+    const auto top = std::size_t(std::max(0, l.top));
+    if (l.pick > l.top && order.size() > top) {
+        order.resize(std::min(order.size(), std::size_t(l.pick)));
+        std::vector<int> wins(s.population.size(), 0);
+        const auto g = std::uint64_t(s.generation);
+        for (const int m : order) {
+            wins[std::size_t(m)] = playTrials(
+                                       s.population[std::size_t(m)].rules, e.task,
+                                       e.trainingProfile, e.ga.interpreter, l.pickTrials, threads,
+                                       [&](std::size_t t) {
+                                           return trialSeeds(e.masterSeed, Stream::LamarckianPolish,
+                                                             {g, kPickPath, t});
+                                       },
+                                       cancel)
+                                       .successes;
+            s.episodes += l.pickTrials;
+        }
+        std::stable_sort(order.begin(), order.end(),
+                         [&](int a, int b) { return wins[std::size_t(a)] > wins[std::size_t(b)]; });
+    }
+    order.resize(std::min(order.size(), top));
+    return order;
+}
+
+std::optional<PolishStep> polishFittest(const Experiment& e, LearnerState& s, int threads,
+                                        const std::atomic<bool>* cancel) {
+    const std::vector<int> order = membersToPolish(e, s, threads, cancel);
+    if (cancel && cancel->load()) return std::nullopt;
     PolishStep step;
-    for (int k = 0; k < e.polish.top && k < int(order.size()); ++k) {
+    for (int k = 0; k < int(order.size()); ++k) {
         Member& m = s.population[std::size_t(order[std::size_t(k)])];
         const std::string input = printRuleSet(m.rules);
         const PolishResult r =

@@ -49,21 +49,6 @@ struct PolishContext {
     std::vector<Sample> log;               // in call order (pagmo evaluates serially)
 };
 
-// Rule set rs on trials seeds(t), t < n, on profile p: results in trial order, so the summary
-// does not depend on the thread count.
-TrialSummary playTrials(const RuleSet& rs, const Experiment& e, const Profile& p, int n,
-                        int threads, const std::function<TrialSeeds(std::size_t)>& seeds,
-                        const std::atomic<bool>* cancel) {
-    std::vector<EpisodeResult> results(static_cast<std::size_t>(n));
-    distributedFill(results, threads, [&](std::size_t t) {
-        if (cancel && cancel->load()) return EpisodeResult{};
-        return runTrial(rs, e.task, p, seeds(t), e.ga.interpreter).result;
-    });
-    TrialSummary s;
-    for (const EpisodeResult& r : results) s.add(r);
-    return s;
-}
-
 double scoreText(PolishContext& c, const std::string& text) {
     const auto hit = c.scored.find(text);
     if (hit != c.scored.end()) return hit->second;
@@ -73,8 +58,8 @@ double scoreText(PolishContext& c, const std::string& text) {
         const std::uint64_t it = c.iteration;
         const std::uint64_t master = c.settings->seed;
         const TrialSummary s = playTrials(
-            parsed.ruleSet, *c.experiment, c.experiment->trainingProfile,
-            c.settings->trialsPerCandidate, c.threads,
+            parsed.ruleSet, c.experiment->task, c.experiment->trainingProfile,
+            c.experiment->ga.interpreter, c.settings->trialsPerCandidate, c.threads,
             [&](std::size_t t) {
                 return trialSeeds(master, kPolishStream, {kTrain, it, t});
             },
@@ -145,7 +130,8 @@ struct Checkpoints {
         ++count;
         if (!parsed.ok()) return 0;
         const TrialSummary v = playTrials(
-            parsed.ruleSet, e, e.trainingProfile, s.validationTrials, threads,
+            parsed.ruleSet, e.task, e.trainingProfile, e.ga.interpreter, s.validationTrials,
+            threads,
             [&](std::size_t t) {
                 return trialSeeds(s.seed, kPolishStream, {kValidate, t});
             },
@@ -214,7 +200,7 @@ PolishResult polishRuleText(const std::string& text, const Experiment& e,
                             const PolishSettings& settings, int threads,
                             const std::atomic<bool>* cancel,
                             const std::function<void(const PolishProgress&)>& progress) {
-    const NumberGenes genes(text, settings.unlink);
+    const NumberGenes genes(text, settings.linking);
     PolishResult out;
     out.genes = int(genes.genes().size());
     out.text = text;
@@ -225,7 +211,8 @@ PolishResult polishRuleText(const std::string& text, const Experiment& e,
     const std::uint64_t master = settings.seed;
     auto fresh = [&](const std::string& t) {
         return playTrials(
-            parseRuleSet(t).ruleSet, e, e.testProfile, settings.finalTrials, threads,
+            parseRuleSet(t).ruleSet, e.task, e.testProfile, e.ga.interpreter, settings.finalTrials,
+            threads,
             [&](std::size_t k) {
                 return trialSeeds(master, kPolishStream, {kFresh, k});
             },

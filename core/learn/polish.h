@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/learn/polish_genes.h"
 #include "core/learn/settings.h"
 #include "core/learn/trials.h"
 
@@ -36,7 +37,7 @@ struct PolishSettings {
     int checkpoints = 10;
     int validationTrials = 1000;  ///< trials of each checkpoint
     std::uint64_t seed = 1;       ///< layouts of every iteration and of the comparison, ES seed
-    bool unlink = false;          ///< one gene per number token, not one per distinct number
+    GeneLinking linking = GeneLinking::Equal;        ///< which numbers move as one gene
     PolishFitness fitness = PolishFitness::Success;  ///< success climbs better (docs/results.md)
     PolishAlgorithm algorithm = PolishAlgorithm::Cmaes;
 };

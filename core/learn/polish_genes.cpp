@@ -49,23 +49,40 @@ const AttributeInfo* infoOf(const AttributeTable& table, const std::string& name
     return a ? &table[*a] : nullptr;
 }
 
+// Mirror linking's key of a name: left_ and right_ twins share one, and the sign of a signed
+// quantity (bearing, turn: the task is symmetric about the robot's heading) is dropped.
+std::string mirrorFamily(std::string name) {
+    for (const char* side : {"left_", "right_"})
+        if (name.rfind(side, 0) == 0) return "side_" + name.substr(std::string(side).size());
+    return name;
+}
+
+bool isSigned(std::string_view name) {
+    return name == "bearing" || name == "turn";
+}
+
 }  // namespace
 
-NumberGenes::NumberGenes(std::string text, bool unlink, const AttributeTable& table)
+NumberGenes::NumberGenes(std::string text, GeneLinking linking, const AttributeTable& table)
     : text_(std::move(text)) {
     const ParseResult parsed = parseRuleSet(text_, table);
     if (!parsed.ok()) throw std::runtime_error("polish: the rule set does not parse");
     // Genes keyed by (action?, name, value): equal numbers of one attribute move as one.
     std::map<std::tuple<bool, std::string, double>, int> linked;
+    const bool mirror = linking == GeneLinking::Mirror;
     auto addSlot = [&](const Token& tok, const AttributeInfo& info, bool action) {
         NumberSlot s{tok.begin, tok.end, info, -1, -1};
-        const auto key = std::make_tuple(action, std::string(info.name), tok.number);
-        auto it = unlink ? linked.end() : linked.find(key);
+        const bool flip = mirror && isSigned(info.name);
+        const auto key = std::make_tuple(
+            action, mirror ? mirrorFamily(std::string(info.name)) : std::string(info.name),
+            flip ? std::abs(tok.number) : tok.number);
+        auto it = linking == GeneLinking::None ? linked.end() : linked.find(key);
         if (it == linked.end()) {
             genes_.push_back({info, tok.number, {}});
             it = linked.insert_or_assign(key, int(genes_.size()) - 1).first;
         }
         s.gene = it->second;
+        if (genes_[std::size_t(s.gene)].value != tok.number) s.sign = -1;  // its mirror image
         genes_[std::size_t(s.gene)].uses.push_back(int(slots_.size()));
         slots_.push_back(s);
     };
@@ -113,7 +130,8 @@ std::vector<double> NumberGenes::snapped(const std::vector<double>& x) const {
 std::string NumberGenes::textOf(const std::vector<double>& x) const {
     const std::vector<double> v = snapped(x);
     std::vector<double> slotValue(slots_.size());
-    for (std::size_t s = 0; s < slots_.size(); ++s) slotValue[s] = v[std::size_t(slots_[s].gene)];
+    for (std::size_t s = 0; s < slots_.size(); ++s)
+        slotValue[s] = slots_[s].sign * v[std::size_t(slots_[s].gene)];
     for (const NumberSlot& s : slots_)
         if (s.pairWith >= 0) {
             const auto lo = std::size_t(&s - slots_.data()), hi = std::size_t(s.pairWith);

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/learn/settings.h"
 #include "core/rules/attributes.h"
 
 namespace samuel::core {
@@ -19,6 +20,7 @@ struct NumberSlot {
     AttributeInfo info{};  ///< the attribute's or action's range and grid
     int pairWith = -1;     ///< for the lo of `in [lo, hi]`: the slot of hi
     int gene = -1;         ///< which gene sets it
+    double sign = 1;       ///< the token is sign × the gene's value (-1: a mirror image)
 };
 
 /// One gene: a value on its grid, and the tokens it writes.
@@ -31,10 +33,10 @@ struct NumberGene {
 /// The genes of one rule-set text.
 class NumberGenes {
 public:
-    /// Finds the numbers of every rule of `text` (statistics after WITH are not genes). Equal
-    /// numbers of one attribute (or action) share a gene unless `unlink`. Throws
-    /// std::runtime_error when the text does not parse.
-    NumberGenes(std::string text, bool unlink, const AttributeTable& table = defaultAttributes());
+    /// Finds the numbers of every rule of `text` (statistics after WITH are not genes), linked
+    /// as `linking` says. Throws std::runtime_error when the text does not parse.
+    NumberGenes(std::string text, GeneLinking linking,
+                const AttributeTable& table = defaultAttributes());
 
     const std::vector<NumberGene>& genes() const { return genes_; }
     /// Every number token, in text order (not `slots`: a Qt macro where tests include this).

@@ -35,14 +35,14 @@ TrialSummary testControllerOnTrials(const Experiment& e, Stream stream, int n, i
                                     const std::atomic<bool>* cancel,
                                     const std::function<std::unique_ptr<Controller>()>& make);
 
-/// Rule set rs on the first n trials of a test stream of experiment e (its test profile,
-/// strengths frozen): what the Figure-2 protocol measures. Deterministic for any thread count.
 /// Rule set rs on the first n trials of a test stream of experiment e under profile p
 /// (strengths frozen): one result per trial, in trial order, for pairing across profiles.
 std::vector<EpisodeResult> playTestTrials(const Experiment& e, const Profile& p, const RuleSet& rs,
                                           Stream stream, int n, int threads = 1,
                                           const std::atomic<bool>* cancel = nullptr);
 
+/// Rule set rs on the first n trials of a test stream of experiment e (its test profile,
+/// strengths frozen): what the Figure-2 protocol measures. Deterministic for any thread count.
 TrialSummary testOnTrials(const Experiment& e, const RuleSet& rs, Stream stream, int n,
                           int threads = 1, const std::atomic<bool>* cancel = nullptr);
 

@@ -87,21 +87,34 @@ struct ProtocolSettings {
     int finalTrials = 200;  ///< trials for the best candidate
 };
 
+/// Which numbers move as one gene.
+enum class GeneLinking {
+    Equal,   ///< equal numbers of one attribute (or action)
+    Mirror,  ///< also mirror images: left_/right_ twins alike, bearing and turn up to sign
+    None,    ///< one gene per number token
+};
+
 /// SAMUEL's Lamarckian polish (issue #27; beyond SAMUEL-97, off unless `every` > 0): at every
 /// `every`-th generation the `top` fittest members are polished (polish.h) once evaluated, and
 /// a member whose polished numbers won polish's fresh comparison carries them on into the
 /// Figure-2 point and breeding. Its episodes count in the run's.
 struct LamarckSettings {
-    int every = 0;                ///< generations between polishes (0: never)
-    int from = -1;                ///< the first generation polished (-1: `every`)
-    int top = 1;                  ///< fittest members polished each time
-    int episodes = 10000;         ///< training episodes of each polish
-    int population = 30;          ///< candidates per iteration
-    int trials = 30;              ///< common layouts per candidate
-    double sigma0 = 1.0;          ///< initial step, in grid steps
-    int checkpoints = 10;         ///< validations of the search's mean
-    int validationTrials = 1000;  ///< trials of each validation
-    int finalTrials = 1000;       ///< trials of the polished-against-input comparison
+    int every = 0;  ///< generations between polishes (0: never)
+    int from = -1;  ///< the first generation polished (-1: `every`)
+    int top = 1;    ///< fittest members polished each time
+    /// `pick`: when above `top`, this many of the fittest first play `pick_trials` common
+    /// training layouts, and the `top` with the most successes are polished (a fitness on 20
+    /// trials often ranks a lucky member first).
+    int pick = 1;
+    int pickTrials = 100;                      ///< `pick_trials`: layouts of that screening
+    int episodes = 10000;                      ///< training episodes of each polish
+    int population = 30;                       ///< candidates per iteration
+    int trials = 30;                           ///< common layouts per candidate
+    double sigma0 = 1.0;                       ///< initial step, in grid steps
+    int checkpoints = 10;                      ///< validations of the search's mean
+    int validationTrials = 1000;               ///< trials of each validation
+    int finalTrials = 1000;                    ///< trials of the polished-against-input comparison
+    GeneLinking linking = GeneLinking::Equal;  ///< `link`: which numbers move as one
 };
 
 /// A whole experiment.

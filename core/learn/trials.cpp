@@ -77,4 +77,18 @@ void TrialSummary::add(const EpisodeResult& r) {
     timeouts += r.outcome == Outcome::Timeout;
 }
 
+TrialSummary playTrials(const RuleSet& rs, const Task& task, const Profile& p,
+                        const InterpreterOptions& options, int n, int threads,
+                        const std::function<TrialSeeds(std::size_t)>& seeds,
+                        const std::atomic<bool>* cancel) {
+    std::vector<EpisodeResult> results(static_cast<std::size_t>(n));
+    distributedFill(results, threads, [&](std::size_t t) {
+        if (cancel && cancel->load()) return EpisodeResult{};
+        return runTrial(rs, task, p, seeds(t), options).result;
+    });
+    TrialSummary s;
+    for (const EpisodeResult& r : results) s.add(r);
+    return s;
+}
+
 }  // namespace samuel::core

@@ -2,7 +2,9 @@
 /// Running a rule set on trials: the one place where a (rule set, trial) pair becomes an
 /// episode, shared by `samuel test`, the learner's evaluation and the Figure-2 protocol.
 
+#include <atomic>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "core/learn/interpreter.h"
@@ -62,5 +64,13 @@ struct TrialSummary {
     /// Successes / trials.
     double successRate() const { return trials ? double(successes) / trials : 0.0; }
 };
+
+/// Rule set rs (strengths frozen) on trials seeds(t), t < n, under profile p, summed in trial
+/// order so the summary does not depend on the thread count (or the job's ranks: the trials
+/// are distributed). With `cancel` raised the remaining trials are skipped.
+TrialSummary playTrials(const RuleSet& rs, const Task& task, const Profile& p,
+                        const InterpreterOptions& options, int n, int threads,
+                        const std::function<TrialSeeds(std::size_t)>& seeds,
+                        const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace samuel::core

@@ -75,6 +75,27 @@ private slots:
         QVERIFY(d.result() && !d.result()->improved);
     }
 
+    void theChosenLinkingIsTheSearchs() {
+        // bearing ±10 and turn ±20 are mirror images: 6 genes linked so, 8 when only equal
+        // numbers are, 11 tokens apart.
+        const QString text =
+            "IF forward_ir < 8 THEN speed = 0\nIF forward_ir >= 8 THEN speed = 5\n"
+            "IF bearing in [-10, 10] THEN turn = 0\nIF bearing > 10 THEN turn = 20\n"
+            "IF bearing < -10 THEN turn = -20\n";
+        for (const auto& [linking, genes] :
+             {std::pair{core::GeneLinking::Equal, 8}, std::pair{core::GeneLinking::Mirror, 6},
+              std::pair{core::GeneLinking::None, 11}}) {
+            app::PolishDialog d(text, [] { return core::Experiment{}; });
+            d.setEpisodes(1000);
+            d.setLinking(linking);
+            QSignalSpy done(&d, &app::PolishDialog::finished);
+            QVERIFY(d.start());
+            QVERIFY(done.wait(60000));
+            QVERIFY(d.result());
+            QCOMPARE(d.result()->genes, genes);
+        }
+    }
+
     void changedNumbersAreFoundWhereverTheyStand() {
         const auto c = core::changedNumbers("a 30 b -20 c 5 d 1.5", "a 35 b 20 c 15 d 1.5");
         QCOMPARE(c.size(), std::size_t(3));

@@ -286,6 +286,13 @@ PY
     [[ "$(grep -c THEN "$tmp/p1.rules")" == 5 ]] || fail "rules lost"
     sed 's/[0-9.-]\+/N/g' "$tmp/p.rules" > "$tmp/shape0"; sed 's/[0-9.-]\+/N/g' "$tmp/p1.rules" > "$tmp/shape1"
     cmp -s "$tmp/shape0" "$tmp/shape1" || fail "more than numbers changed"
+    # Mirror links: bearing ±10 as one gene, turn ±20 as one; a bad choice is named.
+    "$samuel" polish --rules "$tmp/p.rules" --out "$tmp/m.rules" --episodes 10 --fresh 20 --link mirror \
+      --json > "$tmp/m.json" 2> /dev/null || fail "mirror polish failed"
+    has "$tmp/m.json" '"genes": 6'
+    if "$samuel" polish --rules "$tmp/p.rules" --out "$tmp/m.rules" --link sideways > /dev/null 2> "$tmp/m.err"; then
+      fail "a bad --link passed"; fi
+    has "$tmp/m.err" "--link"
     # A budget that buys no iteration returns the input unchanged.
     "$samuel" polish --rules "$tmp/p.rules" --out "$tmp/same.rules" --episodes 10 --fresh 20 > /dev/null 2>&1 || fail "tiny polish failed"
     cmp -s "$tmp/p.rules" "$tmp/same.rules" || fail "a tiny budget changed the input"

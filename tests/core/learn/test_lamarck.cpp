@@ -73,6 +73,34 @@ private slots:
         }
     }
 
+    void pickScreensTheFittestBeforePolishing() {
+        Experiment e = polishing();
+        Learner l(e, {});
+        LearnerState s = l.state();
+        // The fittest by far, but it never moves: a pick of four must pass it over.
+        s.population[0].rules =
+            parseRuleSet("ruleset \"still\"\nIF forward_ir >= 0 THEN speed = 0\n").ruleSet;
+        for (std::size_t m = 0; m < s.population.size(); ++m)
+            s.population[m].fitness = m == 0 ? 10 : 1.0 / double(m + 1);
+        LearnerState plain = s;
+        QCOMPARE(membersToPolish(e, plain, 2, nullptr), std::vector<int>{0});
+        QCOMPARE(plain.episodes, s.episodes);  // no screening
+        e.polish.pick = 4;
+        e.polish.pickTrials = 30;
+        LearnerState one = s, two = s;
+        const std::vector<int> a = membersToPolish(e, one, 1, nullptr);
+        QCOMPARE(int(a.size()), 1);
+        QVERIFY(a[0] >= 1 && a[0] <= 3);  // among the four fittest, not the still one
+        QCOMPARE(one.episodes, s.episodes + 4 * 30);
+        QCOMPARE(membersToPolish(e, two, 2, nullptr), a);
+        e.polish.top = 2;
+        LearnerState both = s;
+        const std::vector<int> b = membersToPolish(e, both, 2, nullptr);
+        QCOMPARE(int(b.size()), 2);
+        QCOMPARE(b[0], a[0]);
+        QVERIFY(b[1] != 0);
+    }
+
     void aPolishedMemberKeepsEverythingButNumbers() {
         Experiment e = polishing();
         e.polish.episodes = 3000;
@@ -106,26 +134,30 @@ private slots:
     void theExperimentFileCarriesPolishAndTransfer() {
         ConfigErrors errors;
         const Experiment e = fromText(R"({"seeds": ["../seeds/wanderer.rules"],
-            "polish": {"every": 10, "episodes": 5000}})",
+            "polish": {"every": 10, "episodes": 5000, "link": "mirror"}})",
                                       errors);
         QVERIFY2(errors.empty(), errors.join("").c_str());
         QCOMPARE(e.polish.every, 10);
         QCOMPARE(e.polish.episodes, 5000);
+        QVERIFY(e.polish.linking == GeneLinking::Mirror);
         QCOMPARE(QString::fromStdString(e.transferProfileName), QString("reality"));
         ConfigErrors back;
         const Experiment again =
             experimentFromJson(experimentToJson(e), resourcePath("experiments"), back);
         QVERIFY(back.empty());
         QCOMPARE(again.polish.episodes, 5000);
+        QVERIFY(again.polish.linking == GeneLinking::Mirror);
         QCOMPARE(again.transferProfile.name, e.transferProfile.name);
         ConfigErrors none;
         const Experiment off = fromText(R"({"seeds": [], "transfer_profile": ""})", none);
         QVERIFY(off.transferProfileName.empty());
         QVERIFY(!experimentToJson(off).contains("polish"));
         ConfigErrors bad;
-        fromText(R"({"seeds": [], "polish": {"every": -1, "top": 0, "speed": 2}})", bad);
+        fromText(
+            R"({"seeds": [], "polish": {"every": -1, "top": 0, "speed": 2, "link": "sideways"}})",
+            bad);
         const std::string all = bad.join("x");
-        for (const char* key : {"polish.every", "polish.top", "polish.speed"})
+        for (const char* key : {"polish.every", "polish.top", "polish.speed", "polish.link"})
             QVERIFY2(all.find(key) != std::string::npos, all.c_str());
     }
 

@@ -1,5 +1,5 @@
-// Polish: genes linked when equal (and not with --unlink), the text keeps comments and rule
-// order, the same seed gives the same result for 1 and 2 threads, and a budget too small to
+// Polish: genes linked when equal or mirrored (and not with --unlink), the text keeps comments and
+// rule order, the same seed gives the same result for 1 and 2 threads, and a budget too small to
 // improve returns the input text unchanged.
 #include <QtTest>
 
@@ -42,18 +42,45 @@ class TestPolish : public QObject {
     Q_OBJECT
 private slots:
     void linksEqualNumbers() {
-        const NumberGenes linked(kText, false);
+        const NumberGenes linked(kText, GeneLinking::Equal);
         // forward_ir 8 (x2), speed 0, speed 5, forward_sonar 24 (x3), bearing -10 (x2), 10 (x2),
         // 40, -40, turn 0, 20, -20.
         QCOMPARE(int(linked.genes().size()), 11);
         QCOMPARE(int(linked.numberSlots().size()), 16);
-        const NumberGenes apart(kText, true);
+        const NumberGenes apart(kText, GeneLinking::None);
         QCOMPARE(int(apart.genes().size()), 16);
         // The start point writes the input back exactly.
         QCOMPARE(linked.textOf(linked.start()), kText);
     }
+    void linksMirrorImages() {
+        const std::string text =
+            "ruleset \"m\"\n"
+            "IF left_ir < 6 THEN turn = -20\n"
+            "IF right_ir < 6 THEN turn = 20\n"
+            "IF left_sonar < 18 AND bearing in [-30, -10] THEN turn = -5\n"
+            "IF right_sonar < 18 AND bearing in [10, 30] THEN turn = 5\n"
+            "IF bearing in [-10, 10] THEN turn = 0 AND speed = 5\n";
+        // Equal: left_ir 6, right_ir 6, turn -20, 20, left/right_sonar 18, bearing -30, -10, 10,
+        // 30, turn -5, 5, 0, speed 5. Mirror: side_ir 6, turn 20, side_sonar 18, bearing 10, 30,
+        // turn 5, 0, speed 5.
+        QCOMPARE(int(NumberGenes(text, GeneLinking::Equal).genes().size()), 14);
+        const NumberGenes m(text, GeneLinking::Mirror);
+        QCOMPARE(int(m.genes().size()), 8);
+        QCOMPARE(m.textOf(m.start()), text);
+        std::vector<double> x = m.start();
+        for (double& v : x) v += v > 0 ? 1 : v < 0 ? -1 : 0;  // every magnitude a step up
+        // A mirrored pair stays mirrored, turn 0 stays 0, intervals stay ordered, and speed
+        // stays in its range.
+        QCOMPARE(m.textOf(x),
+                 std::string("ruleset \"m\"\n"
+                             "IF left_ir < 7 THEN turn = -25\n"
+                             "IF right_ir < 7 THEN turn = 25\n"
+                             "IF left_sonar < 24 AND bearing in [-40, -20] THEN turn = -10\n"
+                             "IF right_sonar < 24 AND bearing in [20, 40] THEN turn = 10\n"
+                             "IF bearing in [-20, 20] THEN turn = 0 AND speed = 5\n"));
+    }
     void keepsCommentsAndOrder() {
-        const NumberGenes g(kText, false);
+        const NumberGenes g(kText, GeneLinking::Equal);
         std::vector<double> x = g.start();
         for (double& v : x) v += 1.3;  // every number moves
         const std::string moved = g.textOf(x);
