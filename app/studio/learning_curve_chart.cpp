@@ -13,6 +13,7 @@
 #include <QToolTip>
 #include <QValueAxis>
 #include <algorithm>
+#include <cmath>
 
 #include "app/studio/chart_export.h"
 #include "app/studio/chart_lines.h"
@@ -236,7 +237,8 @@ void LearningCurveChart::redraw() {
         if (r.checkpoint) fig.append({double(r.generation), 100 * r.test200SuccessRate});
         if (r.checkpoint && r.reality200SuccessRate >= 0 && showTransfer_)
             reality.append({double(r.generation), 100 * r.reality200SuccessRate});
-        if (r.polished > 0) polished.append({double(r.generation), 95.0});
+        // Along the foot of the plot, clear of the reference lines' labels at the top.
+        if (r.polished > 0) polished.append({double(r.generation), 4.0});
         best.append({double(r.generation), r.bestFitness});
         mean.append({double(r.generation), r.meanFitness});
     }
@@ -254,8 +256,12 @@ void LearningCurveChart::redraw() {
     best_->replace(best);
     mean_->replace(mean);
     const double gx = std::max(generations_, 1);
-    x_->setRange(0, gx);
-    x_->setTickCount(std::min(11, generations_ + 1));
+    // Room of about half a point's marker at each end, so a mark at generation 0 or at the
+    // last one is drawn whole; ticks stay on round generations.
+    x_->setTickType(QValueAxis::TicksDynamic);
+    x_->setTickAnchor(0);
+    x_->setTickInterval(std::max(1.0, std::ceil(gx / 10)));
+    x_->setRange(-gx / 80, gx + gx / 80);
     paperStart_->replace(overlay_ ? QList<QPointF>{{0, 72.5}, {gx, 72.5}} : QList<QPointF>{});
     paperBest_->replace(overlay_ ? QList<QPointF>{{0, 93.5}, {gx, 93.5}} : QList<QPointF>{});
     paperStart_->setVisible(overlay_);
