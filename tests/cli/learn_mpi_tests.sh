@@ -6,15 +6,15 @@ test="$1" samuel="$2" res="$3"
 source "$(dirname "$0")/mpi_env.sh"
 files="curve.csv champion.rules checkpoint.json summary.json baselines.json experiment.json operators.csv lineage.csv strengths.csv"
 
-# A short SAMUEL run with screening, paired parents, a ranged profile and polish: every
-# distributed loop of a generation plays in it.
+# A short SAMUEL run with screening, paired parents, a ranged profile and polish (a pick, mirror
+# links): every distributed loop of a generation plays in it.
 cat > "$tmp/small.experiment.json" <<JSON
 { "name": "small-mpi", "master_seed": 31,
   "training_profile": "general",
   "ga": { "generations": 8, "population_size": 12, "trials_per_evaluation": 6, "screen_trials": 3,
           "paired_parents": true },
-  "polish": { "every": 4, "from": 4, "top": 1, "episodes": 300, "validation_trials": 30,
-              "final_trials": 40 },
+  "polish": { "every": 4, "from": 4, "top": 1, "pick": 3, "pick_trials": 10, "episodes": 300,
+              "validation_trials": 30, "final_trials": 40, "link": "mirror" },
   "protocol": { "every": 2, "candidates": 3, "screen_trials": 10, "final_trials": 60 },
   "seeds": ["$res/seeds/dodge-and-seek.rules", "$res/seeds/goal-seeker.rules"] }
 JSON

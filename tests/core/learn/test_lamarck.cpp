@@ -57,16 +57,26 @@ private slots:
         QVERIFY(polishDue(early, 0) && polishDue(early, 3) && !polishDue(early, 2));
     }
 
+    void polishedRunIsTheSameForAnyThreadsAndAfterResume_data() {
+        QTest::addColumn<int>("pick");
+        QTest::newRow("the fittest") << 1;
+        QTest::newRow("a pick of three") << 3;
+    }
     void polishedRunIsTheSameForAnyThreadsAndAfterResume() {
-        Learner one(polishing(), {}, 1), two(polishing(), {}, 2);
+        QFETCH(int, pick);
+        Experiment e = polishing();
+        e.polish.pick = pick;
+        e.polish.pickTrials = 10;
+        Learner one(e, {}, 1), two(e, {}, 2);
         const auto expected = runAll(one);
         QVERIFY(runAll(two) == expected);
         QVERIFY(two.champion() == one.champion());
         for (int stopAfter : {2, 3}) {
-            Learner first(polishing(), {}, 2);
+            Learner first(e, {}, 2);
             for (int g = 0; g < stopAfter; ++g) first.step();
             const auto cp = nlohmann::json::parse(first.checkpointJson().dump());
             QCOMPARE(cp["experiment"]["polish"]["every"].get<int>(), 2);
+            QCOMPARE(cp["experiment"]["polish"]["pick"].get<int>(), pick);
             Learner resumed = Learner::fromCheckpoint(cp, 1);
             QVERIFY(runAll(resumed) == expected);
             QVERIFY(resumed.champion() == one.champion());
