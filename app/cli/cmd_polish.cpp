@@ -94,11 +94,12 @@ Action addPolish(CLI::App& app) {
     cmd->add_option("--seed", o->s.seed, "Seed of the layouts and the strategy");
     cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)");
     cmd->add_flag("--json", o->json, "Print one JSON object");
-    cmd->add_option("--link", o->link,
-                    "Numbers moved as one: equal (of one attribute), mirror (also left/right "
-                    "twins and bearing/turn up to sign) or none")
-        ->check(CLI::IsMember({"equal", "mirror", "none"}));
-    cmd->add_flag("--unlink", o->unlink, "One gene per number (--link none)");
+    auto* link =
+        cmd->add_option("--link", o->link,
+                        "Numbers moved as one: equal (of one attribute), mirror (also left/right "
+                        "twins and bearing/turn up to sign) or none")
+            ->check(CLI::IsMember({"equal", "mirror", "none"}));
+    cmd->add_flag("--unlink", o->unlink, "One gene per number (--link none)")->excludes(link);
     cmd->add_option("--population", o->s.population,
                     "Candidates per iteration (0: 4 + 3 ln genes)");
     cmd->add_option("--trials", o->s.trialsPerCandidate, "Common layouts per candidate")

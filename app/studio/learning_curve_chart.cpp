@@ -137,7 +137,8 @@ LearningCurveChart::LearningCurveChart(QWidget* parent) : QChartView(parent) {
         if (state)
             QToolTip::showText(QCursor::pos(),
                                QString("generation %1: the Lamarckian polish worked on the "
-                                       "fittest members (curve.csv: polished)")
+                                       "fittest members, or the best of its pick (curve.csv: "
+                                       "polished)")
                                    .arg(qRound(p.x())));
         else
             QToolTip::hideText();
@@ -261,14 +262,16 @@ void LearningCurveChart::redraw() {
     x_->setTickType(QValueAxis::TicksDynamic);
     x_->setTickAnchor(0);
     x_->setTickInterval(std::max(1.0, std::ceil(gx / 10)));
-    x_->setRange(-gx / 80, gx + gx / 80);
-    paperStart_->replace(overlay_ ? QList<QPointF>{{0, 72.5}, {gx, 72.5}} : QList<QPointF>{});
-    paperBest_->replace(overlay_ ? QList<QPointF>{{0, 93.5}, {gx, 93.5}} : QList<QPointF>{});
+    const double x0 = -gx / 80, x1 = gx + gx / 80;
+    x_->setRange(x0, x1);
+    // Reference lines across the whole plot, margins included.
+    paperStart_->replace(overlay_ ? QList<QPointF>{{x0, 72.5}, {x1, 72.5}} : QList<QPointF>{});
+    paperBest_->replace(overlay_ ? QList<QPointF>{{x0, 93.5}, {x1, 93.5}} : QList<QPointF>{});
     paperStart_->setVisible(overlay_);
     paperBest_->setVisible(overlay_);
     for (std::size_t i = 0; i < baselineLines_.size(); ++i) {
         const double y = 100 * baselines_[i].summary.successRate();
-        baselineLines_[i]->replace(showBaselines_ ? QList<QPointF>{{0, y}, {gx, y}}
+        baselineLines_[i]->replace(showBaselines_ ? QList<QPointF>{{x0, y}, {x1, y}}
                                                   : QList<QPointF>{});
         baselineLines_[i]->setVisible(showBaselines_);
     }

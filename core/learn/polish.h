@@ -11,7 +11,6 @@
 #include <utility>
 #include <vector>
 
-#include "core/learn/polish_genes.h"
 #include "core/learn/settings.h"
 #include "core/learn/trials.h"
 

@@ -71,8 +71,12 @@ NumberGenes::NumberGenes(std::string text, GeneLinking linking, const AttributeT
     std::map<std::tuple<bool, std::string, double>, int> linked;
     const bool mirror = linking == GeneLinking::Mirror;
     auto addSlot = [&](const Token& tok, const AttributeInfo& info, bool action) {
-        NumberSlot s{tok.begin, tok.end, info, -1, -1};
+        NumberSlot s{tok.begin, tok.end, info, -1, -1, 1, tok.number, false};
         const bool flip = mirror && isSigned(info.name);
+        if (flip && tok.number == 0) {  // its own mirror image: moving it would break symmetry
+            slots_.push_back(s);
+            return;
+        }
         const auto key = std::make_tuple(
             action, mirror ? mirrorFamily(std::string(info.name)) : std::string(info.name),
             flip ? std::abs(tok.number) : tok.number);
@@ -108,7 +112,9 @@ NumberGenes::NumberGenes(std::string text, GeneLinking linking, const AttributeT
                        isNumber(t, i + 5) && isPunct(t, i + 6, "] )")) {
                 addSlot(t[i + 3], *info, action);
                 addSlot(t[i + 5], *info, action);
-                slots_[slots_.size() - 2].pairWith = int(slots_.size()) - 1;
+                NumberSlot& lo = slots_[slots_.size() - 2];
+                lo.pairWith = int(slots_.size()) - 1;
+                lo.wrapping = info->cyclic && t[i + 3].number > t[i + 5].number;
             }
         }
     }
@@ -131,11 +137,13 @@ std::string NumberGenes::textOf(const std::vector<double>& x) const {
     const std::vector<double> v = snapped(x);
     std::vector<double> slotValue(slots_.size());
     for (std::size_t s = 0; s < slots_.size(); ++s)
-        slotValue[s] = slots_[s].sign * v[std::size_t(slots_[s].gene)];
+        slotValue[s] =
+            slots_[s].gene < 0 ? slots_[s].input : slots_[s].sign * v[std::size_t(slots_[s].gene)];
     for (const NumberSlot& s : slots_)
         if (s.pairWith >= 0) {
             const auto lo = std::size_t(&s - slots_.data()), hi = std::size_t(s.pairWith);
-            if (slotValue[lo] > slotValue[hi]) std::swap(slotValue[lo], slotValue[hi]);
+            if (s.wrapping ? slotValue[lo] < slotValue[hi] : slotValue[lo] > slotValue[hi])
+                std::swap(slotValue[lo], slotValue[hi]);
         }
     std::string out = text_;
     for (std::size_t s = slots_.size(); s-- > 0;)  // back to front: offsets stay valid

@@ -17,10 +17,12 @@ namespace samuel::core {
 struct NumberSlot {
     std::size_t begin = 0;  ///< byte offsets of the token, [begin, end)
     std::size_t end = 0;
-    AttributeInfo info{};  ///< the attribute's or action's range and grid
-    int pairWith = -1;     ///< for the lo of `in [lo, hi]`: the slot of hi
-    int gene = -1;         ///< which gene sets it
-    double sign = 1;       ///< the token is sign × the gene's value (-1: a mirror image)
+    AttributeInfo info{};   ///< the attribute's or action's range and grid
+    int pairWith = -1;      ///< for the lo of `in [lo, hi]`: the slot of hi
+    int gene = -1;          ///< which gene sets it; -1: none, the number stays as written
+    double sign = 1;        ///< the token is sign × the gene's value (-1: a mirror image)
+    double input = 0;       ///< the number as written
+    bool wrapping = false;  ///< for the lo of a bearing `in [lo, hi]` written with lo > hi
 };
 
 /// One gene: a value on its grid, and the tokens it writes.
@@ -34,7 +36,8 @@ struct NumberGene {
 class NumberGenes {
 public:
     /// Finds the numbers of every rule of `text` (statistics after WITH are not genes), linked
-    /// as `linking` says. Throws std::runtime_error when the text does not parse.
+    /// as `linking` says; with mirror links a bearing or turn of 0 is its own mirror image and
+    /// stays 0. Throws std::runtime_error when the text does not parse.
     NumberGenes(std::string text, GeneLinking linking,
                 const AttributeTable& table = defaultAttributes());
 
@@ -47,7 +50,8 @@ public:
     /// Each gene's value of a point x in grid steps, snapped to its grid and clamped to range.
     std::vector<double> snapped(const std::vector<double>& x) const;
     /// The text with every gene's number replaced by the snapped value of x; `in [lo, hi]`
-    /// pairs are written in order (lo <= hi), so an interval never turns into a wrapping one.
+    /// pairs are written in order (lo <= hi), so an interval never turns into a wrapping one,
+    /// and a wrapping bearing interval stays wrapping (lo >= hi).
     std::string textOf(const std::vector<double>& x) const;
 
 private:

@@ -95,9 +95,9 @@ enum class GeneLinking {
 };
 
 /// SAMUEL's Lamarckian polish (issue #27; beyond SAMUEL-97, off unless `every` > 0): at every
-/// `every`-th generation the `top` fittest members are polished (polish.h) once evaluated, and
-/// a member whose polished numbers won polish's fresh comparison carries them on into the
-/// Figure-2 point and breeding. Its episodes count in the run's.
+/// `every`-th generation the `top` fittest members (or the `top` best of a `pick`) are polished
+/// (polish.h) once evaluated, and a member whose polished numbers won polish's fresh comparison
+/// carries them on into the Figure-2 point and breeding. Its episodes count in the run's.
 struct LamarckSettings {
     int every = 0;  ///< generations between polishes (0: never)
     int from = -1;  ///< the first generation polished (-1: `every`)

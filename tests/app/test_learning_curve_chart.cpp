@@ -2,6 +2,7 @@
 #include <QLegendMarker>
 #include <QLineSeries>
 #include <QTemporaryDir>
+#include <QValueAxis>
 #include <QtTest>
 
 #include "app/studio/learning_curve_chart.h"
@@ -85,6 +86,27 @@ private slots:
         chart.setTransferShown(true);
         chart.setCurve(curve, 10);
         QVERIFY(!legendHas("Same trials under reality") && !legendHas("Polished"));
+    }
+
+    void aMarkAtEitherEndIsDrawnWhole() {
+        // The generation axis has room beyond generation 0 and the last one, and its ticks stay
+        // on whole, round generations.
+        app::LearningCurveChart chart;
+        std::vector<core::GenerationRecord> curve(1);
+        curve[0].polished = 1;  // polished at generation 0
+        for (const auto& [generations, interval] :
+             {std::pair{3, 1.0}, std::pair{10, 1.0}, std::pair{50, 5.0}, std::pair{200, 20.0}}) {
+            chart.setCurve(curve, generations);
+            const auto axes = chart.chart()->axes(Qt::Horizontal);
+            QCOMPARE(axes.size(), 1);
+            const auto* x = qobject_cast<QValueAxis*>(axes.first());
+            QVERIFY(x);
+            QVERIFY(x->min() < 0 && x->max() > generations);
+            QCOMPARE(x->tickType(), QValueAxis::TicksDynamic);
+            QCOMPARE(x->tickAnchor(), 0.0);
+            QCOMPARE(x->tickInterval(), interval);
+        }
+        QCOMPARE(chart.polishGenerations(), QList<int>({0}));
     }
 
     static QString full(QAbstractSeries* s) {

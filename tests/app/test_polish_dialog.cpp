@@ -76,14 +76,14 @@ private slots:
     }
 
     void theChosenLinkingIsTheSearchs() {
-        // bearing ±10 and turn ±20 are mirror images: 6 genes linked so, 8 when only equal
-        // numbers are, 11 tokens apart.
+        // bearing ±10 and turn ±20 are mirror images and turn 0 is its own: 5 genes linked so, 8
+        // when only equal numbers are, 11 tokens apart.
         const QString text =
             "IF forward_ir < 8 THEN speed = 0\nIF forward_ir >= 8 THEN speed = 5\n"
             "IF bearing in [-10, 10] THEN turn = 0\nIF bearing > 10 THEN turn = 20\n"
             "IF bearing < -10 THEN turn = -20\n";
         for (const auto& [linking, genes] :
-             {std::pair{core::GeneLinking::Equal, 8}, std::pair{core::GeneLinking::Mirror, 6},
+             {std::pair{core::GeneLinking::Equal, 8}, std::pair{core::GeneLinking::Mirror, 5},
               std::pair{core::GeneLinking::None, 11}}) {
             app::PolishDialog d(text, [] { return core::Experiment{}; });
             d.setEpisodes(1000);

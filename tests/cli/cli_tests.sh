@@ -286,10 +286,14 @@ PY
     [[ "$(grep -c THEN "$tmp/p1.rules")" == 5 ]] || fail "rules lost"
     sed 's/[0-9.-]\+/N/g' "$tmp/p.rules" > "$tmp/shape0"; sed 's/[0-9.-]\+/N/g' "$tmp/p1.rules" > "$tmp/shape1"
     cmp -s "$tmp/shape0" "$tmp/shape1" || fail "more than numbers changed"
-    # Mirror links: bearing ±10 as one gene, turn ±20 as one; a bad choice is named.
+    # Mirror links: bearing ±10 as one gene, turn ±20 as one, turn 0 its own mirror image and
+    # fixed; a bad choice is named, and so is --unlink beside --link.
     "$samuel" polish --rules "$tmp/p.rules" --out "$tmp/m.rules" --episodes 10 --fresh 20 --link mirror \
       --json > "$tmp/m.json" 2> /dev/null || fail "mirror polish failed"
-    has "$tmp/m.json" '"genes": 6'
+    has "$tmp/m.json" '"genes": 5'
+    if "$samuel" polish --rules "$tmp/p.rules" --out "$tmp/m.rules" --link mirror --unlink > /dev/null 2> "$tmp/m.err"; then
+      fail "--unlink beside --link passed"; fi
+    has "$tmp/m.err" "--unlink"
     if "$samuel" polish --rules "$tmp/p.rules" --out "$tmp/m.rules" --link sideways > /dev/null 2> "$tmp/m.err"; then
       fail "a bad --link passed"; fi
     has "$tmp/m.err" "--link"

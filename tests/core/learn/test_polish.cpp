@@ -59,25 +59,61 @@ private slots:
             "IF right_ir < 6 THEN turn = 20\n"
             "IF left_sonar < 18 AND bearing in [-30, -10] THEN turn = -5\n"
             "IF right_sonar < 18 AND bearing in [10, 30] THEN turn = 5\n"
-            "IF bearing in [-10, 10] THEN turn = 0 AND speed = 5\n";
+            "IF bearing in [-10, 10] THEN turn = 0 AND speed = 5\n"
+            "IF bearing >= 0 AND forward_ir < 9 THEN turn = 40\n"
+            "IF bearing < 0 AND forward_ir < 9 THEN turn = -40\n";
         // Equal: left_ir 6, right_ir 6, turn -20, 20, left/right_sonar 18, bearing -30, -10, 10,
-        // 30, turn -5, 5, 0, speed 5. Mirror: side_ir 6, turn 20, side_sonar 18, bearing 10, 30,
-        // turn 5, 0, speed 5.
-        QCOMPARE(int(NumberGenes(text, GeneLinking::Equal).genes().size()), 14);
+        // 30, turn -5, 5, 0, speed 5, bearing 0, forward_ir 9, turn 40, -40. Mirror: side_ir 6,
+        // turn 20, side_sonar 18, bearing 10, 30, turn 5, speed 5, forward_ir 9, turn 40; bearing
+        // 0 and turn 0 are their own mirror images and stay.
+        QCOMPARE(int(NumberGenes(text, GeneLinking::Equal).genes().size()), 18);
         const NumberGenes m(text, GeneLinking::Mirror);
-        QCOMPARE(int(m.genes().size()), 8);
+        QCOMPARE(int(m.genes().size()), 9);
         QCOMPARE(m.textOf(m.start()), text);
         std::vector<double> x = m.start();
-        for (double& v : x) v += v > 0 ? 1 : v < 0 ? -1 : 0;  // every magnitude a step up
-        // A mirrored pair stays mirrored, turn 0 stays 0, intervals stay ordered, and speed
-        // stays in its range.
+        for (double& v : x) v += v >= 0 ? 1 : -1;  // every gene's magnitude a step up
+        // Mirrored pairs stay mirrored, the zeros stay, intervals stay ordered, and speed stays
+        // in its range.
         QCOMPARE(m.textOf(x),
                  std::string("ruleset \"m\"\n"
                              "IF left_ir < 7 THEN turn = -25\n"
                              "IF right_ir < 7 THEN turn = 25\n"
                              "IF left_sonar < 24 AND bearing in [-40, -20] THEN turn = -10\n"
                              "IF right_sonar < 24 AND bearing in [20, 40] THEN turn = 10\n"
-                             "IF bearing in [-20, 20] THEN turn = 0 AND speed = 5\n"));
+                             "IF bearing in [-20, 20] THEN turn = 0 AND speed = 5\n"
+                             "IF bearing >= 0 AND forward_ir < 10 THEN turn = 40\n"
+                             "IF bearing < 0 AND forward_ir < 10 THEN turn = -40\n"));
+        // A gene that crosses zero: bearing -10 (as first written) to +10. The pairs swap back
+        // into order and stay each other's mirror images.
+        const std::vector<double> s0 = m.start();
+        std::vector<double> y = s0;
+        for (std::size_t g = 0; g < y.size(); ++g)
+            if (m.genes()[g].info.name == "bearing" && m.genes()[g].value == -10) y[g] = 1;
+        QCOMPARE(m.textOf(y),
+                 std::string("ruleset \"m\"\n"
+                             "IF left_ir < 6 THEN turn = -20\n"
+                             "IF right_ir < 6 THEN turn = 20\n"
+                             "IF left_sonar < 18 AND bearing in [-30, 10] THEN turn = -5\n"
+                             "IF right_sonar < 18 AND bearing in [-10, 30] THEN turn = 5\n"
+                             "IF bearing in [-10, 10] THEN turn = 0 AND speed = 5\n"
+                             "IF bearing >= 0 AND forward_ir < 9 THEN turn = 40\n"
+                             "IF bearing < 0 AND forward_ir < 9 THEN turn = -40\n"));
+    }
+    void aWrappingBearingIntervalStaysWrapping() {
+        const std::string text = "IF bearing in [150, -150] THEN turn = 40\n";
+        for (GeneLinking l : {GeneLinking::Equal, GeneLinking::Mirror, GeneLinking::None}) {
+            const NumberGenes g(text, l);
+            QCOMPARE(g.textOf(g.start()), text);
+        }
+        const NumberGenes g(text, GeneLinking::Equal);  // genes: bearing 150, -150, turn 40
+        QCOMPARE(int(g.genes().size()), 3);
+        QCOMPARE(g.textOf({16, -14, 8}), std::string("IF bearing in [160, -140] THEN turn = 40\n"));
+        // Moved past each other, the bounds swap so that the interval still wraps.
+        QCOMPARE(g.textOf({-17, -15, 8}),
+                 std::string("IF bearing in [-150, -170] THEN turn = 40\n"));
+        // An interval that does not wrap never comes to wrap.
+        const NumberGenes n("IF bearing in [-20, 20] THEN turn = 0\n", GeneLinking::Equal);
+        QCOMPARE(n.textOf({3, -3, 0}), std::string("IF bearing in [-30, 30] THEN turn = 0\n"));
     }
     void keepsCommentsAndOrder() {
         const NumberGenes g(kText, GeneLinking::Equal);
