@@ -61,17 +61,16 @@ std::vector<int> membersToPolish(const Experiment& e, LearnerState& s, int threa
     const auto top = std::size_t(std::max(0, l.top));
     if (l.pick > l.top && order.size() > top) {
         order.resize(std::min(order.size(), std::size_t(l.pick)));
-        std::vector<int> wins(s.population.size(), 0);
+        // Every candidate on the same layouts of this generation.
         const auto g = std::uint64_t(s.generation);
+        auto seeds = [&](std::size_t t) {
+            return trialSeeds(e.masterSeed, Stream::LamarckianPolish, {g, kPickPath, t});
+        };
+        std::vector<int> wins(s.population.size(), 0);
         for (const int m : order) {
-            wins[std::size_t(m)] = playTrials(
-                                       s.population[std::size_t(m)].rules, e.task,
-                                       e.trainingProfile, e.ga.interpreter, l.pickTrials, threads,
-                                       [&](std::size_t t) {
-                                           return trialSeeds(e.masterSeed, Stream::LamarckianPolish,
-                                                             {g, kPickPath, t});
-                                       },
-                                       cancel)
+            const RuleSet& rs = s.population[std::size_t(m)].rules;
+            wins[std::size_t(m)] = playTrials(rs, e.task, e.trainingProfile, e.ga.interpreter,
+                                              l.pickTrials, threads, seeds, cancel)
                                        .successes;
             s.episodes += l.pickTrials;
         }
