@@ -30,6 +30,8 @@ if(SAMUEL_WITH_QT)
   # samuel_app: the main window, charts, run controls; the executables stay thin.
   add_library(samuel_app STATIC
     studio/learner_controller.cpp
+    studio/run_state.cpp
+    studio/notice.cpp
     studio/learning_curve_chart.cpp
     studio/learning_curve_chart_references.cpp
     studio/chart_export.cpp

@@ -1,10 +1,10 @@
 // Chart export shared by the learning curve and the learner comparison.
 #include "app/studio/chart_export.h"
+#include "app/studio/notice.h"
 
 #include <QCoreApplication>
 #include <QEvent>
 #include <QFileDialog>
-#include <QMessageBox>
 #include <QPainter>
 #include <QPixmap>
 #include <QSvgGenerator>
@@ -57,7 +57,7 @@ void askAndExport(QWidget* parent, const QString& title, const QString& suggeste
                                                       "PNG (*.png);;SVG (*.svg);;CSV (*.csv)");
     if (path.isEmpty()) return;
     const bool ok = path.endsWith(".csv", Qt::CaseInsensitive) ? csv(path) : image(path);
-    if (!ok) QMessageBox::warning(parent, "Export failed", "Could not write " + path);
+    if (!ok) warn(parent, "Export failed", "Could not write " + path);
 }
 
 }  // namespace samuel::app

@@ -1,5 +1,6 @@
 /// The learner comparison window: Figure-2 curves of run directories on one chart.
 #include "app/studio/compare_learners_window.h"
+#include "app/studio/notice.h"
 
 #include <QChart>
 #include <QChartView>
@@ -14,7 +15,6 @@
 #include <QLineSeries>
 #include <QListWidget>
 #include <QLogValueAxis>
-#include <QMessageBox>
 #include <QPushButton>
 #include <QScatterSeries>
 #include <QVBoxLayout>
@@ -240,7 +240,7 @@ void CompareLearnersWindow::chooseRuns() {
     const QString dir = QFileDialog::getExistingDirectory(this, "Add a run directory");
     if (dir.isEmpty()) return;
     QString error;
-    if (!addRun(dir, &error)) QMessageBox::warning(this, "Cannot add the run", error);
+    if (!addRun(dir, &error)) warn(this, "Cannot add the run", error);
 }
 
 void CompareLearnersWindow::chooseExport() {

@@ -22,6 +22,9 @@ struct GenerationUpdate {
     std::vector<core::LedgerRow> operatorTotals;  ///< the operator ledger summed over the run
     std::vector<core::LineageEntry> lineage;      ///< the champion's ancestors, oldest first
     std::vector<core::StrengthRow> strengths;     ///< the strength check, one row a generation
+    /// The controller's session that sent it (LearnerController::session()): a report that
+    /// arrives after its run was stopped still names the run it belongs to.
+    int session = 0;
 };
 
 /// What a resumed run is, sent once by the worker after it has read the checkpoint (on its

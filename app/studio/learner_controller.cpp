@@ -252,23 +252,34 @@ void LearnerController::setState(State s) {
 void LearnerController::launch(std::unique_ptr<LearnerWorker> worker) {
     stop();
     worker_ = std::move(worker);
+    // Reports already on their way when the run was stopped still arrive (queued events
+    // outlive their sender): they are told for what they are, and never move the state of a
+    // later session.
+    const int id = ++session_;
+    auto current = [this, id] { return id == session_ && worker_; };
     connect(worker_.get(), &LearnerWorker::generationFinished, this,
-            [this](const GenerationUpdate& u) {
-                if (state_ == State::Paused) setState(State::Running);
+            [this, id, current](GenerationUpdate u) {
+                u.session = id;
+                if (current() && state_ == State::Paused) setState(State::Running);
                 emit generationFinished(u);
             });
-    connect(worker_.get(), &LearnerWorker::pausedChanged, this,
-            [this](bool p) { setState(p ? State::Paused : State::Running); });
-    connect(worker_.get(), &LearnerWorker::failed, this, [this](const QString& m) {
-        setState(State::Idle);
+    connect(worker_.get(), &LearnerWorker::pausedChanged, this, [this, current](bool p) {
+        if (current()) setState(p ? State::Paused : State::Running);
+    });
+    connect(worker_.get(), &LearnerWorker::failed, this, [this, current](const QString& m) {
+        if (current()) setState(State::Idle);
         emit failed(m);
     });
-    connect(worker_.get(), &LearnerWorker::completed, this, [this](const QString& line) {
+    connect(worker_.get(), &LearnerWorker::completed, this, [this, id](const QString& line) {
+        // Finished on disk even when a stop came just after: the run is finished.
+        if (id != session_) return;
         setState(State::Finished);
         emit runFinished(line);
     });
     connect(worker_.get(), &LearnerWorker::intervened, this, &LearnerController::intervened);
-    connect(worker_.get(), &LearnerWorker::resumed, this, &LearnerController::resumed);
+    connect(worker_.get(), &LearnerWorker::resumed, this, [this, current](const ResumedRun& r) {
+        if (current()) emit resumed(r);
+    });
     if (threads_) worker_->setThreads(threads_);
     worker_->setPaced(paced_);
     if (startPaused_) worker_->setPaused(true);  // it reports Paused before generation 0

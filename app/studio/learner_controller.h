@@ -65,8 +65,13 @@ public:
     QString runDirectory() const { return runDir_; }
     /// True while a worker thread exists (it is gone after stop() or the end of a run).
     bool hasWorker() const;
+    /// The run last started or resumed: each start and resume is a new session, and every
+    /// generation report carries the session that sent it.
+    int session() const { return session_; }
 
 signals:
+    /// A generation's report. One may arrive after stop() (it was on its way): its
+    /// generation is in the run's files, and its `session` says which run it belongs to.
     void generationFinished(const samuel::app::GenerationUpdate& update);
     void stateChanged(samuel::app::LearnerController::State state);
     void failed(const QString& message);
@@ -87,6 +92,7 @@ private:
     bool paced_ = false;
     QString runDir_;
     int threads_ = 0;
+    int session_ = 0;
 };
 
 }  // namespace samuel::app

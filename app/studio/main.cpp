@@ -17,6 +17,7 @@
 
 #include "app/studio/learning_curve_chart.h"
 #include "app/studio/main_window.h"
+#include "app/studio/notice.h"
 #include "app/studio/own_windows.h"
 #include "app/studio/rule_editor_window.h"
 #include "app/studio/test_drive_panel.h"
@@ -127,6 +128,8 @@ int main(int argc, char** argv) {
         return 2;
     }
 
+    // Nobody is there to close a dialog: problems go to stderr with exit status 1.
+    samuel::app::setScripted(cli.isSet(exitWhenDone) || cli.isSet(shot));
     samuel::app::MainWindow w;
     if (cli.isSet(threads))
         w.controller()->setThreads(cli.value(threads).toInt());  // else the saved setting

@@ -1,5 +1,6 @@
 // The main window: its parts, their wiring, and closing.
 #include "app/studio/main_window.h"
+#include "app/studio/notice.h"
 
 #include <QAction>
 #include <QApplication>
@@ -16,7 +17,6 @@
 #include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
-#include <QMessageBox>
 #include <QProgressBar>
 #include <QScreen>
 #include <QSettings>
@@ -64,26 +64,18 @@ MainWindow::MainWindow(QWidget* parent)
     connect(controller_, &LearnerController::generationFinished, this, &MainWindow::onGeneration);
     connect(player_, &EpisodePlayer::episodeEnded, controller_, &LearnerController::episodeShown);
     connect(controller_, &LearnerController::resumed, this, &MainWindow::onResumed);
-    connect(controller_, &LearnerController::stateChanged, this, [this] {
-        // A run that ends (stopped, finished, failed) stays on show as a past run.
-        const bool active = controller_->isActive();
-        if (wasActive_ && !active) {
-            pastRun_ = true;
-            pastFinished_ = controller_->state() == LearnerController::State::Finished;
-        }
-        if (active) failed_ = false;
-        wasActive_ = active;
-        updateActions();
-        showEndedState();
-        updateDeployable();  // its file is named once the run's files are complete
-        composer_->setEditable(!controller_->isActive());
-        player_->setAutoPlay(controller_->isActive());
-    });
+    // The controller's states fold into the run on show; the window draws only that.
+    connect(controller_, &LearnerController::stateChanged, this,
+            [this](LearnerController::State s) {
+                using S = LearnerController::State;
+                if (s == S::Paused) setRunState(runstate::paused(run_));
+                if (s == S::Running) setRunState(runstate::running(run_));
+                if (s == S::Idle) setRunState(runstate::stopped(run_));
+                if (s == S::Finished) setRunState(runstate::finished(run_));
+            });
     connect(controller_, &LearnerController::failed, this, [this](const QString& m) {
-        failed_ = true;
-        showEndedState();
-        updateActions();
-        QMessageBox::critical(this, "Run failed", m);
+        setRunState(runstate::failed(run_));
+        critical(this, "Run failed", m);
     });
     connect(controller_, &LearnerController::runFinished, this, [this](const QString& line) {
         // The run directory is the link beside the progress bar.
@@ -131,7 +123,7 @@ MainWindow::MainWindow(QWidget* parent)
     chart_->setTransferShown(transfer->isChecked());
     rebuildRecentMenu();
     if (!openExperiment(paperExperimentPath(), true)) setExperiment(core::Experiment{}, {});
-    updateActions();
+    render();
 }
 
 MainWindow::~MainWindow() {

@@ -9,6 +9,7 @@
 
 #include "app/studio/background_thread.h"
 #include "app/studio/learner_controller.h"
+#include "app/studio/run_state.h"
 #include "app/studio/watch_target.h"
 #include "core/learn/experiment.h"
 
@@ -54,8 +55,15 @@ public:
     /// (Run → Continue this run), when it is not finished.
     /// `quiet`: no message box when it cannot be read (runOpenFailed() says why).
     bool openRun(const QString& dir, bool thenContinue = false, bool quiet = false);
-    /// True while a past run (opened, stopped or finished) is on show and nothing runs.
-    bool showingPastRun() const { return pastRun_ && !controller_->isActive(); }
+    /// True while a past run (opened, stopped, failed or finished) is on show and nothing runs.
+    bool showingPastRun() const;
+    /// Where the run on show stands: everything the window says of the run is drawn from it.
+    const RunState& runState() const { return run_; }
+    /// Run → Pause, Resume, Step one generation, Stop.
+    void pauseRun();
+    void resumePausedRun();
+    void stepRun();
+    void stopRun();
     /// Shows the champion, the best of the last generation, the population row chosen or a
     /// baseline in the room view.
     void watch(const WatchTarget& what);
@@ -136,14 +144,18 @@ private:
     void buildActions();
     void buildLayout();
     void setExperiment(const core::Experiment& e, const QString& path);
-    void updateActions();
+    // Draws the run's state in the status bar, the actions, the title and the robot panel:
+    // the one place that writes them.
+    void render();
+    // The new run state, drawn.
+    void setRunState(const RunState& s);
+    // The experiment's first seed in the room view (before a run has a champion).
+    void showFirstSeed();
     void onGeneration(const GenerationUpdate& u);
     // What a generation's news changes beside the chart: population, instruments, the
     // champion (the robot panel's, the room view's).
     void showGeneration(const GenerationUpdate& u);
     void showPastRun(const PastRun& p, bool thenContinue);
-    // The status bar's state once nothing runs: stopped, finished or failed, honestly.
-    void showEndedState();
     // The robot panel's rule set to deploy: the champion on show, or nothing.
     void updateDeployable();
     std::optional<Deployable> deployableChampion() const;
@@ -199,16 +211,13 @@ private:
     QLabel* runLink_ = nullptr;     // the run directory, a link that opens it
     BackgroundThread baselineJob_;  // measures the experiment's baselines for the chart
     BackgroundThread openJob_;      // reads a past run's files
-    bool pastRun_ = false;          // the run on show is not running (opened, stopped, ended)
-    bool pastFinished_ = false;     // … and it has run all its generations
-    bool wasActive_ = false;        // the controller was running or paused
-    bool failed_ = false;           // the last run ended with an error
+    RunState run_;                  // the run on show; render() draws it
+    int runSession_ = -1;           // the controller's session of the run on show (-1: none)
     QAction* openRunAct_ = nullptr;
     bool quietOpen_ = false;
     QAction* continueAct_ = nullptr;
     QString runDir_;
     bool watchingBaseline_ = false;
-    int firstGeneration_ = 0;  // of this session's updates, for the time-left estimate
 };
 
 }  // namespace samuel::app

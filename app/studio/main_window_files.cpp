@@ -1,5 +1,6 @@
 // The main window's files: experiments, rule sets, seeds, exports, and where dialogs start.
 #include "app/studio/main_window.h"
+#include "app/studio/notice.h"
 
 #include <QAction>
 #include <QApplication>
@@ -16,7 +17,6 @@
 #include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
-#include <QMessageBox>
 #include <QPainter>
 #include <QProgressBar>
 #include <QScreen>
@@ -91,7 +91,7 @@ bool MainWindow::saveRuleSetAs(const core::RuleSet& rs, const QString& name, con
                                                    experiment_.name + "'\n" +
                                                    core::printRuleSet(rs));
     } catch (const std::exception& e) {
-        QMessageBox::warning(this, "Save rule set", QString::fromUtf8(e.what()));
+        warn(this, "Save rule set", QString::fromUtf8(e.what()));
         return false;
     }
     statusBar()->showMessage("Saved " + p, 5000);
@@ -144,15 +144,13 @@ bool MainWindow::openExperiment(const QString& path, bool quiet) {
         setExperiment(e, path);
         addRecent(path);
         if (!seedProblems_.isEmpty() && !quiet)
-            QMessageBox::warning(
-                this, "Seed rule sets with errors",
-                QString("The experiment opened, but its seed rule sets have errors; Start stays "
-                        "off until they are fixed (File → Open rule set in the editor):\n\n%1")
-                    .arg(seedProblems_.mid(0, 12).join("\n")));
+            warn(this, "Seed rule sets with errors",
+                 QString("The experiment opened, but its seed rule sets have errors; Start stays "
+                         "off until they are fixed (File → Open rule set in the editor):\n\n%1")
+                     .arg(seedProblems_.mid(0, 12).join("\n")));
         return true;
     } catch (const std::exception& ex) {
-        if (!quiet)
-            QMessageBox::warning(this, "Cannot open experiment", QString::fromStdString(ex.what()));
+        if (!quiet) warn(this, "Cannot open experiment", QString::fromStdString(ex.what()));
         return false;
     }
 }
@@ -167,8 +165,6 @@ void MainWindow::setExperiment(const core::Experiment& e, const QString& path) {
         for (const core::Diagnostic& d : r.diagnostics)
             if (!d.warning) seedProblems_ << QString::fromStdString(d.format(f));
     }
-    statusBar()->clearMessage();
-    generationLabel_->setText("Ready");
     experimentLabel_->setText(
         QString("Experiment <b>%1</b> — population %2, %3 trials, %4 generations, master seed %5%6")
             .arg(QString::fromStdString(e.name))
@@ -182,8 +178,6 @@ void MainWindow::setExperiment(const core::Experiment& e, const QString& path) {
                                "sets</b></span>")
                            .arg(seedProblems_.size())));
     experimentLabel_->setToolTip(seedProblems_.join("\n"));
-    // Qt appends the application's display name ("… — Samuel Studio") itself.
-    setWindowTitle(QString::fromStdString(e.name) + "[*]");
     setWindowModified(false);
     chart_->setCurve({}, e.ga.generations);
     chart_->setExpectation(findExpectation(e));
@@ -201,27 +195,32 @@ void MainWindow::setExperiment(const core::Experiment& e, const QString& path) {
     population_->setPopulation({}, 0);
     instruments_->clear();
     haveUpdate_ = false;
-    updateDeployable();  // nothing until this experiment has a champion
     watchingBaseline_ = false;
-    player_->setWatchChoice(WatchTarget{});  // the seed on show until the champion exists
     player_->setExperiment(e);
-    // Show the best seed straight away, so the room is never empty.
-    if (!e.seedFiles.empty()) {
-        try {
-            player_->watch(
-                core::loadRuleSet(e.seedFiles.front()),
-                "Seed: " + QFileInfo(QString::fromStdString(e.seedFiles.front())).fileName(), 0);
-        } catch (const std::exception&) {
-        }
+    showFirstSeed();
+    // A new experiment starts clean: nothing of the previous run stays in the status bar
+    // (a live run, whose experiment this is, stays where it is).
+    if (!isLive(run_)) {
+        showRunDir({});
+        runSession_ = -1;
+        RunState idle;
+        idle.generations = e.ga.generations;
+        run_ = idle;
     }
-    progress_->setRange(0, e.ga.generations + 1);
-    progress_->setValue(0);
-    // A new experiment starts clean: nothing of the previous run stays in the status bar.
-    showRunDir({});
-    timeLabel_->clear();
     statusBar()->clearMessage();
-    updateActions();
-    if (!controller_->isActive()) generationLabel_->setText("Ready");
+    render();
+}
+
+void MainWindow::showFirstSeed() {
+    player_->setWatchChoice(WatchTarget{});  // the seed on show until the champion exists
+    // The best seed straight away, so the room is never empty.
+    if (experiment_.seedFiles.empty()) return;
+    const QString file = QString::fromStdString(experiment_.seedFiles.front());
+    try {
+        player_->watch(core::loadRuleSet(file.toStdString()), "Seed: " + QFileInfo(file).fileName(),
+                       0);
+    } catch (const std::exception&) {
+    }
 }
 
 QString MainWindow::experimentFileName(const QString& chosen) {
@@ -264,7 +263,7 @@ void MainWindow::saveExperimentAs() {
         setWindowModified(false);
         addRecent(p);
     } catch (const std::exception& e) {
-        QMessageBox::warning(this, "Cannot save", QString::fromStdString(e.what()));
+        warn(this, "Cannot save", QString::fromStdString(e.what()));
     }
 }
 
@@ -304,7 +303,7 @@ void MainWindow::exportChart() {
     settings.setValue("export/size", size.size());
     settings.setValue("export/scale", size.scale());
     if (!chart_->exportImage(p, size.size(), size.scale()))
-        QMessageBox::warning(this, "Export failed", "Cannot write " + p);
+        warn(this, "Export failed", "Cannot write " + p);
 }
 
 void MainWindow::exportCsv() {
@@ -312,8 +311,7 @@ void MainWindow::exportCsv() {
         this, "Export curve", dialogDir("exports", exportFallbackDir()) + "/curve.csv",
         "CSV (*.csv)");
     if (!p.isEmpty()) rememberDialogDir("exports", p);
-    if (!p.isEmpty() && !chart_->exportCsv(p))
-        QMessageBox::warning(this, "Export failed", "Cannot write " + p);
+    if (!p.isEmpty() && !chart_->exportCsv(p)) warn(this, "Export failed", "Cannot write " + p);
 }
 
 }  // namespace samuel::app

@@ -174,14 +174,18 @@ void MainWindow::buildActions() {
         QSettings().setValue("run/threads", n);
     });
     run->addSeparator();
-    pauseAct_ =
-        run->addAction("&Pause", QKeySequence(Qt::Key_F6), controller_, &LearnerController::pause);
-    resumeAct_ = run->addAction("&Resume", QKeySequence(Qt::Key_F7), controller_,
-                                &LearnerController::resume);
-    stepAct_ = run->addAction("Step one &generation", QKeySequence(Qt::Key_F8), controller_,
-                              &LearnerController::stepOne);
-    stopAct_ = run->addAction("S&top", QKeySequence(Qt::SHIFT | Qt::Key_F5), controller_,
-                              &LearnerController::stop);
+    pauseAct_ = run->addAction("&Pause", QKeySequence(Qt::Key_F6), this, &MainWindow::pauseRun);
+    resumeAct_ =
+        run->addAction("&Resume", QKeySequence(Qt::Key_F7), this, &MainWindow::resumePausedRun);
+    stepAct_ = run->addAction("Step one &generation", QKeySequence(Qt::Key_F8), this,
+                              &MainWindow::stepRun);
+    stopAct_ =
+        run->addAction("S&top", QKeySequence(Qt::SHIFT | Qt::Key_F5), this, &MainWindow::stopRun);
+    startAct_->setObjectName("startAction");
+    pauseAct_->setObjectName("pauseAction");
+    resumeAct_->setObjectName("resumeAction");
+    stepAct_->setObjectName("stepAction");
+    stopAct_->setObjectName("stopAction");
     run->addSeparator();
     QAction* measureTransfer =
         run->addAction("Measure &transfer…", QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_T), this,
@@ -192,7 +196,7 @@ void MainWindow::buildActions() {
         "trials under several profiles: paper against reality, paired");
     run->addSeparator();
     continueAct_ = run->addAction("&Continue this run", this, [this] {
-        if (showingPastRun() && !pastFinished_) resumeRun(runDir_);
+        if (runActions(run_, true).continueRun) resumeRun(run_.runDir);
     });
     continueAct_->setObjectName("continueRunAction");
     continueAct_->setToolTip(

@@ -1,5 +1,6 @@
 // The main window's runs: start, resume, generations as they arrive, what the room view watches.
 #include "app/studio/main_window.h"
+#include "app/studio/notice.h"
 
 #include <QAction>
 #include <QApplication>
@@ -16,7 +17,6 @@
 #include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
-#include <QMessageBox>
 #include <QProgressBar>
 #include <QScreen>
 #include <QSettings>
@@ -52,22 +52,20 @@
 
 namespace samuel::app {
 
-namespace {
-QString clock(double s) {
-    const int t = int(s + 0.5);
-    return t >= 3600 ? QString("%1:%2:%3")
-                           .arg(t / 3600)
-                           .arg(t / 60 % 60, 2, 10, QChar('0'))
-                           .arg(t % 60, 2, 10, QChar('0'))
-                     : QString("%1:%2").arg(t / 60).arg(t % 60, 2, 10, QChar('0'));
+bool MainWindow::showingPastRun() const {
+    using P = RunState::Phase;
+    return run_.phase == P::Stopped || run_.phase == P::Finished || run_.phase == P::Failed;
 }
-}  // namespace
+
+void MainWindow::setRunState(const RunState& s) {
+    run_ = s;
+    render();
+}
 
 bool MainWindow::startRun(const QString& outDir) {
     if (!seedProblems_.isEmpty()) {
-        QMessageBox::warning(
-            this, "Cannot start the run",
-            "The seed rule sets have errors:\n\n" + seedProblems_.mid(0, 12).join("\n"));
+        warn(this, "Cannot start the run",
+             "The seed rule sets have errors:\n\n" + seedProblems_.mid(0, 12).join("\n"));
         return false;
     }
     const QString dir = outDir.isEmpty()
@@ -75,31 +73,38 @@ bool MainWindow::startRun(const QString& outDir) {
                                   "-" + QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss")
                             : outDir;
     QString error;
-    chart_->setCurve({}, experiment_.ga.generations);
-    chart_->setInterventions({});
-    // Nothing of a run on show before stays: no population, no champion to deploy.
-    haveUpdate_ = false;
-    pastRun_ = pastFinished_ = failed_ = false;
-    population_->setPopulation({}, 0);
-    instruments_->clear();
-    updateDeployable();
     if (!controller_->start(experiment_, dir, &error)) {
-        QMessageBox::warning(this, "Cannot start the run", error);
+        warn(this, "Cannot start the run", error);
         return false;
     }
+    // A new run: nothing of a run on show before stays (no population, no champion to
+    // deploy, no curve), and the room shows the seed until the run has a champion.
+    runSession_ = controller_->session();
+    chart_->setCurve({}, experiment_.ga.generations);
+    chart_->setInterventions({});
+    haveUpdate_ = false;
+    population_->setPopulation({}, 0);
+    instruments_->clear();
+    if (!watchingBaseline_) showFirstSeed();
     showRunDir(dir);
-    statusBar()->showMessage("Running into " + dir, 5000);
+    setRunState(runstate::started(dir, experiment_.ga.generations));
+    statusBar()->showMessage(
+        QString("A new run of '%1' into %2").arg(QString::fromStdString(experiment_.name), dir),
+        8000);
     return true;
 }
 
 bool MainWindow::openRun(const QString& dir, bool thenContinue, bool quiet) {
     quietOpen_ = quiet;
-    if (controller_->isActive()) {
+    if (isLive(run_)) {
         statusBar()->showMessage("Stop the run first: one run is on show at a time", 6000);
         return false;
     }
-    generationLabel_->setText("Reading the run…");
-    openJob_.start([this, dir, thenContinue](const std::atomic<bool>& cancel) {
+    const RunState before = run_;
+    RunState opening = run_;
+    opening.phase = RunState::Phase::Opening;
+    setRunState(opening);
+    openJob_.start([this, dir, thenContinue, before](const std::atomic<bool>& cancel) {
         std::optional<PastRun> p;
         QString error;
         try {
@@ -110,11 +115,11 @@ bool MainWindow::openRun(const QString& dir, bool thenContinue, bool quiet) {
         if (cancel) return;
         QMetaObject::invokeMethod(
             this,
-            [this, p = std::move(p), error, thenContinue] {
+            [this, p = std::move(p), error, thenContinue, before] {
                 if (p) return showPastRun(*p, thenContinue);
-                generationLabel_->setText("Ready");
+                setRunState(before);  // what was on show stays
                 emit runOpenFailed(error);
-                if (!quietOpen_) QMessageBox::warning(this, "Cannot open the run", error);
+                if (!quietOpen_) warn(this, "Cannot open the run", error);
             },
             Qt::QueuedConnection);
     });
@@ -122,7 +127,7 @@ bool MainWindow::openRun(const QString& dir, bool thenContinue, bool quiet) {
 }
 
 void MainWindow::showPastRun(const PastRun& p, bool thenContinue) {
-    if (controller_->isActive()) return;  // a run started while the files were read
+    if (isLive(run_) && run_.phase != RunState::Phase::Opening) return;  // a run started
     setExperiment(p.run.experiment, {});
     chart_->setCurve(p.run.curve, p.run.experiment.ga.generations);
     chart_->setInterventions(p.run.interventionGenerations);
@@ -132,94 +137,93 @@ void MainWindow::showPastRun(const PastRun& p, bool thenContinue) {
         showGeneration(last_);
         watch(WatchTarget{});  // the champion, as a live run would show it
     }
-    pastRun_ = true;
-    pastFinished_ = p.run.finished;
-    failed_ = false;
-    progress_->setRange(0, p.run.experiment.ga.generations + 1);
-    progress_->setValue(p.run.generation);
     showRunDir(p.dir);
-    updateDeployable();  // now that the run on show is this one, with its files
-    showEndedState();
-    timeLabel_->setText(
-        p.run.elapsedSeconds > 0 ? QString("ran %1").arg(clock(p.run.elapsedSeconds)) : QString());
+    setRunState(runstate::opened(p.dir, p.run.generation - 1, p.run.experiment.ga.generations,
+                                 p.run.finished, p.run.elapsedSeconds,
+                                 p.last ? p.last->champion.generation : -1));
     statusBar()->showMessage(
         p.championLine.isEmpty()
             ? QString("Opened %1 read-only%2")
                   .arg(p.dir, p.run.finished ? "" : ": Run → Continue this run goes on with it")
             : "Read-only: " + p.championLine,
         0);
-    updateActions();
     emit runShown(p.dir);
     if (thenContinue && !p.run.finished) resumeRun(p.dir);
-}
-
-void MainWindow::showEndedState() {
-    if (controller_->isActive() || !haveUpdate_) return;
-    const int g = last_.record.generation, of = last_.generations;
-    QString text;
-    if (failed_)
-        text = QString("Failed after generation %1 / %2").arg(g).arg(of);
-    else if (pastFinished_)
-        text = QString("Finished: %1 generations").arg(of);
-    else
-        text = QString("Stopped at generation %1 / %2").arg(g).arg(of);
-    generationLabel_->setText(text);
-    // No estimate of a time left: nothing runs.
-    if (timeLabel_->text().contains("left"))
-        timeLabel_->setText(QString("ran %1").arg(clock(last_.elapsedSeconds)));
 }
 
 bool MainWindow::resumeRun(const QString& dir) {
     // The worker reads the checkpoint (a long run's is large) and reports back: onResumed.
     QString error;
     if (!controller_->resumeFrom(dir, &error)) {
-        QMessageBox::warning(this, "Cannot resume", error);
+        warn(this, "Cannot resume", error);
         return false;
     }
-    generationLabel_->setText("Reading the checkpoint…");
+    runSession_ = controller_->session();
+    // What is on show stays when it is this run (Continue this run); else nothing of
+    // another run does.
+    if (run_.runDir != dir) {
+        haveUpdate_ = false;
+        population_->setPopulation({}, 0);
+        instruments_->clear();
+        run_ = RunState{};
+        run_.generations = experiment_.ga.generations;
+    }
+    showRunDir(dir);
+    setRunState(runstate::continuing(run_, dir));
     return true;
 }
 
 void MainWindow::onResumed(const ResumedRun& r) {
-    const QString dir = controller_->runDirectory();
-    setExperiment(r.experiment, {});
+    if (!haveUpdate_) {
+        // Nothing of this run is on show yet: its experiment and curve.
+        const RunState s = run_;
+        setExperiment(r.experiment, {});
+        run_ = s;
+        showRunDir(controller_->runDirectory());
+    }
     chart_->setCurve(r.curve, r.experiment.ga.generations);
     chart_->setInterventions(r.interventionGenerations);
-    // A finished (or half-done) run shows how far it got.
-    progress_->setValue(r.generation);
-    generationLabel_->setText(r.finished ? "Finished"
-                                         : QString("Resumed at generation %1").arg(r.generation));
-    showRunDir(dir);
+    setRunState(runstate::resumed(run_, r));
+}
+
+void MainWindow::pauseRun() {
+    controller_->pause();
+    setRunState(runstate::pauseAsked(run_));
+}
+
+void MainWindow::resumePausedRun() {
+    controller_->resume();  // stateChanged(Running) folds in
+}
+
+void MainWindow::stepRun() {
+    controller_->stepOne();
+}
+
+void MainWindow::stopRun() {
+    controller_->stop();  // waits for the worker; stateChanged(Idle) folds in
+    setRunState(runstate::stopped(run_));
 }
 
 void MainWindow::showGeneration(const GenerationUpdate& u) {
     population_->setPopulation(u.population, u.record.generation);
     instruments_->setUpdate(u);
-    updateDeployable();
 }
 
 void MainWindow::onGeneration(const GenerationUpdate& u) {
-    const bool first = !haveUpdate_ || pastRun_;
+    // A report of a run no longer on show (another experiment or run was opened since).
+    if (u.session != runSession_) return;
+    const bool first = !haveUpdate_;
     last_ = u;
     haveUpdate_ = true;
-    pastRun_ = false;  // it runs
     chart_->addRecord(u.record, u.generations);
     showGeneration(u);
-    if (u.champion.generation >= 0 && u.champion.generation != lastDeployedChampion_) {
+    // After a stop this folds the last generation in: "Stopped at generation N".
+    setRunState(runstate::generationDone(run_, u));
+    if (isLive(run_) && u.champion.generation >= 0 &&
+        u.champion.generation != lastDeployedChampion_) {
         lastDeployedChampion_ = u.champion.generation;
         if (const auto d = deployableChampion()) robot_->championChanged(*d);
     }
-    generationLabel_->setText(
-        QString("Generation %1 / %2").arg(u.record.generation).arg(u.generations));
-    progress_->setRange(0, u.generations + 1);
-    progress_->setValue(u.record.generation + 1);
-    if (first) firstGeneration_ = u.record.generation;
-    // This session's pace (waits for the watched episode included, pauses not) times what
-    // is left.
-    const int done = u.record.generation - firstGeneration_ + 1;
-    const double left = u.sessionSeconds / done * (u.generations - u.record.generation);
-    timeLabel_->setText(
-        QString("elapsed %1, about %2 left").arg(clock(u.elapsedSeconds), clock(left)));
     // Follow the champion when it changes, unless the user is watching a chosen member;
     // an unchanged champion keeps playing where it is.
     if (!watchingBaseline_ &&
@@ -282,8 +286,7 @@ bool MainWindow::watchPolicyFile(const QString& path, bool quiet) {
                                  .arg(QString::fromUtf8(core::policyInputsName(p.inputs).data())));
         return true;
     } catch (const std::exception& e) {
-        if (!quiet)
-            QMessageBox::warning(this, "Cannot watch the policy", QString::fromStdString(e.what()));
+        if (!quiet) warn(this, "Cannot watch the policy", QString::fromStdString(e.what()));
         return false;
     }
 }
@@ -300,37 +303,36 @@ CompareLearnersWindow* MainWindow::compareLearners(const QStringList& dirs) {
     }
     compare_->show();
     compare_->raise();
-    if (!problems.isEmpty())
-        QMessageBox::warning(compare_, "Some runs could not be read", problems.join("\n"));
+    if (!problems.isEmpty()) warn(compare_, "Some runs could not be read", problems.join("\n"));
     return compare_;
 }
 
-void MainWindow::updateActions() {
-    using S = LearnerController::State;
-    const S s = controller_->state();
-    const bool active = controller_->isActive();
-    startAct_->setEnabled(!active && seedProblems_.isEmpty());
-    pauseAct_->setEnabled(s == S::Running);
-    resumeAct_->setEnabled(s == S::Paused);
-    stepAct_->setEnabled(s == S::Paused);
-    stopAct_->setEnabled(active);
-    for (QAction* a : {newAct_, openAct_, settingsAct_, seedsAct_, resumeDirAct_, openRunAct_})
-        a->setEnabled(!active);
-    continueAct_->setEnabled(!active && pastRun_ && !pastFinished_ && !runDir_.isEmpty());
-    recentMenu_->setEnabled(!active);
-    static const char* names[] = {"Ready", "Running", "Paused", "Finished"};
-    if (s == S::Paused)
-        generationLabel_->setText(haveUpdate_ ? QString("Paused after generation %1 / %2")
-                                                    .arg(last_.record.generation)
-                                                    .arg(last_.generations)
-                                              : QString("Paused before generation 0"));
-    else if (!haveUpdate_)
-        generationLabel_->setText(names[int(s)]);
+void MainWindow::render() {
+    const RunState& s = run_;
+    generationLabel_->setText(statusText(s));
+    timeLabel_->setText(timeText(s));
+    progress_->setRange(0, s.generations + 1);
+    progress_->setValue(progressValue(s));
+    const RunActions a = runActions(s, seedProblems_.isEmpty());
+    startAct_->setEnabled(a.start);
+    pauseAct_->setEnabled(a.pause);
+    resumeAct_->setEnabled(a.resume);
+    stepAct_->setEnabled(a.step);
+    stopAct_->setEnabled(a.stop);
+    continueAct_->setEnabled(a.continueRun);
+    for (QAction* x : {newAct_, openAct_, settingsAct_, seedsAct_, resumeDirAct_, openRunAct_})
+        x->setEnabled(a.files);
+    recentMenu_->setEnabled(a.files);
+    composer_->setEditable(a.files);
+    player_->setAutoPlay(isLive(s));
+    // Qt appends the application's display name ("… — Samuel Studio") itself.
+    setWindowTitle(titleText(s, QString::fromStdString(experiment_.name)) + "[*]");
     static const QString pausedText = "Paused between generations";
-    if (s == S::Paused)
+    if (s.phase == RunState::Phase::Paused)
         statusBar()->showMessage(pausedText, 0);
-    else if (s == S::Running || statusBar()->currentMessage() == pausedText)
+    else if (statusBar()->currentMessage() == pausedText)
         statusBar()->clearMessage();  // after Stop the pause is over too
+    updateDeployable();
 }
 
 QString MainWindow::defaultRunDir() const {

@@ -1,8 +1,8 @@
 // The main window's way to a sweep: File -> Open sweep... and --sweep DIR.
 #include <QFileDialog>
-#include <QMessageBox>
 
 #include "app/studio/main_window.h"
+#include "app/studio/notice.h"
 #include "app/studio/sweep_window.h"
 
 namespace samuel::app {
@@ -22,7 +22,7 @@ SweepWindow* MainWindow::openSweep(const QString& dir, QString* error) {
         if (error)
             *error = why;
         else
-            QMessageBox::warning(this, "Cannot open the sweep", why);
+            warn(this, "Cannot open the sweep", why);
         return nullptr;
     }
     sweep_->show();

@@ -1,5 +1,6 @@
 // The rule-set editor window: one file, its text view and the File actions.
 #include "app/studio/rule_editor_window.h"
+#include "app/studio/notice.h"
 
 #include <QCloseEvent>
 #include <QDockWidget>
@@ -202,8 +203,7 @@ bool RuleEditorWindow::openFile(const QString& path, bool quiet) {
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly | QIODevice::Text)) {
         if (!quiet)
-            QMessageBox::warning(this, "Open rule set",
-                                 QString("%1: cannot read: %2").arg(path, f.errorString()));
+            warn(this, "Open rule set", QString("%1: cannot read: %2").arg(path, f.errorString()));
         return false;
     }
     path_ = path;
@@ -280,8 +280,7 @@ bool RuleEditorWindow::saveTo(const QString& path) {
     QSaveFile f(path);
     if (!f.open(QIODevice::WriteOnly | QIODevice::Text) || f.write(editor_->text().toUtf8()) < 0 ||
         !f.commit()) {
-        QMessageBox::warning(this, "Save rule set",
-                             QString("%1: cannot write: %2").arg(path, f.errorString()));
+        warn(this, "Save rule set", QString("%1: cannot write: %2").arg(path, f.errorString()));
         return false;
     }
     path_ = path;

@@ -1,5 +1,6 @@
 // The transfer view: a subject on the same trials under several profiles, paired.
 #include "app/studio/transfer_window.h"
+#include "app/studio/notice.h"
 
 #include <QChartView>
 #include <QFileDialog>
@@ -10,7 +11,6 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QMenu>
-#include <QMessageBox>
 #include <QPointer>
 #include <QProgressBar>
 #include <QPushButton>
@@ -206,7 +206,7 @@ void TransferWindow::chooseSubject() {
         try {
             setRules(core::loadRuleSet(p.toStdString()), experiment_, QFileInfo(p).fileName());
         } catch (const std::exception& e) {
-            QMessageBox::warning(this, "Cannot read the rule set", e.what());
+            warn(this, "Cannot read the rule set", e.what());
         }
     });
     menu.addAction("Reference policy…", this, [this] {
@@ -217,7 +217,7 @@ void TransferWindow::chooseSubject() {
         try {
             setPolicy(core::loadPolicy(p.toStdString()), experiment_, QFileInfo(p).fileName());
         } catch (const std::exception& e) {
-            QMessageBox::warning(this, "Cannot read the policy", e.what());
+            warn(this, "Cannot read the policy", e.what());
         }
     });
     QMenu* baselines = menu.addMenu("Hand-coded controller");
@@ -271,8 +271,7 @@ void TransferWindow::addProfileFile() {
         "Profiles (*.json)");
     if (p.isEmpty()) return;
     QString why;
-    if (!setProfiles(profiles() << p, &why))
-        QMessageBox::warning(this, "Cannot add the profile", why);
+    if (!setProfiles(profiles() << p, &why)) warn(this, "Cannot add the profile", why);
 }
 
 void TransferWindow::setTrials(int trials, std::uint64_t seed) {

@@ -22,3 +22,11 @@ target_compile_definitions(test_studio_truth PRIVATE
                            SAMUEL_STUDIO_BIN="$<TARGET_FILE:samuel-studio>")
 add_dependencies(test_studio_truth samuel-studio)
 set_tests_properties(test_studio_truth PROPERTIES TIMEOUT 400)
+samuel_add_test(test_run_state test_run_state.cpp samuel_app)
+samuel_add_test(test_studio_run_state test_studio_run_state.cpp samuel_app)
+target_compile_definitions(test_studio_run_state PRIVATE
+                           SAMUEL_STUDIO_BIN="$<TARGET_FILE:samuel-studio>")
+add_dependencies(test_studio_run_state samuel-studio)
+set_tests_properties(test_studio_run_state PROPERTIES TIMEOUT 400)
+samuel_add_test(test_studio_run_sequences test_studio_run_sequences.cpp samuel_app)
+set_tests_properties(test_studio_run_sequences PROPERTIES TIMEOUT 400)

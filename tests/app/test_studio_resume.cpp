@@ -40,7 +40,7 @@ private slots:
         QVERIFY(progress);
         QCOMPARE(progress->value(), progress->maximum());
         QTRY_COMPARE_WITH_TIMEOUT(w.findChild<QLabel*>("generationLabel")->text(),
-                                  QString("Finished"), 60000);
+                                  QString("Finished: 4 generations"), 60000);
         QCOMPARE(w.chart()->figurePointCount(), 3);  // generations 0, 2 and 4
         QCOMPARE(w.runDir(), dir);
         // The title names the experiment; Qt adds the application's name once, itself.
