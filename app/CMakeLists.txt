@@ -32,6 +32,7 @@ if(SAMUEL_WITH_QT)
     studio/learner_controller.cpp
     studio/run_state.cpp
     studio/notice.cpp
+    studio/window_size.cpp
     studio/learning_curve_chart.cpp
     studio/learning_curve_chart_references.cpp
     studio/chart_export.cpp

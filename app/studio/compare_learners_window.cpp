@@ -22,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/studio/chart_export.h"
+#include "app/studio/window_size.h"
 #include "core/learn/run_directory.h"
 #include "core/resources.h"
 
@@ -112,7 +113,7 @@ CompareLearnersWindow::CompareLearnersWindow(QWidget* parent) : QWidget(parent, 
     connect(exportButton, &QPushButton::clicked, this, &CompareLearnersWindow::chooseExport);
     connect(axisBox_, &QComboBox::currentIndexChanged, this,
             [this](int i) { setAxis(i == 0 ? Axis::Episodes : Axis::Generations); });
-    resize(1100, 620);
+    fitToScreen(this, QSize(1100, 620));
     redraw();
 }
 

@@ -114,23 +114,29 @@ ExperimentDialog::ExperimentDialog(const core::Experiment& e, std::filesystem::p
         for (const auto& [label, w] : rows) f->addRow(label, w);
         return g;
     };
+    // Two columns, so the dialog fits a 1024×700 screen with its buttons.
     auto* layout = new QVBoxLayout(this);
-    layout->addWidget(group("Experiment", {{"Name", name_}, {"Master seed", seed_}}));
-    layout->addWidget(group("Genetic algorithm", {{"Population", population_},
-                                                  {"Trials per rule set", trials_},
-                                                  {"Generations", generations_},
-                                                  {"Elitism", elitism_},
-                                                  {"", common_}}));
-    layout->addWidget(group("Simulation", {{"Training profile", training_},
-                                           {"Test profile", test_},
-                                           {"Decision steps", maxSteps_},
-                                           {"Goal radius", goalRadius_},
-                                           {"Boxes per region, from", minBoxes_},
-                                           {"to", maxBoxes_},
-                                           {"Centre region", centre_},
-                                           {"Quarters overlap", overlap_},
-                                           {"Clearance at start and goal", clearance_}}));
-    layout->addWidget(group("Figure 2", {{"Point every", every_}, {"Test trials", finalTrials_}}));
+    auto* columns = new QHBoxLayout;
+    auto* left = new QVBoxLayout;
+    columns->addLayout(left);
+    layout->addLayout(columns);
+    left->addWidget(group("Experiment", {{"Name", name_}, {"Master seed", seed_}}));
+    left->addWidget(group("Genetic algorithm", {{"Population", population_},
+                                                {"Trials per rule set", trials_},
+                                                {"Generations", generations_},
+                                                {"Elitism", elitism_},
+                                                {"", common_}}));
+    left->addWidget(group("Figure 2", {{"Point every", every_}, {"Test trials", finalTrials_}}));
+    left->addStretch(1);
+    columns->addWidget(group("Simulation", {{"Training profile", training_},
+                                            {"Test profile", test_},
+                                            {"Decision steps", maxSteps_},
+                                            {"Goal radius", goalRadius_},
+                                            {"Boxes per region, from", minBoxes_},
+                                            {"to", maxBoxes_},
+                                            {"Centre region", centre_},
+                                            {"Quarters overlap", overlap_},
+                                            {"Clearance at start and goal", clearance_}}));
     errors_ = new QLabel;
     errors_->setObjectName("experimentErrors");
     errors_->setStyleSheet("color: #b01010");

@@ -46,6 +46,7 @@
 #include "app/studio/rule_editor_window.h"
 #include "app/studio/rule_reference_dialog.h"
 #include "app/studio/seed_composer.h"
+#include "app/studio/window_size.h"
 #include "core/resources.h"
 #include "core/rules/rule_text.h"
 #include "simview/room_view.h"
@@ -103,7 +104,7 @@ MainWindow::MainWindow(QWidget* parent)
     if (const QScreen* screen = QGuiApplication::primaryScreen())
         if (const QSize avail = screen->availableGeometry().size();
             width() > avail.width() || height() > avail.height())
-            resize(size().boundedTo(avail));
+            fitToScreen(this, size(), avail);
     // Splitters where the user left them (saved on close, by object name).
     for (QSplitter* sp : findChildren<QSplitter*>())
         if (const QByteArray st = settings.value("splitters/" + sp->objectName()).toByteArray();
@@ -268,10 +269,7 @@ void MainWindow::buildLayout() {
     statusBar()->addPermanentWidget(progress_);
     statusBar()->addPermanentWidget(timeLabel_);
     // The preferred size, but never more than the screen offers (a saved geometry wins).
-    QSize size(1500, 950);
-    if (const QScreen* screen = QGuiApplication::primaryScreen())
-        size = size.boundedTo(screen->availableGeometry().size());
-    resize(size);
+    fitToScreen(this, QSize(1500, 950));
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {

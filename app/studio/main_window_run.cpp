@@ -58,6 +58,10 @@ bool MainWindow::showingPastRun() const {
 }
 
 void MainWindow::setRunState(const RunState& s) {
+    using P = RunState::Phase;
+    // A message about how the run began ("A new run of …") is over once it ends.
+    if (s.phase != run_.phase && (s.phase == P::Stopped || s.phase == P::Failed))
+        statusBar()->clearMessage();
     run_ = s;
     render();
 }

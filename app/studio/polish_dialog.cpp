@@ -1,5 +1,6 @@
 /// The polish dialog: the search on its own thread, its progress, and its outcome said.
 #include "app/studio/polish_dialog.h"
+#include "app/studio/window_size.h"
 
 #include <QComboBox>
 #include <QDialogButtonBox>
@@ -84,7 +85,7 @@ PolishDialog::PolishDialog(QString text, std::function<core::Experiment()> exper
         cancel();
         reject();
     });
-    resize(520, 320);
+    fitToScreen(this, QSize(520, 320));
 }
 
 PolishDialog::~PolishDialog() {

@@ -19,6 +19,7 @@
 
 #include "app/studio/rule_reference_dialog.h"
 #include "app/studio/test_drive_panel.h"
+#include "app/studio/window_size.h"
 #include "core/resources.h"
 #include "editor/rule_set_document.h"
 #include "editor/rule_table_view.h"
@@ -158,7 +159,7 @@ RuleEditorWindow::RuleEditorWindow(QWidget* parent) : QMainWindow(parent) {
     });
     view->addAction("&Text", QKeySequence(Qt::CTRL | Qt::Key_1), this, [this] { showView(0); });
     view->addAction("Ta&ble", QKeySequence(Qt::CTRL | Qt::Key_2), this, [this] { showView(1); });
-    resize(900, 700);
+    fitToScreen(this, QSize(900, 700));
     updateTitle();
 }
 

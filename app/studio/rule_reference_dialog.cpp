@@ -1,5 +1,6 @@
 // The rule language reference, built from core::defaultAttributes().
 #include "app/studio/rule_reference_dialog.h"
+#include "app/studio/window_size.h"
 
 #include <QTextBrowser>
 #include <QVBoxLayout>
@@ -73,7 +74,7 @@ RuleReferenceDialog::RuleReferenceDialog(QWidget* parent) : QDialog(parent) {
     browser_->setHtml(html());
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(browser_);
-    resize(640, 600);
+    fitToScreen(this, QSize(640, 600));
 }
 
 }  // namespace samuel::app

@@ -22,6 +22,7 @@
 #include <map>
 
 #include "app/studio/chart_export.h"
+#include "app/studio/window_size.h"
 #include "core/resources.h"
 #include "core/sweep/sweep_table.h"
 
@@ -89,7 +90,7 @@ SweepWindow::SweepWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
     layout->addWidget(split, 1);
     connect(singlesBox_, &QCheckBox::toggled, this, &SweepWindow::setSingleRunsShown);
     connect(exportButton, &QPushButton::clicked, this, &SweepWindow::chooseExport);
-    resize(1100, 760);
+    fitToScreen(this, QSize(1100, 760));
     redraw();
 }
 

@@ -1,6 +1,7 @@
 // The transfer view: a subject on the same trials under several profiles, paired.
 #include "app/studio/transfer_window.h"
 #include "app/studio/notice.h"
+#include "app/studio/window_size.h"
 
 #include <QChartView>
 #include <QFileDialog>
@@ -129,7 +130,7 @@ TransferWindow::TransferWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
         note_->setText("Cancelled: nothing measured.");
     });
     connect(exportButton, &QPushButton::clicked, this, &TransferWindow::chooseExport);
-    resize(980, 760);
+    fitToScreen(this, QSize(980, 760));
     redraw();
 }
 

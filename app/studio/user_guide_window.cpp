@@ -1,5 +1,6 @@
 // The user guide window: the Markdown docs in a text browser, with links, images and Find.
 #include "app/studio/user_guide_window.h"
+#include "app/studio/window_size.h"
 
 #include <QDesktopServices>
 #include <QFileInfo>
@@ -141,7 +142,7 @@ UserGuideWindow::UserGuideWindow(QWidget* parent)
     shortcut(QKeySequence::Close, [this] { close(); });
     say({}, false);
     browser_->setFocus();  // the page scrolls with the keys from the start
-    resize(920, 680);
+    fitToScreen(this, QSize(920, 680));
 }
 
 UserGuideWindow* UserGuideWindow::showFor(QWidget* parent) {

@@ -30,3 +30,7 @@ add_dependencies(test_studio_run_state samuel-studio)
 set_tests_properties(test_studio_run_state PROPERTIES TIMEOUT 400)
 samuel_add_test(test_studio_run_sequences test_studio_run_sequences.cpp samuel_app)
 set_tests_properties(test_studio_run_sequences PROPERTIES TIMEOUT 400)
+samuel_add_test(test_window_sizes test_window_sizes.cpp samuel_app)
+# On a screen of a small laptop's size, not the offscreen platform's default.
+set_tests_properties(test_window_sizes PROPERTIES ENVIRONMENT
+  "${SAMUEL_TEST_ENV};QT_QPA_PLATFORM=offscreen:configfile=${PROJECT_SOURCE_DIR}/tests/data/screens/1024x700.json")

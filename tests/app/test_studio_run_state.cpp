@@ -47,6 +47,7 @@ private slots:
         QVERIFY2(timeWords(w).startsWith("ran "), qPrintable(timeWords(w)));
         QTest::qWait(2000);
         QCOMPARE(statusWords(w), "Stopped at generation " + of(d.generation, 400));
+        keepPicture(w, "studio-after-stop");
         QVERIFY(action(w, "Continue this run")->isEnabled());
         QVERIFY(!action(w, "Pause")->isEnabled() && !action(w, "Stop")->isEnabled());
         QCOMPARE(w.findChild<QProgressBar*>("runProgress")->value(), d.generation + 1);
@@ -109,6 +110,7 @@ private slots:
         QVERIFY2(roomCaption(w).startsWith("Champion from generation"), qPrintable(roomCaption(w)));
         QVERIFY(w.robotPanel()->deployable().has_value());
         QCOMPARE(w.findChild<QProgressBar*>("runProgress")->value(), d.generation + 1);
+        keepPicture(w, "studio-after-continue");
         // Step: the next generation is the one after the stop.
         gens.clear();
         action(w, "Step one generation")->trigger();

@@ -6,6 +6,7 @@
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QThread>
+#include <QtTest>
 #include <nlohmann/json.hpp>
 
 #include "app/studio/episode_player.h"
@@ -71,4 +72,17 @@ inline void busy(int ms) {
     QThread::msleep(ms);
 }
 
+}  // namespace samuel::test
+
+namespace samuel::test {
+/// SAMUEL_SCREENSHOT_DIR=DIR keeps a picture of the window as it stands, at 1024×668 (a
+/// 1024×700 screen less its title bar), as DIR/name.png.
+inline void keepPicture(samuel::app::MainWindow& w, const QString& name) {
+    const QByteArray dir = qgetenv("SAMUEL_SCREENSHOT_DIR");
+    if (dir.isEmpty()) return;
+    w.resize(1024, 668);
+    w.show();
+    QTest::qWait(400);
+    w.snapshot().save(QString("%1/%2.png").arg(QString::fromLocal8Bit(dir), name));
+}
 }  // namespace samuel::test
