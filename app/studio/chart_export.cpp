@@ -1,6 +1,5 @@
 // Chart export shared by the learning curve and the learner comparison.
 #include "app/studio/chart_export.h"
-#include "app/studio/notice.h"
 
 #include <QCoreApplication>
 #include <QEvent>
@@ -9,6 +8,8 @@
 #include <QPixmap>
 #include <QSvgGenerator>
 #include <QWidget>
+
+#include "app/studio/notice.h"
 
 namespace samuel::app {
 

@@ -1,6 +1,5 @@
 /// The learner comparison window: Figure-2 curves of run directories on one chart.
 #include "app/studio/compare_learners_window.h"
-#include "app/studio/notice.h"
 
 #include <QChart>
 #include <QChartView>
@@ -19,9 +18,11 @@
 #include <QScatterSeries>
 #include <QVBoxLayout>
 #include <QValueAxis>
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "app/studio/chart_export.h"
+#include "app/studio/notice.h"
 #include "app/studio/window_size.h"
 #include "core/learn/run_directory.h"
 #include "core/resources.h"
@@ -59,6 +60,9 @@ ComparedRun readComparedRun(const QString& dir) {
     run.shortLabel = QString("%1 · %2")
                          .arg(QString::fromStdString(e.value("name", std::string("run"))))
                          .arg(learnerTitle(run.learner));
+    run.masterSeed = e.value("master_seed", 0ULL);
+    if (e.contains("protocol") && e["protocol"].is_object())
+        run.testTrials = e["protocol"].value("final_trials", 200);
     try {
         run.curve = core::RunDirectory::curveFromCsv(core::readTextFile(d / "curve.csv"));
     } catch (const std::exception& ex) {
@@ -70,6 +74,24 @@ ComparedRun readComparedRun(const QString& dir) {
             run.freshRate = s["champion"]["fresh_success_rate"].get<double>();
     }
     return run;
+}
+
+QString CompareLearnersWindow::hintText() const {
+    // The same test trials only when the runs share the master seed and the trial count.
+    bool same = true;
+    for (const ComparedRun& r : runs_)
+        same &=
+            r.masterSeed == runs_.front().masterSeed && r.testTrials == runs_.front().testTrials;
+    const QString trials = runs_.empty() ? QString("its test trials")
+                           : same
+                               ? QString("the same %1 test trials").arg(runs_.front().testTrials)
+                               : QString(
+                                     "its own run's test trials (the master seeds or trial counts "
+                                     "differ, so the layouts do too)");
+    return "Each line is a run's Figure-2 curve: the success of its tested rule set or policy on " +
+           trials +
+           ". Episodes count every training episode the learner used, so learners meet at equal "
+           "cost.";
 }
 
 CompareLearnersWindow::CompareLearnersWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
@@ -87,10 +109,7 @@ CompareLearnersWindow::CompareLearnersWindow(QWidget* parent) : QWidget(parent, 
     list_->setSpacing(3);
     hint_ = new QLabel;
     hint_->setWordWrap(true);
-    hint_->setText(
-        "Each line is a run's Figure-2 curve: the success of its tested rule set or policy on "
-        "the same 200 test trials. Episodes count every training episode the learner used, so "
-        "learners meet at equal cost.");
+    hint_->setText(hintText());
     auto* side = new QVBoxLayout;
     side->addWidget(list_, 1);
     auto* buttons = new QHBoxLayout;
@@ -167,7 +186,7 @@ void CompareLearnersWindow::redraw() {
     if (axis_ == Axis::Episodes) {
         auto* log = new QLogValueAxis;
         log->setBase(10);
-        log->setLabelFormat("%.0g");
+        log->setLabelFormat("%.0f");  // 1000, not 1e+03
         log->setTitleText("Training episodes used");
         log->setRange(std::pow(10, std::floor(std::log10(lo))),
                       std::pow(10, std::ceil(std::log10(hi))));
@@ -196,12 +215,18 @@ void CompareLearnersWindow::redraw() {
         s->attachAxis(x);
         s->attachAxis(y);
     };
+    hint_->setText(hintText());
     list_->clear();
     for (std::size_t i = 0; i < runs_.size(); ++i) {
         const ComparedRun& r = runs_[i];
         const QColor c = kColors[i % std::size(kColors)];
         auto* line = new QLineSeries;
-        line->setName(r.shortLabel);
+        // Two runs of one experiment and learner are told apart by their master seeds.
+        const bool twin = std::count_if(runs_.begin(), runs_.end(), [&](const ComparedRun& o) {
+                              return o.shortLabel == r.shortLabel;
+                          }) > 1;
+        line->setName(twin ? QString("%1 · seed %2").arg(r.shortLabel).arg(r.masterSeed)
+                           : r.shortLabel);
         line->setPen(QPen(c, 2.2));
         auto* dots = new QScatterSeries;
         dots->setMarkerSize(6);

@@ -18,9 +18,11 @@ namespace samuel::app {
 /// One run directory as the comparison shows it.
 struct ComparedRun {
     QString dir;
-    QString label;       ///< experiment, learner, master seed
-    QString shortLabel;  ///< experiment and learner, for the legend
-    QString learner;     ///< "samuel" or "cmaes-mlp"
+    QString label;                      ///< experiment, learner, master seed
+    QString shortLabel;                 ///< experiment and learner, for the legend
+    QString learner;                    ///< "samuel" or "cmaes-mlp"
+    unsigned long long masterSeed = 0;  ///< which layouts its test trials are
+    int testTrials = 200;               ///< behind each Figure-2 point
     std::vector<core::GenerationRecord> curve;
     double freshRate = -1;  ///< the champion's fresh re-test (summary.json), when finished
 };
@@ -51,6 +53,8 @@ public:
     bool exportCsv(const QString& path) const;
 
 private:
+    // What the hint under the list says of the test trials, for the runs shown.
+    QString hintText() const;
     void redraw();
     void chooseRuns();
     void chooseExport();

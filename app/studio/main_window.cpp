@@ -1,6 +1,5 @@
 // The main window: its parts, their wiring, and closing.
 #include "app/studio/main_window.h"
-#include "app/studio/notice.h"
 
 #include <QAction>
 #include <QApplication>
@@ -41,6 +40,7 @@
 #include "app/studio/export_size_dialog.h"
 #include "app/studio/instruments_panel.h"
 #include "app/studio/learning_curve_chart.h"
+#include "app/studio/notice.h"
 #include "app/studio/population_model.h"
 #include "app/studio/robot_panel.h"
 #include "app/studio/rule_editor_window.h"

@@ -1,6 +1,5 @@
 // The main window's files: experiments, rule sets, seeds, exports, and where dialogs start.
 #include "app/studio/main_window.h"
-#include "app/studio/notice.h"
 
 #include <QAction>
 #include <QApplication>
@@ -42,6 +41,7 @@
 #include "app/studio/export_size_dialog.h"
 #include "app/studio/instruments_panel.h"
 #include "app/studio/learning_curve_chart.h"
+#include "app/studio/notice.h"
 #include "app/studio/population_model.h"
 #include "app/studio/robot_panel.h"
 #include "app/studio/rule_editor_window.h"
@@ -125,7 +125,8 @@ RuleEditorWindow* MainWindow::openRuleEditor(const QString& path) {
 
 RuleEditorWindow* MainWindow::editRuleSet(const core::RuleSet& rs, const QString& name) {
     RuleEditorWindow* w = newEditor();
-    w->setUnsavedText(QString::fromStdString(core::printRuleSet(rs)), name);
+    // The run keeps it: closing the copy untouched asks nothing.
+    w->setUnsavedText(QString::fromStdString(core::printRuleSet(rs)), name, true);
     w->show();
     return w;
 }

@@ -30,6 +30,7 @@
 #include <QUrl>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -68,6 +69,20 @@ QAction* MainWindow::addSettingToggle(QMenu* menu, const QString& text, const QS
     });
     return a;
 }
+
+namespace {
+// Where the licence is on this machine: the package's copyright file beside the installed
+// resources, or the source tree's LICENSE when run from a build (" (see FILE)"), else "".
+QString licenceFile() {
+    for (const char* rel : {"../doc/samuel-studio/copyright", "../LICENSE"}) {
+        const std::filesystem::path p = core::resourcePath(rel);
+        if (std::filesystem::exists(p))
+            return " (see " +
+                   QString::fromStdString(std::filesystem::weakly_canonical(p).string()) + ")";
+    }
+    return {};
+}
+}  // namespace
 
 void MainWindow::buildActions() {
     QMenu* file = menuBar()->addMenu("&File");
@@ -244,9 +259,11 @@ void MainWindow::buildActions() {
     help->addAction("&Keyboard shortcuts", this, [this] {
         // Listed from the menus themselves, so the list is never out of date.
         QString rows;
-        auto row = [&rows](const QString& what, const QKeySequence& keys) {
+        auto row = [&rows](const QString& what, const QList<QKeySequence>& keys) {
+            QStringList names;  // every key of it (Redo is Ctrl+Shift+Z and Ctrl+Y)
+            for (const QKeySequence& k : keys) names << k.toString(QKeySequence::NativeText);
             rows += QString("<tr><td>%1</td><td>&nbsp;&nbsp;<b>%2</b></td></tr>")
-                        .arg(what.toHtmlEscaped(), keys.toString(QKeySequence::NativeText));
+                        .arg(what.toHtmlEscaped(), names.join(", "));
         };
         for (QAction* menuAction : menuBar()->actions()) {
             const QMenu* m = menuAction->menu();
@@ -254,10 +271,11 @@ void MainWindow::buildActions() {
             for (QAction* a : m->actions())
                 if (!a->shortcut().isEmpty())
                     row(menuAction->text().remove('&') + " → " + a->text().remove('&'),
-                        a->shortcut());
+                        a->shortcuts());
         }
-        row("Robot panel: STOP the robot (anywhere in the window)", QKeySequence(Qt::Key_Escape));
-        for (const auto& [what, keys] : RuleEditorWindow::shortcutList()) row(what, keys);
+        row("Robot panel: STOP the robot (anywhere in the window)", {QKeySequence(Qt::Key_Escape)});
+        for (const auto& [what, key] : RuleEditorWindow::shortcutList()) row(what, {key});
+        for (const auto& [what, key] : UserGuideWindow::shortcutList()) row(what, {key});
         QMessageBox box(this);
         box.setWindowTitle("Keyboard shortcuts");
         box.setTextFormat(Qt::RichText);
@@ -274,9 +292,8 @@ void MainWindow::buildActions() {
                     "J. J. Grefenstette, <i>Learning Robot Behaviors Using Genetic Algorithms</i> "
                     "(Naval Research Laboratory), with the operators of Grefenstette's SAMUEL-97."
                     "<p>Built with Qt %2, Box2D, Eigen, oneTBB, pagmo2, nlohmann-json and CLI11."
-                    "<p>Free software under the MIT licence (see /usr/share/doc/samuel-studio/"
-                    "copyright).")
-                .arg(SAMUEL_VERSION, qVersion()));
+                    "<p>Free software under the MIT licence%3.")
+                .arg(SAMUEL_VERSION, qVersion(), licenceFile()));
     });
 
     QToolBar* bar = addToolBar("Run");

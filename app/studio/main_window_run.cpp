@@ -1,6 +1,5 @@
 // The main window's runs: start, resume, generations as they arrive, what the room view watches.
 #include "app/studio/main_window.h"
-#include "app/studio/notice.h"
 
 #include <QAction>
 #include <QApplication>
@@ -40,6 +39,7 @@
 #include "app/studio/export_size_dialog.h"
 #include "app/studio/instruments_panel.h"
 #include "app/studio/learning_curve_chart.h"
+#include "app/studio/notice.h"
 #include "app/studio/past_run.h"
 #include "app/studio/population_model.h"
 #include "app/studio/robot_panel.h"

@@ -1,6 +1,5 @@
 /// The polish dialog: the search on its own thread, its progress, and its outcome said.
 #include "app/studio/polish_dialog.h"
-#include "app/studio/window_size.h"
 
 #include <QComboBox>
 #include <QDialogButtonBox>
@@ -11,6 +10,7 @@
 #include <QSpinBox>
 #include <QVBoxLayout>
 
+#include "app/studio/window_size.h"
 #include "core/sim/profile.h"
 
 namespace samuel::app {

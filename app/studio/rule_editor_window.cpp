@@ -1,6 +1,5 @@
 // The rule-set editor window: one file, its text view and the File actions.
 #include "app/studio/rule_editor_window.h"
-#include "app/studio/notice.h"
 
 #include <QCloseEvent>
 #include <QDockWidget>
@@ -17,6 +16,7 @@
 #include <QTextDocument>
 #include <QUndoStack>
 
+#include "app/studio/notice.h"
 #include "app/studio/rule_reference_dialog.h"
 #include "app/studio/test_drive_panel.h"
 #include "app/studio/window_size.h"
@@ -183,10 +183,10 @@ QList<QPair<QString, QKeySequence>> RuleEditorWindow::shortcuts() const {
         const QMenu* m = menuAction->menu();
         if (!m) continue;
         for (QAction* a : m->actions())
-            if (!a->shortcut().isEmpty())
+            for (const QKeySequence& k : a->shortcuts())  // every key (Redo: Ctrl+Y too)
                 out.append({QString("Editor: %1 → %2")
                                 .arg(menuAction->text().remove('&'), a->text().remove('&')),
-                            a->shortcut()});
+                            k});
     }
     // Keys that belong to a view, not to a menu.
     out.append({"Editor: Text → Complete a name", QKeySequence(Qt::CTRL | Qt::Key_Space)});
@@ -216,13 +216,13 @@ bool RuleEditorWindow::openFile(const QString& path, bool quiet) {
     return true;
 }
 
-void RuleEditorWindow::setUnsavedText(const QString& text, const QString& name) {
+void RuleEditorWindow::setUnsavedText(const QString& text, const QString& name, bool kept) {
     path_.clear();
     name_ = name;
     // The program printed it with exact statistics (17 digits); a reader wants the table's.
     editor_->setText(editor::roundStatistics(text));
-    // Text that exists in no file counts as unsaved.
-    unsavedOrigin_ = true;
+    // Text that exists in no file counts as unsaved, unless the run keeps it.
+    unsavedOrigin_ = !kept;
     updateModified();
     updateTitle();
 }

@@ -38,8 +38,10 @@ public:
     /// Opens a file; false (with a message box unless quiet) when it cannot be read.
     bool openFile(const QString& path, bool quiet = false);
     /// Shows text that has no file yet (e.g. a member of the population), named `name`; its
-    /// statistics are rounded as the table shows them (editor::roundStatistics).
-    void setUnsavedText(const QString& text, const QString& name);
+    /// statistics are rounded as the table shows them (editor::roundStatistics). `kept`: the
+    /// text is kept elsewhere (a run's member or champion), so closing it untouched loses
+    /// nothing and asks nothing; else it counts as unsaved from the start.
+    void setUnsavedText(const QString& text, const QString& name, bool kept = false);
     /// Saves to the current file (asks for one if there is none); false when not saved.
     bool save();
     /// Saves to `path` and makes it the current file.

@@ -1,10 +1,10 @@
 // The rule language reference, built from core::defaultAttributes().
 #include "app/studio/rule_reference_dialog.h"
-#include "app/studio/window_size.h"
 
 #include <QTextBrowser>
 #include <QVBoxLayout>
 
+#include "app/studio/window_size.h"
 #include "core/rules/attributes.h"
 
 namespace samuel::app {
@@ -15,15 +15,16 @@ QString qs(std::string_view s) {
     return QString::fromUtf8(s.data(), qsizetype(s.size()));
 }
 
-QString row(const core::AttributeInfo& a, const QString& extra) {
+// `withNote`: a last column saying more (the sensors': "cyclic").
+QString row(const core::AttributeInfo& a, const QString& note, bool withNote = true) {
     return QString(
                "<tr><td><code>%1</code></td><td>%2</td><td align=right>%3</td>"
-               "<td align=right>%4</td><td align=right>%5</td><td>%6</td></tr>")
+               "<td align=right>%4</td><td align=right>%5</td>%6</tr>")
         .arg(qs(a.name), qs(a.unit))
         .arg(a.min)
         .arg(a.max)
         .arg(a.step)
-        .arg(extra);
+        .arg(withNote ? "<td>" + note + "</td>" : QString());
 }
 
 }  // namespace
@@ -46,11 +47,11 @@ QString RuleReferenceDialog::html() {
         "<p>An <b>action</b> sets <code>speed</code> or <code>turn</code> (or both); an action "
         "no matching rule sets keeps its previous value.</p>"
         "<h3>Sensors</h3><table border=1 cellspacing=0 cellpadding=3>"
-        "<tr><th>name</th><th>unit</th><th>from</th><th>to</th><th>grid</th><th></th></tr>";
+        "<tr><th>name</th><th>unit</th><th>from</th><th>to</th><th>grid</th><th>note</th></tr>";
     for (const auto& a : t.attrs) s += row(a, a.cyclic ? "cyclic" : "");
     s += "</table><h3>Actions</h3><table border=1 cellspacing=0 cellpadding=3>"
-         "<tr><th>name</th><th>unit</th><th>from</th><th>to</th><th>grid</th><th></th></tr>";
-    for (const auto& a : t.acts) s += row(a, "");
+         "<tr><th>name</th><th>unit</th><th>from</th><th>to</th><th>grid</th></tr>";
+    for (const auto& a : t.acts) s += row(a, "", false);
     s += "</table>"
          "<h3>How a rule set decides</h3>"
          "<p>Every second the sensors are read; the rules whose conditions all hold match (if "

@@ -1,7 +1,5 @@
 // The transfer view: a subject on the same trials under several profiles, paired.
 #include "app/studio/transfer_window.h"
-#include "app/studio/notice.h"
-#include "app/studio/window_size.h"
 
 #include <QChartView>
 #include <QFileDialog>
@@ -21,6 +19,8 @@
 #include <QVBoxLayout>
 #include <filesystem>
 
+#include "app/studio/notice.h"
+#include "app/studio/window_size.h"
 #include "core/learn/interpreter.h"
 #include "core/reference/mlp_policy.h"
 #include "core/resources.h"

@@ -1,6 +1,5 @@
 // The user guide window: the Markdown docs in a text browser, with links, images and Find.
 #include "app/studio/user_guide_window.h"
-#include "app/studio/window_size.h"
 
 #include <QDesktopServices>
 #include <QFileInfo>
@@ -23,6 +22,7 @@
 #include <QVBoxLayout>
 #include <filesystem>
 
+#include "app/studio/window_size.h"
 #include "core/resources.h"
 
 namespace samuel::app {
@@ -50,7 +50,7 @@ bool isWebLink(const QUrl& url) {
 UserGuideWindow::UserGuideWindow(QWidget* parent)
     : QWidget(parent), openExternal_([](const QUrl& u) { return QDesktopServices::openUrl(u); }) {
     setWindowFlag(Qt::Window);
-    setWindowTitle("User guide — Samuel Studio");
+    setWindowTitle("User guide");  // Qt adds " — Samuel Studio"
     setObjectName("userGuide");
 
     browser_ = new QTextBrowser;
@@ -125,21 +125,24 @@ UserGuideWindow::UserGuideWindow(QWidget* parent)
     connect(next, &QToolButton::clicked, this, [this] { find(findField_->text()); });
     connect(prev, &QToolButton::clicked, this, [this] { find(findField_->text(), true); });
 
-    auto shortcut = [this](const QKeySequence& key, auto slot) {
+    // Each key says what it does (Help → Keyboard shortcuts lists them from here).
+    auto shortcut = [this](const QKeySequence& key, const QString& what, auto slot) {
         if (key.isEmpty()) return;
         auto* s = new QShortcut(key, this);
+        s->setWhatsThis(what);
         s->setContext(Qt::WindowShortcut);
         connect(s, &QShortcut::activated, this, slot);
     };
-    shortcut(QKeySequence::Find, [this] {
+    shortcut(QKeySequence::Find, "Find in the page", [this] {
         findField_->setFocus(Qt::ShortcutFocusReason);
         findField_->selectAll();
     });
-    shortcut(QKeySequence(Qt::Key_F3), [this] { find(findField_->text()); });
-    shortcut(QKeySequence(Qt::SHIFT | Qt::Key_F3), [this] { find(findField_->text(), true); });
-    shortcut(QKeySequence(Qt::ALT | Qt::Key_Left), [this] { browser_->backward(); });
-    shortcut(QKeySequence(Qt::ALT | Qt::Key_Right), [this] { browser_->forward(); });
-    shortcut(QKeySequence::Close, [this] { close(); });
+    shortcut(QKeySequence(Qt::Key_F3), "Next match", [this] { find(findField_->text()); });
+    shortcut(QKeySequence(Qt::SHIFT | Qt::Key_F3), "Previous match",
+             [this] { find(findField_->text(), true); });
+    shortcut(QKeySequence(Qt::ALT | Qt::Key_Left), "Back", [this] { browser_->backward(); });
+    shortcut(QKeySequence(Qt::ALT | Qt::Key_Right), "Forward", [this] { browser_->forward(); });
+    shortcut(QKeySequence::Close, "Close the guide", [this] { close(); });
     say({}, false);
     browser_->setFocus();  // the page scrolls with the keys from the start
     fitToScreen(this, QSize(920, 680));
@@ -224,8 +227,8 @@ void UserGuideWindow::afterLoad() {
             title = b.text();
             break;
         }
-    setWindowTitle(QString("%1 — Samuel Studio user guide").arg(title));
-    browser_->document()->setUndoRedoEnabled(false);  // the image fitting below is no edit
+    setWindowTitle(QString("%1 — user guide").arg(title));  // Qt adds " — Samuel Studio"
+    browser_->document()->setUndoRedoEnabled(false);        // the image fitting below is no edit
     fitImages();
     if (!findField_->text().isEmpty()) highlightAll(findField_->text());
 }
@@ -298,7 +301,17 @@ void UserGuideWindow::highlightAll(const QString& text) {
     browser_->setExtraSelections(marks);
 }
 
+QList<QPair<QString, QKeySequence>> UserGuideWindow::shortcutList() {
+    const UserGuideWindow w;
+    QList<QPair<QString, QKeySequence>> out;
+    for (const QShortcut* s : w.findChildren<QShortcut*>())
+        out.append({"User guide: " + s->whatsThis(), s->key()});
+    return out;
+}
+
 bool UserGuideWindow::find(const QString& text, bool backward) {
+    // A miss leaves the page where the reader is.
+    const int at = browser_->verticalScrollBar()->value();
     if (findField_->text() != text) findField_->setText(text);
     highlightAll(text);
     findField_->setStyleSheet({});
@@ -309,6 +322,7 @@ bool UserGuideWindow::find(const QString& text, bool backward) {
     if (matches_ == 0) {
         findField_->setStyleSheet("QLineEdit { background: #f8d7da; }");
         say(QString("“%1” is not in this page").arg(text.toHtmlEscaped()), true);
+        browser_->verticalScrollBar()->setValue(at);
         return false;
     }
     const QTextDocument::FindFlags flags =

@@ -4,6 +4,7 @@
 /// back and forward, and a Find field (Ctrl+F, next and previous, every match highlighted, a
 /// miss said). No browser is needed on the machine.
 
+#include <QKeySequence>
 #include <QSet>
 #include <QUrl>
 #include <QWidget>
@@ -26,6 +27,8 @@ public:
     /// Opens (or raises) the one guide window of `parent` and returns it: what Help → User
     /// guide calls.
     static UserGuideWindow* showFor(QWidget* parent);
+    /// The guide window's keys, each with what it does.
+    static QList<QPair<QString, QKeySequence>> shortcutList();
     /// Where the guide is: the installed share/doc/samuel-studio/user-guide.md beside the
     /// resource directory, else the source tree's docs/user-guide.md; empty when neither exists.
     static QString guidePath();

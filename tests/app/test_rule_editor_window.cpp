@@ -74,7 +74,7 @@ private slots:
         app::RuleEditorWindow* ed = mw.editRuleSet(rs, "g3-7");
         QVERIFY(ed);
         ed->setAskBeforeDiscarding(false);
-        QVERIFY(ed->isWindowModified());  // text in no file yet
+        QVERIFY(!ed->isWindowModified());  // the run keeps it: closing it untouched asks nothing
         QCOMPARE(ed->editor()->errorCount(), 0);
         QCOMPARE(ed->editor()->ruleSet().rules.size(), rs.rules.size());
         QVERIFY(ed->windowTitle().contains("g3-7"));

@@ -123,7 +123,7 @@ private slots:
         for (auto* e : w.findChildren<app::RuleEditorWindow*>()) ed = e;
         QVERIFY2(ed, "the champion opens in the editor");
         QCOMPARE(ed->document()->ruleSet().rules.size(), champion.rules.size());
-        ed->setWindowModified(false);
+        QVERIFY2(!ed->isWindowModified(), "an untouched copy of the champion is no unsaved change");
         ed->close();
         QVERIFY(label(w, "generationLabel")->text().startsWith("Finished"));
         QVERIFY2(w.statusBar()->currentMessage().contains("champion from generation"),
