@@ -15,7 +15,7 @@ add_executable(samuel
 target_include_directories(samuel PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(samuel PRIVATE samuel_core CLI11::CLI11 samuel_warnings)
 # The version, from project(), only where it is printed (a global define would rebuild all).
-set_source_files_properties(cli/main.cpp studio/main_window_menus.cpp studio/main.cpp
+set_source_files_properties(cli/main.cpp studio/main_window_help.cpp studio/main.cpp
                             PROPERTIES COMPILE_DEFINITIONS SAMUEL_VERSION="${PROJECT_VERSION}")
 install(TARGETS samuel RUNTIME DESTINATION bin)
 # Sweeps across ranks (samuel sweep under mpirun or srun) when MPI is here; without it the
@@ -33,6 +33,7 @@ if(SAMUEL_WITH_QT)
     studio/run_state.cpp
     studio/notice.cpp
     studio/window_size.cpp
+    studio/main_window_help.cpp
     studio/learning_curve_chart.cpp
     studio/learning_curve_chart_references.cpp
     studio/chart_export.cpp

@@ -142,6 +142,7 @@ private:
                               const QString& key, const QString& tip,
                               const std::function<void(bool)>& apply);
     void buildActions();
+    void buildHelpMenu();  // main_window_help.cpp
     void buildLayout();
     void setExperiment(const core::Experiment& e, const QString& path);
     // Draws the run's state in the status bar, the actions, the title and the robot panel:

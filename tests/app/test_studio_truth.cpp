@@ -1,7 +1,7 @@
 // The Studio says what holds: a past run opens whole and read-only, a stopped run says it
 // stopped, its time survives a resume, the time left counts the waits for the watched episode,
 // command-line flags beat remembered toggles, --help needs no display, a small screen keeps
-// every part usable, a saved experiment keeps its seeds beside it.
+// every part usable, a saved experiment keeps its seeds.
 #include <QAbstractButton>
 #include <QAction>
 #include <QDockWidget>
@@ -123,7 +123,7 @@ private slots:
         for (auto* e : w.findChildren<app::RuleEditorWindow*>()) ed = e;
         QVERIFY2(ed, "the champion opens in the editor");
         QCOMPARE(ed->document()->ruleSet().rules.size(), champion.rules.size());
-        QVERIFY2(!ed->isWindowModified(), "an untouched copy of the champion is no unsaved change");
+        QVERIFY2(!ed->isWindowModified(), "an untouched champion is no unsaved change");
         ed->close();
         QVERIFY(label(w, "generationLabel")->text().startsWith("Finished"));
         QVERIFY2(w.statusBar()->currentMessage().contains("champion from generation"),
