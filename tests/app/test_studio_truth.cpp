@@ -1,7 +1,7 @@
 // The Studio says what holds: a past run opens whole and read-only, a stopped run says it
 // stopped, its time survives a resume, the time left counts the waits for the watched episode,
 // command-line flags beat remembered toggles, --help needs no display, a small screen keeps
-// every part usable, a saved experiment keeps its seeds.
+// every part usable, saved seeds stay.
 #include <QAbstractButton>
 #include <QAction>
 #include <QDockWidget>
