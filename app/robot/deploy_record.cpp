@@ -109,7 +109,8 @@ bool writeDeployRecord(const QString& path, const DeployRecord& r, QString* erro
         {"robot_url", r.url},
         {"robot", r.robot},
         {"simulation_profile", r.simulationProfile},
-        {"master_seed", r.masterSeed},
+        // Trial t ran layout t of this seed's user stream (samuel test --seed).
+        {"layout_master_seed", r.masterSeed},
         {"trials_wanted", r.wanted},
         {"interruptions", r.interruptions},
         {"per_trial", per},

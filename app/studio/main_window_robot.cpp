@@ -9,6 +9,7 @@
 #include "app/robot/robot_client.h"
 #include "app/studio/main_window.h"
 #include "app/studio/robot_panel.h"
+#include "core/rules/rule_text.h"
 
 namespace samuel::app {
 
@@ -64,7 +65,11 @@ void MainWindow::deployFromEditor(const core::RuleSet& rs, const QString& name) 
         statusBar()->showMessage("Connect to a robot first (View → Robot connection)", 6000);
         return;
     }
-    robot_->deployRuleSet(rs, name, 1);
+    // The champion unchanged is recorded as the champion of its generation; an edited one
+    // is no champion.
+    const bool champion = haveUpdate_ && last_.champion.generation >= 0 &&
+                          core::printRuleSet(rs) == core::printRuleSet(last_.champion.rules);
+    robot_->deployRuleSet(rs, name, 1, champion ? last_.champion.generation : -1);
 }
 
 std::optional<Deployable> MainWindow::deployableChampion() const {

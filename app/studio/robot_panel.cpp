@@ -145,6 +145,10 @@ RobotPanel::RobotPanel(const core::Task& task, QWidget* parent)
     layout->addWidget(operator_);
     layout->addWidget(tally_);
     layout->addWidget(room_, 2);
+    roomNote_ = new QLabel;
+    roomNote_->setObjectName("robotRoomNote");
+    roomNote_->setWordWrap(true);
+    layout->addWidget(roomNote_);
     layout->addWidget(log_, 1);
 
     auto* esc = new QShortcut(QKeySequence(Qt::Key_Escape), this);
@@ -253,15 +257,28 @@ void RobotPanel::addLog(const QString& line) {
 void RobotPanel::updateRoom() {
     const auto& st = client_->state();
     simview::RoomSnapshot snap = simview::snapshotOfLayout(task_, {});
-    snap.boxes = boxes_;
+    // The boxes of the trial the robot was given; between trials the robot is in a room of
+    // its own, whose boxes this panel does not know.
+    const bool inTrial = client_->trialRunning();
+    const bool settingUp = awaiting_ >= 0;  // the operator lays this layout out
+    snap.boxes = inTrial || settingUp ? boxes_ : std::vector<core::Box>{};
+    roomNote_->setText(
+        inTrial     ? QString("Trial %1: its layout, as the robot was given it").arg(next_)
+        : settingUp ? QString("Trial %1: the layout to set up").arg(awaiting_ + 1)
+                    : QString("Between trials: the robot's own room (its boxes are not known "
+                              "here)"));
     snap.hasRobot = st.haveOdom;
     if (st.haveOdom) {
         // In the room: odometry from the robot's start is placed at the task's start.
         const core::Pose pose = client_->roomPose();
         snap.robot = pose;
-        if (client_->trialRunning() &&
-            (path_.empty() || std::hypot(path_.back().x - pose.x, path_.back().y - pose.y) > 0.5))
+        if (inTrial && path_.empty() && readingsBeforePath_ > 0 &&
+            std::hypot(pose.x - task_.startX, pose.y - task_.startY) > 24.0) {
+            --readingsBeforePath_;  // still where the last trial ended
+        } else if (inTrial && (path_.empty() || std::hypot(path_.back().x - pose.x,
+                                                           path_.back().y - pose.y) > 0.5)) {
             path_.push_back(pose);
+        }
     }
     snap.path = path_;
     snap.hasReadings = st.haveSonar && st.haveIr;

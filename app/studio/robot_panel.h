@@ -67,8 +67,9 @@ public:
     /// Runs the deployable on `trials` new layouts; nothing when there is none.
     void deploy(int trials);
     /// Runs a given rule set (e.g. the one open in the editor) on `trials` new layouts, named
-    /// as `name` in the log.
-    void deployRuleSet(const core::RuleSet& rs, const QString& name, int trials);
+    /// as `name` in the log; `generation`: the champion it is, or -1.
+    void deployRuleSet(const core::RuleSet& rs, const QString& name, int trials,
+                       int generation = -1);
     /// A new champion: it becomes the deployable, and with "Deploy each new champion" on and
     /// the robot idle it runs one trial.
     void championChanged(const Deployable& champion);
@@ -160,6 +161,13 @@ private:
     core::Task task_;
     std::vector<core::Box> boxes_;  // the current trial's layout, as the robot was given it
     std::vector<core::Pose> path_;
+    // The path starts once the robot stands at this trial's start (a reading from where the
+    // last trial ended is no part of it); after a few readings elsewhere it starts anyway.
+    int readingsBeforePath_ = 0;
+    QLabel* roomNote_ = nullptr;  // which room the view shows: a trial's layout, or none
+    // A champion that came while the robot was busy (Deploy each new champion): the newest
+    // is deployed once it is free.
+    bool championQueued_ = false;
     std::optional<Deployable> deployable_;
     core::Profile simProfile_;  // the simulation's verdict on the robot's layouts
     QString runDir_, lastFile_;

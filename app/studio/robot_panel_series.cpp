@@ -8,6 +8,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QTimer>
 
 #include "app/robot/robot_client.h"
 #include "app/studio/robot_operator_bar.h"
@@ -16,6 +17,15 @@
 #include "core/sim/layout.h"
 
 namespace samuel::app {
+
+namespace {
+// What a deployable is called: its name, else the champion of its generation.
+QString titleOf(const Deployable& d) {
+    if (!d.name.isEmpty()) return d.name;
+    return d.generation >= 0 ? QString("champion of generation %1").arg(d.generation)
+                             : QString("a rule set");
+}
+}  // namespace
 
 void RobotPanel::setDeployable(const std::optional<Deployable>& deployable) {
     deployable_ = deployable;
@@ -27,10 +37,7 @@ void RobotPanel::setDeployable(const std::optional<Deployable>& deployable) {
 QString RobotPanel::deployableText() const {
     if (!deployable_) return "Nothing to deploy yet: no champion";
     const Deployable& d = *deployable_;
-    QString name = d.name;
-    if (name.isEmpty())
-        name = d.generation >= 0 ? QString("champion of generation %1").arg(d.generation)
-                                 : QString("a rule set");
+    const QString name = titleOf(d);
     QStringList about;
     if (!d.file.isEmpty()) about << QFileInfo(d.file).fileName();
     if (d.simulatedSuccess >= 0 && d.simulatedTrials > 0)
@@ -56,15 +63,25 @@ void RobotPanel::deploy(int trials) {
 }
 
 void RobotPanel::championChanged(const Deployable& champion) {
+    if (eachChampion_->isChecked() && championQueued_ && deployable_)
+        addLog(QString("Skipped the %1: a newer champion came while the robot was busy")
+                   .arg(titleOf(*deployable_)));
     setDeployable(champion);
-    if (!eachChampion_->isChecked() || !client_->isConnected() || client_->trialRunning() ||
-        active_)
+    if (!eachChampion_->isChecked() || !client_->isConnected()) return;
+    if (client_->trialRunning() || active_) {
+        // Busy: the newest champion goes once the series on the robot ends.
+        if (!championQueued_)
+            addLog(QString("The %1 waits: the robot is busy").arg(titleOf(champion)));
+        championQueued_ = true;
         return;
+    }
+    championQueued_ = false;
     deploy(1);
 }
 
-void RobotPanel::deployRuleSet(const core::RuleSet& rs, const QString& name, int trials) {
-    beginSeries(rs, name, {}, -1, trials);
+void RobotPanel::deployRuleSet(const core::RuleSet& rs, const QString& name, int trials,
+                               int generation) {
+    beginSeries(rs, name, {}, generation, trials);
 }
 
 void RobotPanel::beginSeries(const core::RuleSet& rs, const QString& name, const QString& file,
@@ -171,6 +188,13 @@ void RobotPanel::endSeries() {
     if (hostTrials()) operator_->done(QString("Series over: %1 reached the goal").arg(tally()));
     saveSeries();
     emit seriesFinished(series_.tally().successes, int(series_.trials.size()));
+    // The champion that came during the series, once the robot is free.
+    if (championQueued_ && eachChampion_->isChecked() && deployable_) {
+        championQueued_ = false;
+        QTimer::singleShot(0, this, [this] {
+            if (!active_ && client_->isConnected() && !client_->trialRunning()) deploy(1);
+        });
+    }
 }
 
 void RobotPanel::saveSeries() {
@@ -184,13 +208,15 @@ void RobotPanel::saveSeries() {
         lastFile_.clear();
         return;
     }
-    if (first) addLog("Saved as " + QDir(runDir_).relativeFilePath(lastFile_));
+    const QString shown = QDir(runDir_).relativeFilePath(lastFile_);
+    addLog(first ? "Saved as " + shown : "Saved again as " + shown + " (the series went on)");
 }
 
 void RobotPanel::startTrial(int index) {
     const std::uint64_t seed = layoutOf(index);
     boxes_ = core::generateLayout(task_, seed).boxes;
     path_.clear();
+    readingsBeforePath_ = 5;
     next_ = index + 1;
     if (hostTrials() && awaiting_ != index) return askOperator(index);
     awaiting_ = -1;

@@ -70,7 +70,10 @@ private slots:
         // The room view followed the robot: its reported pose, a path, the trial's boxes.
         const simview::RoomSnapshot& snap = panel.roomView()->snapshot();
         QVERIFY(snap.hasRobot && snap.hasReadings);
-        QVERIFY(!snap.boxes.empty());
+        // Between trials the robot is in a room of its own: no boxes of a trial are drawn.
+        QTest::qWait(300);
+        QVERIFY(panel.roomView()->snapshot().boxes.empty());
+        QVERIFY(panel.findChild<QLabel*>("robotRoomNote")->text().startsWith("Between trials"));
         QVERIFY(snap.path.size() > 3);
         QCOMPARE(snap.robot.x, panel.client()->state().odom.pose.x);
         QVERIFY(std::hypot(snap.path.back().x - task.startX, snap.path.back().y - task.startY) >
@@ -109,6 +112,24 @@ private slots:
         each->setChecked(true);
         panel.championChanged(app::Deployable{seed, {}, {}, 10, -1, 0});
         QVERIFY(panel.client()->trialRunning());
+        // Champions that come while the robot is busy: the newest waits and goes once it is
+        // free, the one it replaced is said to be skipped.
+        panel.championChanged(app::Deployable{seed, {}, {}, 11, -1, 0});
+        panel.championChanged(app::Deployable{seed, {}, {}, 12, -1, 0});
+        auto logged = [&panel](const QString& text) {
+            for (QListWidget* l : panel.findChildren<QListWidget*>())
+                for (int i = 0; i < l->count(); ++i)
+                    if (l->item(i)->text().contains(text)) return true;
+            return false;
+        };
+        QStringList all;
+        for (QListWidget* l : panel.findChildren<QListWidget*>())
+            for (int i = 0; i < l->count(); ++i) all << l->item(i)->text();
+        QVERIFY2(logged("The champion of generation 11 waits: the robot is busy"),
+                 qPrintable(all.join("\n")));
+        QVERIFY(logged("Skipped the champion of generation 11"));
+        QTRY_VERIFY_WITH_TIMEOUT(logged("Deploying champion of generation 12"), 60000);
+        QVERIFY(!logged("Deploying champion of generation 11"));
         panel.stopRobot();
     }
 
