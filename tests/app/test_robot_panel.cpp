@@ -21,8 +21,10 @@
 #include "core/rules/rule_text.h"
 #include "core/sim/profile.h"
 #include "simview/room_view.h"
+#include "tests/support/robot_panel_parts.h"
 
 using namespace samuel;
+using namespace samuel::test;
 
 class TestRobotPanel : public QObject {
     Q_OBJECT
@@ -116,20 +118,12 @@ private slots:
         // free, the one it replaced is said to be skipped.
         panel.championChanged(app::Deployable{seed, {}, {}, 11, -1, 0});
         panel.championChanged(app::Deployable{seed, {}, {}, 12, -1, 0});
-        auto logged = [&panel](const QString& text) {
-            for (QListWidget* l : panel.findChildren<QListWidget*>())
-                for (int i = 0; i < l->count(); ++i)
-                    if (l->item(i)->text().contains(text)) return true;
-            return false;
-        };
-        QStringList all;
-        for (QListWidget* l : panel.findChildren<QListWidget*>())
-            for (int i = 0; i < l->count(); ++i) all << l->item(i)->text();
-        QVERIFY2(logged("The champion of generation 11 waits: the robot is busy"),
-                 qPrintable(all.join("\n")));
-        QVERIFY(logged("Skipped the champion of generation 11"));
-        QTRY_VERIFY_WITH_TIMEOUT(logged("Deploying champion of generation 12"), 60000);
-        QVERIFY(!logged("Deploying champion of generation 11"));
+        QVERIFY2(logText(panel).contains("The champion of generation 11 waits: the robot is busy"),
+                 qPrintable(logText(panel)));
+        QVERIFY(logText(panel).contains("Skipped the champion of generation 11"));
+        QTRY_VERIFY_WITH_TIMEOUT(logText(panel).contains("Deploying champion of generation 12"),
+                                 60000);
+        QVERIFY(!logText(panel).contains("Deploying champion of generation 11"));
         panel.stopRobot();
     }
 
@@ -213,95 +207,6 @@ private slots:
         panel.stopRobot();
         QVERIFY(!logText(panel, lines).contains("Saved"));
         narrowShot(panel, "SAMUEL_SCREENSHOT_NARROW");
-    }
-
-    // Issue 25: the robot goes away mid-series. The series ends at once and says so, the cut
-    // trial counts as interrupted (not failed), nothing claims a trial runs, after reconnecting
-    // the rest can be resumed; STOP with nothing running logs no trial.
-    void lostConnectionAbortsAndResumes() {
-        const core::Task task;
-        auto server = std::make_unique<app::RobotServer>(task, core::loadProfile("paper"), 25.0);
-        QString error;
-        QVERIFY2(server->listen(QHostAddress::LocalHost, 0, &error), qPrintable(error));
-        const quint16 port = server->port();
-        const core::RuleSet seed =
-            core::loadRuleSet(core::resourcePath("seeds/dodge-and-seek.rules"));
-        app::RobotPanel panel(task);
-        panel.setDeployable(app::Deployable{seed, "the seed", {}, -1, -1, 0});
-        panel.setUrl(QString("ws://127.0.0.1:%1").arg(port));
-        QSignalSpy connected(panel.client(), &app::RobotClient::connected);
-        panel.connectToRobot();
-        QVERIFY(connected.wait(5000));
-        QSignalSpy trial(panel.client(), &app::RobotClient::trialFinished);
-        panel.deploy(15);
-        QTRY_VERIFY_WITH_TIMEOUT(trial.count() >= 1, 30000);
-        QTRY_VERIFY_WITH_TIMEOUT(panel.client()->trialRunning(), 3000);
-        QTest::qWait(150);
-        const int completed = int(trial.count());
-        QVERIFY2(panel.stateText().contains(QString("trial %1 of 15 running").arg(completed + 1)),
-                 qPrintable(panel.stateText()));
-        narrowShot(panel, "SAMUEL_SCREENSHOT_RUNNING");
-        server.reset();  // the robot goes away mid-trial
-        QTRY_VERIFY_WITH_TIMEOUT(!panel.client()->isConnected(), 5000);
-        QTest::qWait(100);
-        QVERIFY(!panel.client()->trialRunning());
-        QVERIFY2(!panel.stateText().contains("running"), qPrintable(panel.stateText()));
-        const QString lost =
-            QString("Connection lost during trial %1 of 15: series aborted").arg(completed + 1);
-        QVERIFY2(logText(panel).contains(lost), qPrintable(logText(panel)));
-        QVERIFY2(panel.tally().contains(QString("%1 completed, 1 interrupted, %2 not run")
-                                            .arg(completed)
-                                            .arg(15 - completed - 1)),
-                 qPrintable(panel.tally()));
-        // Disconnected: no live readings on show.
-        const QLabel* sensors = panel.findChild<QLabel*>("sensors");
-        QVERIFY(sensors && sensors->text() == "—");
-        QVERIFY(!panel.roomView()->snapshot().hasRobot);
-        narrowShot(panel, "SAMUEL_SCREENSHOT_LOST");
-        // The robot is back: connect, and the rest of the series may be resumed.
-        server = std::make_unique<app::RobotServer>(task, core::loadProfile("paper"), 25.0);
-        QVERIFY2(server->listen(QHostAddress::LocalHost, port, &error), qPrintable(error));
-        panel.connectToRobot();
-        QVERIFY(connected.wait(5000));
-        QVERIFY2(!panel.stateText().contains("running"), qPrintable(panel.stateText()));
-        QPushButton* resume = button(panel, "Resume series");
-        QVERIFY(button(panel, "Deploy")->isEnabled());
-        QVERIFY(resume && resume->isEnabled() && !resume->isHidden());
-        // STOP with nothing running: no phantom trial in the log.
-        const int lines = logLines(panel);
-        panel.stopRobot();
-        QVERIFY2(!logText(panel, lines).contains("Trial"), qPrintable(logText(panel, lines)));
-        // Resume: the remaining trials, on the layouts they would have had.
-        resume->click();
-        QVERIFY(panel.client()->trialRunning());
-        QCOMPARE(panel.client()->currentTrial().layoutSeed, layoutOfTrial(completed));
-        panel.stopRobot();
-    }
-
-private:
-    // ENV=FILE keeps a picture of the panel at a narrow dock's width (330 px).
-    static void narrowShot(app::RobotPanel& panel, const char* env) {
-        const QByteArray shot = qgetenv(env);
-        if (shot.isEmpty()) return;
-        panel.resize(330, 700);
-        panel.show();
-        QTest::qWait(50);
-        panel.grab().save(QString::fromLocal8Bit(shot));
-    }
-    static QListWidget* log(const app::RobotPanel& p) { return p.findChild<QListWidget*>(); }
-    static int logLines(const app::RobotPanel& p) { return log(p)->count(); }
-    static QString logText(const app::RobotPanel& p, int from = 0) {
-        QStringList l;
-        for (int i = from; i < log(p)->count(); ++i) l << log(p)->item(i)->text();
-        return l.join("\n");
-    }
-    static QPushButton* button(const app::RobotPanel& p, const QString& startsWith) {
-        for (QPushButton* b : p.findChildren<QPushButton*>())
-            if (b->text().startsWith(startsWith)) return b;
-        return nullptr;
-    }
-    static std::uint64_t layoutOfTrial(int t) {
-        return core::trialSeeds(1, core::Stream::User, {std::uint64_t(t)}).layout;
     }
 };
 
