@@ -141,6 +141,9 @@ RuleEditorWindow::RuleEditorWindow(QWidget* parent) : QMainWindow(parent) {
     connect(drive_, &TestDrivePanel::runRequested, this,
             [this] { testDrive(drive_->trialsWanted()); });
     connect(drive_, &TestDrivePanel::ruleFired, this, &RuleEditorWindow::highlightRule);
+    // An edit or a polish after a drive: its tally says it is of other rules.
+    connect(doc_, &editor::RuleSetDocument::reparsed, drive_,
+            [this] { drive_->setCurrentRules(doc_->ruleSet()); });
     runMenu
         ->addAction("Run a &test drive", QKeySequence(Qt::Key_F5), this,
                     [this] { testDrive(drive_->trialsWanted()); })

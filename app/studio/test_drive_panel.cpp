@@ -15,6 +15,7 @@
 
 #include "core/learn/interpreter.h"
 #include "core/learn/trials.h"
+#include "core/rules/rule_text.h"
 #include "simview/room_snapshot.h"
 #include "simview/room_view.h"
 
@@ -42,6 +43,7 @@ TestDrivePanel::TestDrivePanel(std::function<core::Experiment()> experiment, QWi
     progress_ = new QProgressBar;
     progress_->setTextVisible(true);
     summary_ = new QLabel("Run the rule set on test trials to see how it does.");
+    summary_->setObjectName("driveSummary");
     summary_->setWordWrap(true);
     table_ = new QTableWidget(0, 4);
     table_->setObjectName("driveTrials");
@@ -122,6 +124,7 @@ int TestDrivePanel::trialsWanted() const {
 void TestDrivePanel::start(const core::RuleSet& rs, int trials) {
     worker_.stop();
     rules_ = rs;
+    outOfDate_ = false;
     experiment_ = experimentOf_();
     trials_->setValue(trials);
     wanted_ = trials;
@@ -210,7 +213,16 @@ QString TestDrivePanel::summary() const {
 void TestDrivePanel::updateSummary() {
     QString text = summary();
     if (!running_ && !results_.empty() && int(results_.size()) < wanted_) text += " (cancelled)";
+    if (outOfDate_ && !results_.empty())
+        text += " — out of date: the rule set has changed since (run the test drive again)";
     summary_->setText(text);
+}
+
+void TestDrivePanel::setCurrentRules(const core::RuleSet& now) {
+    const bool stale = core::printRuleSet(now) != core::printRuleSet(rules_);
+    if (stale == outOfDate_) return;
+    outOfDate_ = stale;
+    updateSummary();
 }
 
 void TestDrivePanel::watchTrial(int t) {

@@ -40,6 +40,11 @@ public:
     void start(const core::RuleSet& rs, int trials);
     /// Stops the drive under way; the trials done so far stay listed.
     void cancel();
+    /// The rule set as it is now (after an edit or a polish): the tally on show says it is out
+    /// of date when it was driven with other rules.
+    void setCurrentRules(const core::RuleSet& now);
+    /// True while the tally on show is of rules other than the current ones.
+    bool outOfDate() const { return outOfDate_; }
     bool running() const { return running_; }
     /// Results so far, trial by trial.
     const std::vector<core::EpisodeResult>& results() const { return results_; }
@@ -65,6 +70,7 @@ private:
     std::function<core::Experiment()> experimentOf_;
     core::Experiment experiment_;
     core::RuleSet rules_;
+    bool outOfDate_ = false;
     std::vector<core::EpisodeResult> results_;
     core::Trace trace_;
     int wanted_ = 0;

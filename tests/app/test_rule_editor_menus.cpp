@@ -3,14 +3,17 @@
 #include <QAbstractItemView>
 #include <QAction>
 #include <QCompleter>
+#include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
 #include <QPlainTextEdit>
+#include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
 
 #include "app/studio/rule_editor_window.h"
+#include "app/studio/test_drive_panel.h"
 #include "core/resources.h"
 #include "core/rules/rule_text.h"
 #include "editor/rule_set_document.h"
@@ -91,6 +94,27 @@ private slots:
         QVERIFY(w.saveAs(copy));
         w.document()->undoStack()->undo();
         QVERIFY(w.editor()->text().startsWith("ruleset \"dodge-and-seek\""));
+    }
+
+    // A test drive's tally is of the rules it drove: an edit after it says it is out of date,
+    // and undoing the edit makes it current again.
+    void aTallyOfOtherRulesSaysItIsOutOfDate() {
+        app::RuleEditorWindow w;
+        w.setAskBeforeDiscarding(false);
+        QVERIFY(w.openFile(QString::fromStdString(core::resourcePath("seeds/dodge-and-seek.rules")),
+                           true));
+        QSignalSpy finished(w.testDrivePanel(), &app::TestDrivePanel::finished);
+        QVERIFY(w.testDrive(2));
+        QVERIFY(finished.wait(30000));
+        auto* summary = w.testDrivePanel()->findChild<QLabel*>("driveSummary");
+        QVERIFY(summary && !summary->text().contains("out of date"));
+        w.editor()->textEdit()->appendPlainText("IF forward_sonar < 5 THEN speed = 0");
+        w.editor()->validateNow();
+        QTRY_VERIFY(w.testDrivePanel()->outOfDate());
+        QVERIFY2(summary->text().contains("out of date"), qPrintable(summary->text()));
+        w.document()->undoStack()->undo();
+        w.editor()->validateNow();
+        QTRY_VERIFY(!w.testDrivePanel()->outOfDate());
     }
 };
 
