@@ -67,8 +67,8 @@ RuleEditorWindow::RuleEditorWindow(QWidget* parent) : QMainWindow(parent) {
         if (!p.endsWith(".rules")) p += ".rules";
         saveAs(p);
     });
-    // QKeySequence::SaveAs has no binding on some desktops (a bare X11 or Windows): Ctrl+Shift+S
-    // always, and the platform's own keys too.
+    // QKeySequence::SaveAs has no binding on some desktops: Ctrl+Shift+S always, and the
+    // platform's keys too.
     QList<QKeySequence> saveAsKeys{QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)};
     for (const QKeySequence& k : QKeySequence::keyBindings(QKeySequence::SaveAs))
         if (!saveAsKeys.contains(k)) saveAsKeys << k;
@@ -141,7 +141,7 @@ RuleEditorWindow::RuleEditorWindow(QWidget* parent) : QMainWindow(parent) {
     connect(drive_, &TestDrivePanel::runRequested, this,
             [this] { testDrive(drive_->trialsWanted()); });
     connect(drive_, &TestDrivePanel::ruleFired, this, &RuleEditorWindow::highlightRule);
-    // An edit or a polish after a drive: its tally says it is of other rules.
+    // An edit or a polish after a drive: its tally is of other rules.
     connect(doc_, &editor::RuleSetDocument::reparsed, drive_,
             [this] { drive_->setCurrentRules(doc_->ruleSet()); });
     runMenu
@@ -224,7 +224,7 @@ void RuleEditorWindow::setUnsavedText(const QString& text, const QString& name, 
     name_ = name;
     // The program printed it with exact statistics (17 digits); a reader wants the table's.
     editor_->setText(editor::roundStatistics(text));
-    // Text that exists in no file counts as unsaved, unless the run keeps it.
+    // Text in no file counts as unsaved, unless a run keeps it.
     unsavedOrigin_ = !kept;
     updateModified();
     updateTitle();
