@@ -149,6 +149,7 @@ void MainWindow::buildActions() {
 
     QMenu* run = menuBar()->addMenu("&Run");
     startAct_ = run->addAction("&Start", QKeySequence(Qt::Key_F5), this, [this] { startRun(); });
+    startAct_->setToolTip("Start a new run of the experiment, into a new run directory");
     addSettingToggle(run, "Start &paused", "startPausedAction", "run/startPaused",
                      "Start and Resume wait before the first generation, so a run can be "
                      "stepped (F8) and watched from generation 0",
@@ -239,7 +240,10 @@ void MainWindow::buildActions() {
     bar->setObjectName("runToolbar");
     bar->setToolButtonStyle(Qt::ToolButtonTextOnly);
     bar->setMovable(false);
-    for (QAction* a : {startAct_, pauseAct_, resumeAct_, stepAct_, stopAct_}) bar->addAction(a);
+    // Continue beside Start: after a stop both are there, each saying what it does.
+    continueAct_->setIconText("Continue");
+    for (QAction* a : {startAct_, continueAct_, pauseAct_, resumeAct_, stepAct_, stopAct_})
+        bar->addAction(a);
     bar->addSeparator();
     experimentLabel_ = new QLabel;
     experimentLabel_->setContentsMargins(8, 0, 8, 0);
