@@ -15,7 +15,7 @@ add_executable(samuel
 target_include_directories(samuel PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(samuel PRIVATE samuel_core CLI11::CLI11 samuel_warnings)
 # The version, from project(), only where it is printed (a global define would rebuild all).
-set_source_files_properties(cli/main.cpp studio/main_window_help.cpp studio/main.cpp
+set_source_files_properties(cli/main.cpp studio/shell/main_window_help.cpp studio/shell/main.cpp
                             PROPERTIES COMPILE_DEFINITIONS SAMUEL_VERSION="${PROJECT_VERSION}")
 install(TARGETS samuel RUNTIME DESTINATION bin)
 # Sweeps across ranks (samuel sweep under mpirun or srun) when MPI is here; without it the
@@ -29,47 +29,47 @@ endif()
 if(SAMUEL_WITH_QT)
   # samuel_app: the main window, charts, run controls; the executables stay thin.
   add_library(samuel_app STATIC
-    studio/learner_controller.cpp
-    studio/run_state.cpp
-    studio/notice.cpp
-    studio/window_size.cpp
-    studio/main_window_help.cpp
-    studio/learning_curve_chart.cpp
-    studio/learning_curve_chart_references.cpp
-    studio/chart_export.cpp
-    studio/export_size_dialog.cpp
-    studio/compare_learners_window.cpp
-    studio/sweep_window.cpp
-    studio/transfer_window.cpp
-    studio/transfer_window_chart.cpp
-    studio/polish_dialog.cpp
-    studio/rule_editor_polish.cpp
-    studio/main_window_sweep.cpp
-    studio/main_window_transfer.cpp
-    studio/own_windows.cpp
-    studio/population_model.cpp
-    studio/instruments_panel.cpp
-    studio/rule_editor_window.cpp
-    studio/robot_panel.cpp
-    studio/robot_panel_series.cpp
-    studio/robot_panel_operator.cpp
-    studio/robot_operator_bar.cpp
-    studio/test_drive_panel.cpp
-    studio/seed_composer.cpp
-    studio/rule_reference_dialog.cpp
-    studio/user_guide_window.cpp
-    studio/episode_player.cpp
-    studio/watch_target.cpp
-    studio/sensor_panel.cpp
-    studio/playback_bar.cpp
-    studio/experiment_dialog.cpp
-    studio/main_window.cpp
-    studio/main_window_menus.cpp
-    studio/main_window_files.cpp
-    studio/main_window_run.cpp
-    studio/main_window_robot.cpp
-    studio/past_run.cpp
-    studio/expectation.cpp
+    studio/run/learner_controller.cpp
+    studio/run/run_state.cpp
+    studio/common/notice.cpp
+    studio/common/window_size.cpp
+    studio/shell/main_window_help.cpp
+    studio/run/learning_curve_chart.cpp
+    studio/run/learning_curve_chart_references.cpp
+    studio/common/chart_export.cpp
+    studio/common/export_size_dialog.cpp
+    studio/measure/compare_learners_window.cpp
+    studio/measure/sweep_window.cpp
+    studio/measure/transfer_window.cpp
+    studio/measure/transfer_window_chart.cpp
+    studio/edit/polish_dialog.cpp
+    studio/edit/rule_editor_polish.cpp
+    studio/shell/main_window_sweep.cpp
+    studio/shell/main_window_transfer.cpp
+    studio/shell/own_windows.cpp
+    studio/run/population_model.cpp
+    studio/run/instruments_panel.cpp
+    studio/edit/rule_editor_window.cpp
+    studio/robot/robot_panel.cpp
+    studio/robot/robot_panel_series.cpp
+    studio/robot/robot_panel_operator.cpp
+    studio/robot/robot_operator_bar.cpp
+    studio/edit/test_drive_panel.cpp
+    studio/edit/seed_composer.cpp
+    studio/common/rule_reference_dialog.cpp
+    studio/shell/user_guide_window.cpp
+    studio/player/episode_player.cpp
+    studio/player/watch_target.cpp
+    studio/player/sensor_panel.cpp
+    studio/player/playback_bar.cpp
+    studio/edit/experiment_dialog.cpp
+    studio/shell/main_window.cpp
+    studio/shell/main_window_menus.cpp
+    studio/shell/main_window_files.cpp
+    studio/shell/main_window_run.cpp
+    studio/shell/main_window_robot.cpp
+    studio/run/past_run.cpp
+    studio/run/expectation.cpp
   )
   target_include_directories(samuel_app PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(samuel_app
@@ -92,7 +92,7 @@ if(SAMUEL_WITH_QT)
   target_link_libraries(samuel-robotd PRIVATE samuel_robotlink samuel_warnings)
   install(TARGETS samuel-robotd RUNTIME DESTINATION bin)
 
-  add_executable(samuel-studio studio/main.cpp)
+  add_executable(samuel-studio studio/shell/main.cpp)
   target_link_libraries(samuel-studio PRIVATE samuel_app samuel_warnings)
   install(TARGETS samuel-studio RUNTIME DESTINATION bin)
 endif()

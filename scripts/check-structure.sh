@@ -2,7 +2,9 @@
 # The structure's checkable facts (issue #14), as a test: no source file over 15 KB; no function
 # in core/ over 60 lines (universal-ctags measures them); population.h and learner.h do not
 # include experiment.h (the learner does not depend on the file format); one include root, so
-# every project include names its layer (core/, app/, editor/, simview/, tests/).
+# every project include names its layer (core/, app/, editor/, simview/, tests/); the Studio's
+# rooms depend one way (a room uses common/ and itself; only shell/ uses the rooms); no folder
+# under app/ holds more than 24 source files.
 #   scripts/check-structure.sh [ROOT]
 set -euo pipefail
 root="${1:-$(dirname "$0")/..}"
@@ -26,5 +28,17 @@ while read -r hit; do
   echo "include without its layer: $hit"; status=1
 done < <(grep -rnE '^#include "' app core simview editor tests --include='*.cpp' --include='*.h' |
          grep -vE '#include "(core|app|editor|simview|tests)/|#include "[^"/]+\.moc"')
-[[ $status -eq 0 ]] && echo "check-structure: files under 15 KB, core functions under 60 lines, learner apart from the file format, one include root"
+# The Studio's rooms: common/ uses no room; a room uses common/ and itself; shell/ uses all.
+while read -r file inc; do
+  room=$(cut -d/ -f3 <<<"$file"); used=$(cut -d/ -f3 <<<"$inc")
+  [[ $room == shell || $used == "$room" || ($used == common && $room != common) ]] && continue
+  echo "room $room depends on room $used: $file includes $inc"; status=1
+done < <(grep -rHoE '#include "app/studio/[a-z_]+/[a-z_]+\.h"' app/studio |
+         sed -E 's/:#include "(.*)"/ \1/')
+while read -r n dir; do
+  echo "too many source files: $dir ($n, at most 24)"; status=1
+done < <(find app -type d | while read -r d; do
+           echo "$(find "$d" -maxdepth 1 \( -name '*.cpp' -o -name '*.h' \) | wc -l) $d"; done |
+         awk '$1 > 24')
+[[ $status -eq 0 ]] && echo "check-structure: files under 15 KB, core functions under 60 lines, learner apart from the file format, one include root, the Studio's rooms one way, app/ folders of at most 24 sources"
 exit $status

@@ -5,7 +5,7 @@
 #include <QPushButton>
 #include <QtTest>
 
-#include "app/studio/robot_panel.h"
+#include "app/studio/robot/robot_panel.h"
 #include "core/learn/trials.h"
 
 namespace samuel::test {

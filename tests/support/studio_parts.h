@@ -9,9 +9,9 @@
 #include <QtTest>
 #include <nlohmann/json.hpp>
 
-#include "app/studio/episode_player.h"
-#include "app/studio/main_window.h"
-#include "app/studio/past_run.h"
+#include "app/studio/player/episode_player.h"
+#include "app/studio/run/past_run.h"
+#include "app/studio/shell/main_window.h"
 #include "core/resources.h"
 #include "tests/support/small_experiment.h"
 
