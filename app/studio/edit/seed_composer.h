@@ -8,7 +8,7 @@
 #include <QWidget>
 #include <vector>
 
-#include "app/studio/background_thread.h"
+#include "app/studio/common/background_thread.h"
 #include "core/learn/experiment.h"
 
 class QLabel;
