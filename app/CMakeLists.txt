@@ -34,6 +34,8 @@ if(SAMUEL_WITH_QT)
     studio/common/notice.cpp
     studio/common/window_size.cpp
     studio/shell/main_window_help.cpp
+    studio/shell/studio_command.cpp
+    studio/shell/studio_modes.cpp
     studio/run/learning_curve_chart.cpp
     studio/run/learning_curve_chart_references.cpp
     studio/common/chart_export.cpp

@@ -289,6 +289,14 @@ void LearnerController::launch(std::unique_ptr<LearnerWorker> worker) {
 
 bool LearnerController::start(const core::Experiment& experiment, const QString& outDir,
                               QString* error) {
+    if (QFileInfo::exists(outDir + "/checkpoint.json")) {
+        // The Studio's own advice: it continues runs from the window, not with --resume.
+        if (error)
+            *error = outDir +
+                     ": already holds a run (checkpoint.json): choose another folder (--out), "
+                     "or open it (File → Open run, --open DIR) and Run → Continue this run";
+        return false;
+    }
     try {
         auto dir = std::make_unique<core::RunDirectory>(outDir.toStdString(), false);
         auto learner =

@@ -2,7 +2,6 @@
 #include "app/studio/shell/own_windows.h"
 
 #include <QApplication>
-#include <QCommandLineParser>
 #include <QTimer>
 #include <cstdio>
 
@@ -24,10 +23,10 @@ void shoot(QWidget* window, const QString& file, int delay) {
 }
 
 // --transfer: the view on the champion, measured at once (after --open's run is shown).
-std::optional<int> openTransferView(MainWindow& w, const QCommandLineParser& cli) {
-    const QStringList profiles = cli.value("transfer").split(',', Qt::SkipEmptyParts);
-    const QString file = cli.value("screenshot");
-    const int delay = cli.value("screenshot-delay").toInt() + 500;
+std::optional<int> openTransferView(MainWindow& w, const StudioCommand& c) {
+    const QStringList profiles = c.transfer.split(',', Qt::SkipEmptyParts);
+    const QString file = c.screenshot;
+    const int delay = c.screenshotDelay + 500;
     auto open = [&w, profiles, file, delay] {
         QString error;
         TransferWindow* t = w.openTransfer(profiles, &error);
@@ -41,7 +40,7 @@ std::optional<int> openTransferView(MainWindow& w, const QCommandLineParser& cli
                              [t, file, delay] { shoot(t, file, delay); });
         t->measure();
     };
-    if (cli.isSet("open"))
+    if (!c.openRun.isEmpty())
         QObject::connect(&w, &MainWindow::runShown, &w, open, Qt::SingleShotConnection);
     else
         QTimer::singleShot(0, &w, open);
@@ -50,12 +49,12 @@ std::optional<int> openTransferView(MainWindow& w, const QCommandLineParser& cli
 
 }  // namespace
 
-std::optional<int> openOwnWindows(MainWindow& w, const QCommandLineParser& cli) {
-    const QString file = cli.value("screenshot");
-    const int delay = cli.value("screenshot-delay").toInt() + 500;
-    if (cli.isSet("compare")) {
-        auto* cmp = w.compareLearners(cli.values("compare"));
-        const QString axis = cli.value("compare-axis").toLower();
+std::optional<int> openOwnWindows(MainWindow& w, const StudioCommand& c) {
+    const QString file = c.screenshot;
+    const int delay = c.screenshotDelay + 500;
+    if (!c.compare.isEmpty()) {
+        auto* cmp = w.compareLearners(c.compare);
+        const QString axis = c.compareAxis;
         if (axis != "episodes" && axis != "generations") {
             std::fprintf(stderr,
                          "samuel-studio: --compare-axis: expected episodes or generations\n");
@@ -65,16 +64,16 @@ std::optional<int> openOwnWindows(MainWindow& w, const QCommandLineParser& cli) 
                                         : CompareLearnersWindow::Axis::Generations);
         if (!file.isEmpty()) return shoot(cmp, file, delay), QApplication::exec();
     }
-    if (cli.isSet("sweep")) {
+    if (!c.sweep.isEmpty()) {
         QString error;
-        auto* sw = w.openSweep(cli.value("sweep"), &error);
+        auto* sw = w.openSweep(c.sweep.last(), &error);
         if (!sw) {
             std::fprintf(stderr, "samuel-studio: --sweep: %s\n", qPrintable(error));
             return 1;
         }
         if (!file.isEmpty()) return shoot(sw, file, delay), QApplication::exec();
     }
-    if (cli.isSet("transfer")) return openTransferView(w, cli);
+    if (!c.transfer.isEmpty()) return openTransferView(w, c);
     return std::nullopt;
 }
 
