@@ -31,6 +31,14 @@ case "$what" in
     exec build/dev/app/samuel-studio "$@"
     ;;
   test)
+    # What the checkout holds before: at the end, nothing a build or a test ran may have added
+    # to it (build/ and the robot test's node_modules are the only places they write).
+    export PYTHONDONTWRITEBYTECODE=1
+    checkout() {
+      git status --porcelain --ignored --untracked-files=all 2>/dev/null |
+        grep -vE '^!! (build/|tests/robot/node_modules/|\.cache/)' || true
+    }
+    before=$(checkout)
     # 1. The core alone, without Qt: it must configure, build and pass its tests.
     cmake --preset core-only >/dev/null
     cmake --build --preset core-only -j "$jobs"
@@ -66,6 +74,12 @@ case "$what" in
     cmake --preset tsan >/dev/null
     cmake --build --preset tsan -j "$jobs"
     ctest --preset tsan
+    # 5. The checkout as it was.
+    if [[ "$(checkout)" != "$before" ]]; then
+      echo "dev.sh: the build or the tests wrote into the checkout:" >&2
+      diff <(echo "$before") <(checkout) | sed -n 's/^> /  /p' >&2
+      exit 1
+    fi
     echo "dev.sh test: all passed"
     ;;
   *)

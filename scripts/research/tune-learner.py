@@ -11,7 +11,7 @@ Figure-2 points at generations 40, 45 and 50 over those seeds. The best mean fou
 on ten other master seeds (101-110) beside the paper's defaults, and written to
 resources/experiments/tuned.experiment.json.
 
-  python3 scripts/tune-learner.py [ITERATIONS [CANDIDATES [SEEDS]]]   (defaults 12, 16, 4)
+  python3 scripts/research/tune-learner.py [ITERATIONS [CANDIDATES [SEEDS]]]   (defaults 12, 16, 4)
 
 Each iteration's candidates run as one `samuel sweep`, TUNE_WORKERS (default 2) runs at once of
 one thread each; TUNE_WORK a scratch folder, where
@@ -24,7 +24,7 @@ search from TUNE_BASE's settings (default the paper's) instead of SAMUEL-97's de
 names the file written (default resources/experiments/tuned.experiment.json).
 """
 import csv, json, math, os, random, shutil, statistics, subprocess, sys
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SAM = os.environ.get("SAMUEL", os.path.join(ROOT, "build/dev/app/samuel"))
 WORK = os.environ.get("TUNE_WORK", "/tmp/tune-learner")
 WORKERS = int(os.environ.get("TUNE_WORKERS", "2"))

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Distorts a rule set's numbers, for measuring `samuel polish` (issue #27, docs/results.md).
 
-  python3 scripts/polish-distort.py IN OUT [--seed S] [--steps K] [--per-token]
+  python3 scripts/research/polish-distort.py IN OUT [--seed S] [--steps K] [--per-token]
 
 Every distinct number of an attribute (every number token with --per-token) moves by a random
 whole number of its grid steps in [-K, K] (default 3), clamped to the attribute's range; the

@@ -4,7 +4,7 @@ resources/profiles/reality.json by giving each key that general.json randomises 
 drawn uniformly from general's range widened by a margin on each side (default 15 % of its width;
 past the range "just past it"), clipped to what the key allows — and judging rule sets on them.
 
-  scripts/pseudo-reality.py [--count K] [--seed S] [--margin M] [--trials N] RULES...
+  scripts/research/pseudo-reality.py [--count K] [--seed S] [--margin M] [--trials N] RULES...
   (a RULES file ending in .policy.json is played as a reference learner's policy)
 
 Writes the K profiles to a temporary folder, plays each rule set on N paired trials
@@ -14,7 +14,7 @@ and their median; then the median drop over all rule sets."""
 import argparse, json, os, random, statistics, subprocess, sys, tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(HERE)
+ROOT = os.path.dirname(os.path.dirname(HERE))
 SAMUEL = os.environ.get("SAMUEL", os.path.join(ROOT, "build/dev/app/samuel"))
 PROFILES = os.path.join(ROOT, "resources/profiles")
 # Keys that may not go below zero or above one.

@@ -22,17 +22,17 @@
               Thompson sampling (explore 1, credit_prior 10): can profit sharing alone pick the
               better action among siblings? Success (%) in each block of 250 trials.
 
-  python3 scripts/proposal-landscape.py scan 2000
-  python3 scripts/proposal-landscape.py climb 800
-  python3 scripts/proposal-landscape.py mirror 1000
-  python3 scripts/proposal-landscape.py alternatives 3000
+  python3 scripts/research/proposal-landscape.py scan 2000
+  python3 scripts/research/proposal-landscape.py climb 800
+  python3 scripts/research/proposal-landscape.py mirror 1000
+  python3 scripts/research/proposal-landscape.py alternatives 3000
 
 BASE names the base rule file (default the best seed, dodge-and-seek); SAMUEL the program
 (default build/dev/app/samuel); TRIALS (300), MARGIN (0) and SEED (1) the climb's settings.
 """
 import concurrent.futures as cf, json, os, random, re, statistics, subprocess, sys, tempfile
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SAM = os.environ.get("SAMUEL", os.path.join(ROOT, "build/dev/app/samuel"))
 BASE = os.environ.get("BASE", os.path.join(ROOT, "resources/seeds/dodge-and-seek.rules"))
 TRIALS = int(os.environ.get("TRIALS", "300"))

@@ -7,7 +7,7 @@ bearing dead band and proportional gains). Each candidate is written out as a ru
 scored with `samuel test` on common layouts per iteration; the final mean is re-tested on 1000
 trials for --seed 1, 2, 3 and written to resources/reference/cem-side-aware.rules.
 
-  python3 scripts/cem-rule-template.py [ITERATIONS [TRIALS [CANDIDATES]]]   (defaults 50, 300, 20)
+  python3 scripts/research/cem-rule-template.py [ITERATIONS [TRIALS [CANDIDATES]]]   (defaults 50, 300, 20)
 
 CEM_WORKERS (default 2) sets the parallel `samuel test` runs; CEM_OUT where the result is written
 (default resources/reference/cem-side-aware.rules). With 50 iterations, 50 trials and 20
@@ -16,7 +16,7 @@ candidates the search spends SAMUEL's own budget (50,000 episodes; docs/results.
 Not part of the learner: it answers what the rule language can express (docs/results.md).
 """
 import concurrent.futures as cf, json, math, os, random, subprocess, sys
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SAM = os.environ.get("SAMUEL", os.path.join(ROOT, "build/dev/app/samuel"))
 WORK = os.environ.get("CEM_WORK", "/tmp/cem-rule-template")
 # name, lo, hi, grid
@@ -25,7 +25,7 @@ P = [("stop_ir", 0, 24, 1), ("slow_sonar", 0, 120, 6), ("slow_speed", -1, 5, 1),
      ("open_sonar", 0, 120, 6), ("close_ir", 0, 24, 1), ("block_turn", 0, 40, 5),
      ("deadband", 0, 30, 10), ("gain", 0, 2.0, 0), ("open_ir", 0, 24, 1),
      ("away_turn", 0, 40, 5), ("gain_far", 0, 2.0, 0)]
-HEADER = """# The best rule set found by scripts/cem-rule-template.py: the cross-entropy method over a
+HEADER = """# The best rule set found by scripts/research/cem-rule-template.py: the cross-entropy method over a
 # 14-number side-aware template, in the room of spec section 4. A reference for what the rule
 # language can express, not a seed of the paper's experiment (docs/results.md).
 """

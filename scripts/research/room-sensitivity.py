@@ -7,15 +7,15 @@ sweep` of every room on master seeds 1..N (resources/sweeps/rooms.sweep.json is 
 all rooms), the medians of the Figure-2 points at generations 0, 25 and 50 and of the champions'
 fresh re-test.
 
-  python3 scripts/room-sensitivity.py                 # every variant below
-  python3 scripts/room-sensitivity.py asis,steps120   # some of them
+  python3 scripts/research/room-sensitivity.py                 # every variant below
+  python3 scripts/research/room-sensitivity.py asis,steps120   # some of them
 
 EXPERIMENT names the base experiment (default tuned.experiment.json), N the master seeds (10),
 SAMUEL the program (default build/dev/app/samuel).
 """
 import csv, json, os, subprocess, sys, tempfile
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SAM = os.environ.get("SAMUEL", os.path.join(ROOT, "build/dev/app/samuel"))
 BASE = os.environ.get("EXPERIMENT",
                       os.path.join(ROOT, "resources/experiments/tuned.experiment.json"))
