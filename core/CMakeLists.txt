@@ -8,34 +8,34 @@ add_library(samuel_core STATIC
   rules/rule_text.cpp
   rules/rule_print.cpp
   rules/intervals.cpp
-  learn/interpreter.cpp
-  learn/trials.cpp
-  learn/stats.cpp
-  learn/transfer.cpp
-  learn/experiment.cpp
-  learn/experiment_file.cpp
-  learn/operators.cpp
-  learn/selection.cpp
-  learn/population.cpp
-  learn/evaluation.cpp
-  learn/crossover.cpp
-  learn/variation.cpp
-  learn/generation.cpp
-  learn/learner.cpp
-  learn/protocol.cpp
-  learn/checkpoint.cpp
-  learn/intervention.cpp
-  learn/ledger.cpp
-  learn/run_directory.cpp
-  learn/polish_genes.cpp
-  learn/polish.cpp
-  learn/lamarck.cpp
+  learn/ga/interpreter.cpp
+  learn/measure/trials.cpp
+  learn/measure/stats.cpp
+  learn/measure/transfer.cpp
+  learn/run/experiment.cpp
+  learn/run/experiment_file.cpp
+  learn/ga/operators.cpp
+  learn/ga/selection.cpp
+  learn/ga/population.cpp
+  learn/ga/evaluation.cpp
+  learn/ga/crossover.cpp
+  learn/ga/variation.cpp
+  learn/ga/generation.cpp
+  learn/ga/learner.cpp
+  learn/measure/protocol.cpp
+  learn/run/checkpoint.cpp
+  learn/run/intervention.cpp
+  learn/ga/ledger.cpp
+  learn/run/run_directory.cpp
+  learn/polish/polish_genes.cpp
+  learn/polish/polish.cpp
+  learn/polish/lamarck.cpp
   sweep/sweep_plan.cpp
   sweep/sweep_run.cpp
   sweep/sweep_table.cpp
-  learn/curve_csv.cpp
-  learn/fresh_retest.cpp
-  learn/experiment_sections.cpp
+  learn/run/curve_csv.cpp
+  learn/measure/fresh_retest.cpp
+  learn/run/experiment_sections.cpp
   rules/attributes.cpp
   sim/layout.cpp
   sim/profile.cpp

@@ -4,7 +4,7 @@
 # include experiment.h (the learner does not depend on the file format); one include root, so
 # every project include names its layer (core/, app/, editor/, simview/, tests/); the Studio's
 # rooms depend one way (a room uses common/ and itself; only shell/ uses the rooms); no folder
-# under app/ holds more than 24 source files.
+# under app/ or core/ holds more than 24 source files.
 #   scripts/check-structure.sh [ROOT]
 set -euo pipefail
 root="${1:-$(dirname "$0")/..}"
@@ -21,8 +21,8 @@ done < <(ctags --fields=+ne --c++-kinds=f -o - -R core 2>/dev/null |
          awk -F'\t' '{l=""; e=""; for (i = 4; i <= NF; i++) { if ($i ~ /^line:/) l = substr($i, 6);
                      if ($i ~ /^end:/) e = substr($i, 5) }
                      if (l != "" && e != "" && e - l + 1 > 60) print e - l + 1, $2, $1}')
-for h in core/learn/population.h core/learn/learner.h; do
-  if grep -q '#include "core/learn/experiment.h"' "$h"; then echo "$h includes experiment.h"; status=1; fi
+for h in core/learn/ga/population.h core/learn/ga/learner.h; do
+  if grep -q '#include "core/learn/run/experiment.h"' "$h"; then echo "$h includes experiment.h"; status=1; fi
 done
 while read -r hit; do
   echo "include without its layer: $hit"; status=1
@@ -37,8 +37,8 @@ done < <(grep -rHoE '#include "app/studio/[a-z_]+/[a-z_]+\.h"' app/studio |
          sed -E 's/:#include "(.*)"/ \1/')
 while read -r n dir; do
   echo "too many source files: $dir ($n, at most 24)"; status=1
-done < <(find app -type d | while read -r d; do
+done < <(find app core -type d | while read -r d; do
            echo "$(find "$d" -maxdepth 1 \( -name '*.cpp' -o -name '*.h' \) | wc -l) $d"; done |
          awk '$1 > 24')
-[[ $status -eq 0 ]] && echo "check-structure: files under 15 KB, core functions under 60 lines, learner apart from the file format, one include root, the Studio's rooms one way, app/ folders of at most 24 sources"
+[[ $status -eq 0 ]] && echo "check-structure: files under 15 KB, core functions under 60 lines, learner apart from the file format, one include root, the Studio's rooms one way, app/ and core/ folders of at most 24 sources"
 exit $status

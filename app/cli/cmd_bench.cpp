@@ -12,10 +12,10 @@
 #include <filesystem>
 
 #include "app/cli/commands.h"
-#include "core/learn/experiment.h"
-#include "core/learn/learner.h"
-#include "core/learn/run_directory.h"
-#include "core/learn/trials.h"
+#include "core/learn/ga/learner.h"
+#include "core/learn/measure/trials.h"
+#include "core/learn/run/experiment.h"
+#include "core/learn/run/run_directory.h"
 #include "core/random.h"
 #include "core/resources.h"
 #include "core/rules/rule_text.h"

@@ -11,7 +11,7 @@
 #include "app/cli/deploy_operator.h"
 #include "app/robot/deploy_record.h"
 #include "app/robot/robot_client.h"
-#include "core/learn/trials.h"
+#include "core/learn/measure/trials.h"
 #include "core/robot/robot_spec.h"
 #include "core/rules/rule_text.h"
 #include "core/sim/profile.h"

@@ -6,7 +6,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/interrupt.h"
-#include "core/learn/run_directory.h"
+#include "core/learn/run/run_directory.h"
 #include "core/parallel.h"
 #include "core/reference/reference_run.h"
 #include "core/rules/rule_text.h"

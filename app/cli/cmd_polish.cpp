@@ -8,8 +8,8 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/interrupt.h"
-#include "core/learn/experiment.h"
-#include "core/learn/polish.h"
+#include "core/learn/polish/polish.h"
+#include "core/learn/run/experiment.h"
 #include "core/resources.h"
 #include "core/sim/profile.h"
 

@@ -5,7 +5,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/trial_subject.h"
-#include "core/learn/trials.h"
+#include "core/learn/measure/trials.h"
 #include "core/rules/rule_text.h"
 #include "core/sim/units.h"
 

@@ -6,9 +6,9 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/trial_subject.h"
-#include "core/learn/stats.h"
-#include "core/learn/transfer.h"
-#include "core/learn/trials.h"
+#include "core/learn/measure/stats.h"
+#include "core/learn/measure/transfer.h"
+#include "core/learn/measure/trials.h"
 
 namespace samuel::app::cli {
 

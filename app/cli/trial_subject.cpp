@@ -3,7 +3,7 @@
 
 #include <stdexcept>
 
-#include "core/learn/experiment.h"
+#include "core/learn/run/experiment.h"
 #include "core/rules/rule_text.h"
 #include "core/sim/baselines.h"
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "core/learn/interpreter.h"
-#include "core/learn/trials.h"
+#include "core/learn/ga/interpreter.h"
+#include "core/learn/measure/trials.h"
 #include "core/reference/mlp_policy.h"
 #include "core/sim/profile.h"
 #include "core/sim/task.h"

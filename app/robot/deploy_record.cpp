@@ -8,8 +8,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "core/learn/stats.h"
-#include "core/learn/trials.h"
+#include "core/learn/measure/stats.h"
+#include "core/learn/measure/trials.h"
 
 namespace samuel::app {
 

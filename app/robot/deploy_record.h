@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "core/learn/stats.h"
+#include "core/learn/measure/stats.h"
 #include "core/rules/rule_set.h"
 #include "core/sim/profile.h"
 #include "core/sim/task.h"

@@ -14,7 +14,7 @@
 #include <memory>
 #include <optional>
 
-#include "core/learn/interpreter.h"
+#include "core/learn/ga/interpreter.h"
 #include "core/robot/host_trial.h"
 #include "core/robot/messages.h"
 #include "core/robot/robot_state.h"

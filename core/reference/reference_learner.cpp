@@ -18,7 +18,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/learn/es_mean.h"
+#include "core/learn/ga/es_mean.h"
 #include "core/parallel.h"
 
 namespace samuel::core {

@@ -10,8 +10,8 @@
 #include <optional>
 #include <vector>
 
-#include "core/learn/experiment.h"
-#include "core/learn/learner.h"
+#include "core/learn/ga/learner.h"
+#include "core/learn/run/experiment.h"
 #include "core/reference/mlp_policy.h"
 
 namespace samuel::core {

@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "core/learn/run_directory.h"
+#include "core/learn/run/run_directory.h"
 #include "core/reference/reference_learner.h"
 
 namespace samuel::core {

@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "core/config_reader.h"
-#include "core/learn/experiment.h"
+#include "core/learn/run/experiment.h"
 #include "core/resources.h"
 
 namespace samuel::core {

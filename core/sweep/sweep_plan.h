@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/learn/settings.h"
+#include "core/learn/ga/settings.h"
 
 namespace samuel::core {
 

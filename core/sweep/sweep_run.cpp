@@ -6,8 +6,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "core/learn/experiment.h"
-#include "core/learn/run_directory.h"
+#include "core/learn/run/experiment.h"
+#include "core/learn/run/run_directory.h"
 #include "core/resources.h"
 
 namespace samuel::core {

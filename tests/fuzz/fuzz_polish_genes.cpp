@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "core/learn/polish_genes.h"
+#include "core/learn/polish/polish_genes.h"
 #include "core/rules/rule_text.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

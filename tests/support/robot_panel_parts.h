@@ -6,7 +6,7 @@
 #include <QtTest>
 
 #include "app/studio/robot/robot_panel.h"
-#include "core/learn/trials.h"
+#include "core/learn/measure/trials.h"
 
 namespace samuel::test {
 

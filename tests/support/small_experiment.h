@@ -1,7 +1,7 @@
 #pragma once
 // The paper's experiment shrunk for tests: a few members, trials and generations, and a
 // Figure-2 protocol small enough to run in moments.
-#include "core/learn/experiment.h"
+#include "core/learn/run/experiment.h"
 #include "core/resources.h"
 
 namespace samuel::test {

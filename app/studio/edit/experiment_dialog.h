@@ -5,7 +5,7 @@
 #include <QDialog>
 #include <filesystem>
 
-#include "core/learn/experiment.h"
+#include "core/learn/run/experiment.h"
 
 class QCheckBox;
 class QComboBox;

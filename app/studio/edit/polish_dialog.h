@@ -1,5 +1,5 @@
 #pragma once
-/// The editor's Run -> Polish the numbers...: polish (core/learn/polish.h) on a background
+/// The editor's Run -> Polish the numbers...: polish (core/learn/polish/polish.h) on a background
 /// thread with progress and Cancel, under a chosen training profile and budget. When the
 /// polished numbers win polish's fresh comparison, `polished` hands the text over (the editor
 /// applies it as one undoable step); otherwise the dialog says the input was kept.
@@ -11,8 +11,8 @@
 #include <optional>
 #include <thread>
 
-#include "core/learn/polish.h"
-#include "core/learn/settings.h"
+#include "core/learn/ga/settings.h"
+#include "core/learn/polish/polish.h"
 
 class QComboBox;
 class QLabel;

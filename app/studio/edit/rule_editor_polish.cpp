@@ -5,7 +5,7 @@
 
 #include "app/studio/edit/polish_dialog.h"
 #include "app/studio/edit/rule_editor_window.h"
-#include "core/learn/experiment.h"
+#include "core/learn/run/experiment.h"
 #include "core/resources.h"
 #include "editor/rule_set_document.h"
 #include "editor/rule_text_editor.h"

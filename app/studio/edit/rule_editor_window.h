@@ -9,7 +9,7 @@
 #include <QPair>
 #include <functional>
 
-#include "core/learn/experiment.h"
+#include "core/learn/run/experiment.h"
 #include "core/rules/rule_set.h"
 
 class QMenu;

@@ -11,8 +11,8 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
-#include "core/learn/learner.h"
-#include "core/learn/population.h"
+#include "core/learn/ga/learner.h"
+#include "core/learn/ga/population.h"
 #include "core/resources.h"
 #include "core/rules/rule_text.h"
 

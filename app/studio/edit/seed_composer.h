@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "app/studio/common/background_thread.h"
-#include "core/learn/experiment.h"
+#include "core/learn/run/experiment.h"
 
 class QLabel;
 class QListWidget;

@@ -13,8 +13,8 @@
 #include <QTimer>
 #include <QVBoxLayout>
 
-#include "core/learn/interpreter.h"
-#include "core/learn/trials.h"
+#include "core/learn/ga/interpreter.h"
+#include "core/learn/measure/trials.h"
 #include "core/rules/rule_text.h"
 #include "simview/room_snapshot.h"
 #include "simview/room_view.h"

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "app/studio/common/background_thread.h"
-#include "core/learn/experiment.h"
+#include "core/learn/run/experiment.h"
 #include "core/rules/rule_set.h"
 #include "core/sim/episode.h"
 

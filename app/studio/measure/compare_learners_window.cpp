@@ -24,7 +24,7 @@
 #include "app/studio/common/chart_export.h"
 #include "app/studio/common/notice.h"
 #include "app/studio/common/window_size.h"
-#include "core/learn/run_directory.h"
+#include "core/learn/run/run_directory.h"
 #include "core/resources.h"
 
 namespace samuel::app {

@@ -6,7 +6,7 @@
 #include <QWidget>
 #include <vector>
 
-#include "core/learn/learner.h"
+#include "core/learn/ga/learner.h"
 
 class QChartView;
 class QComboBox;

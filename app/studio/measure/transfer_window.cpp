@@ -21,7 +21,7 @@
 
 #include "app/studio/common/notice.h"
 #include "app/studio/common/window_size.h"
-#include "core/learn/interpreter.h"
+#include "core/learn/ga/interpreter.h"
 #include "core/reference/mlp_policy.h"
 #include "core/resources.h"
 #include "core/rules/rule_text.h"

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "app/studio/common/background_thread.h"
-#include "core/learn/experiment.h"
-#include "core/learn/transfer.h"
+#include "core/learn/measure/transfer.h"
+#include "core/learn/run/experiment.h"
 
 class QChartView;
 namespace samuel::core {

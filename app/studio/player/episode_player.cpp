@@ -20,7 +20,7 @@
 #include <QVBoxLayout>
 
 #include "app/studio/player/playback_bar.h"
-#include "core/learn/trials.h"
+#include "core/learn/measure/trials.h"
 #include "core/sim/baselines.h"
 #include "editor/rule_set_model.h"
 #include "simview/room_view.h"

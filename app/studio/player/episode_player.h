@@ -10,7 +10,7 @@
 #include <utility>
 
 #include "app/studio/player/watch_target.h"
-#include "core/learn/experiment.h"
+#include "core/learn/run/experiment.h"
 #include "core/reference/mlp_policy.h"
 #include "core/sim/episode.h"
 

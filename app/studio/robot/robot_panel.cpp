@@ -21,7 +21,7 @@
 
 #include "app/robot/robot_client.h"
 #include "app/studio/robot/robot_operator_bar.h"
-#include "core/learn/trials.h"
+#include "core/learn/measure/trials.h"
 #include "core/robot/messages.h"
 #include "core/robot/robot_spec.h"
 #include "core/rules/rule_text.h"

@@ -12,7 +12,7 @@
 
 #include "app/robot/robot_client.h"
 #include "app/studio/robot/robot_operator_bar.h"
-#include "core/learn/trials.h"
+#include "core/learn/measure/trials.h"
 #include "core/rules/rule_text.h"
 #include "core/sim/layout.h"
 

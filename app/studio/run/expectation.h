@@ -7,7 +7,7 @@
 #include <optional>
 #include <vector>
 
-#include "core/learn/experiment.h"
+#include "core/learn/run/experiment.h"
 
 namespace samuel::app {
 

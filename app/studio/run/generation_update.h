@@ -5,7 +5,7 @@
 #include <QMetaType>
 #include <vector>
 
-#include "core/learn/learner.h"
+#include "core/learn/ga/learner.h"
 
 namespace samuel::app {
 

@@ -1,6 +1,6 @@
 #pragma once
 /// The learner's instruments in the window: what each rule operator did over the run, the
-/// champion's lineage, and whether strengths follow payoffs (core/learn/ledger.h).
+/// champion's lineage, and whether strengths follow payoffs (core/learn/ga/ledger.h).
 
 #include <QWidget>
 #include <vector>

@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
-#include "core/learn/run_directory.h"
+#include "core/learn/run/run_directory.h"
 #include "core/reference/reference_run.h"
 #include "core/resources.h"
 

@@ -9,7 +9,7 @@
 #include <memory>
 
 #include "app/studio/run/generation_update.h"
-#include "core/learn/experiment.h"
+#include "core/learn/run/experiment.h"
 
 namespace samuel::app {
 

@@ -17,7 +17,7 @@
 
 #include "app/studio/common/chart_export.h"
 #include "app/studio/common/chart_lines.h"
-#include "core/learn/run_directory.h"
+#include "core/learn/run/run_directory.h"
 
 namespace samuel::app {
 

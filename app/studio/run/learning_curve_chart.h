@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "app/studio/run/expectation.h"
-#include "core/learn/learner.h"
+#include "core/learn/ga/learner.h"
 
 class QAreaSeries;
 class QGraphicsSimpleTextItem;

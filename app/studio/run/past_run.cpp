@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "core/learn/run_directory.h"
+#include "core/learn/run/run_directory.h"
 #include "core/reference/reference_run.h"
 #include "core/resources.h"
 

@@ -4,7 +4,7 @@
 #include <QAbstractTableModel>
 #include <vector>
 
-#include "core/learn/learner.h"
+#include "core/learn/ga/learner.h"
 
 namespace samuel::app {
 

@@ -11,7 +11,7 @@
 #include "app/studio/player/watch_target.h"
 #include "app/studio/run/learner_controller.h"
 #include "app/studio/run/run_state.h"
-#include "core/learn/experiment.h"
+#include "core/learn/run/experiment.h"
 
 class QAction;
 class QLabel;

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "core/learn/learner.h"
+#include "core/learn/ga/learner.h"
 #include "core/reference/mlp_policy.h"
 #include "core/resources.h"
 

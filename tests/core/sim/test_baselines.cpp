@@ -2,7 +2,7 @@
 // the success rates docs/results.md quotes for them.
 #include <QtTest>
 
-#include "core/learn/trials.h"
+#include "core/learn/measure/trials.h"
 #include "core/parallel.h"
 #include "core/sim/baselines.h"
 

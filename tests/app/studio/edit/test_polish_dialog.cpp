@@ -5,7 +5,7 @@
 
 #include "app/studio/edit/polish_dialog.h"
 #include "app/studio/edit/rule_editor_window.h"
-#include "core/learn/polish.h"
+#include "core/learn/polish/polish.h"
 #include "core/resources.h"
 #include "editor/rule_set_document.h"
 #include "editor/rule_text_editor.h"

@@ -11,7 +11,7 @@
 
 #include "app/studio/measure/compare_learners_window.h"
 #include "app/studio/shell/main_window.h"
-#include "core/learn/run_directory.h"
+#include "core/learn/run/run_directory.h"
 #include "core/reference/reference_run.h"
 #include "tests/support/small_experiment.h"
 

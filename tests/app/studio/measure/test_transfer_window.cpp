@@ -8,7 +8,7 @@
 #include <QtTest>
 
 #include "app/studio/measure/transfer_window.h"
-#include "core/learn/interpreter.h"
+#include "core/learn/ga/interpreter.h"
 #include "core/resources.h"
 #include "core/rules/rule_text.h"
 

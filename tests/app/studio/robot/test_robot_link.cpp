@@ -9,7 +9,7 @@
 
 #include "app/robot/robot_client.h"
 #include "app/robot/robot_server.h"
-#include "core/learn/trials.h"
+#include "core/learn/measure/trials.h"
 #include "core/robot/messages.h"
 #include "core/rules/rule_text.h"
 #include "core/sim/profile.h"

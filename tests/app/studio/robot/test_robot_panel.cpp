@@ -15,7 +15,7 @@
 #include "app/robot/robot_client.h"
 #include "app/robot/robot_server.h"
 #include "app/studio/robot/robot_panel.h"
-#include "core/learn/trials.h"
+#include "core/learn/measure/trials.h"
 #include "core/resources.h"
 #include "core/robot/messages.h"
 #include "core/rules/rule_text.h"

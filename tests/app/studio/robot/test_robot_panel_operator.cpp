@@ -18,7 +18,7 @@
 #include "app/studio/robot/robot_operator_bar.h"
 #include "app/studio/robot/robot_panel.h"
 #include "app/studio/shell/main_window.h"
-#include "core/learn/trials.h"
+#include "core/learn/measure/trials.h"
 #include "core/resources.h"
 #include "core/robot/robot_spec.h"
 #include "core/rules/rule_text.h"

@@ -6,7 +6,7 @@
 #include <QtTest>
 
 #include "app/studio/run/learning_curve_chart.h"
-#include "core/learn/run_directory.h"
+#include "core/learn/run/run_directory.h"
 
 using namespace samuel;
 

@@ -8,7 +8,7 @@
 
 #include "app/studio/run/learning_curve_chart.h"
 #include "app/studio/shell/main_window.h"
-#include "core/learn/run_directory.h"
+#include "core/learn/run/run_directory.h"
 #include "core/resources.h"
 #include "tests/support/small_experiment.h"
 

@@ -14,7 +14,7 @@
 #include "app/studio/robot/robot_panel.h"
 #include "app/studio/run/population_model.h"
 #include "app/studio/shell/main_window.h"
-#include "core/learn/run_directory.h"
+#include "core/learn/run/run_directory.h"
 #include "core/resources.h"
 #include "core/rules/rule_text.h"
 #include "tests/support/studio_parts.h"

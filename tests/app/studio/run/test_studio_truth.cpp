@@ -23,7 +23,7 @@
 #include "app/studio/run/learning_curve_chart.h"
 #include "app/studio/run/population_model.h"
 #include "app/studio/shell/main_window.h"
-#include "core/learn/run_directory.h"
+#include "core/learn/run/run_directory.h"
 #include "core/resources.h"
 #include "core/rules/rule_text.h"
 #include "editor/rule_set_document.h"

@@ -1,0 +1,21 @@
+#pragma once
+/// The optional sections of an experiment file, each read and written by its key table:
+/// `reference` (the reference learner) and `polish` (SAMUEL's Lamarckian polish).
+#include <nlohmann/json_fwd.hpp>
+
+#include "core/learn/ga/settings.h"
+
+namespace samuel::core {
+
+class ConfigReader;
+
+/// Reads the `reference` section into s; problems go to parent's errors.
+void readReference(ConfigReader& parent, ReferenceSettings& s);
+/// The `reference` section as written.
+nlohmann::json referenceToJson(const ReferenceSettings& s);
+/// Reads the `polish` section into s; problems go to parent's errors.
+void readLamarck(ConfigReader& parent, LamarckSettings& s);
+/// The `polish` section as written.
+nlohmann::json lamarckToJson(const LamarckSettings& s);
+
+}  // namespace samuel::core
