@@ -131,7 +131,7 @@ bool MainWindow::openRun(const QString& dir, bool thenContinue, bool quiet) {
 }
 
 void MainWindow::showPastRun(const PastRun& p, bool thenContinue) {
-    if (isLive(run_) && run_.phase != RunState::Phase::Opening) return;  // a run started
+    if (isLive(run_)) return;  // a run started while the files were read
     setExperiment(p.run.experiment, {});
     chart_->setCurve(p.run.curve, p.run.experiment.ga.generations);
     chart_->setInterventions(p.run.interventionGenerations);
