@@ -159,6 +159,7 @@ void RobotPanel::continueSeries(int next) {
         endSeries();
     updateTally();
     updateState();
+    updateRoom();  // the room as it now stands (a trial's layout, or none between trials)
 }
 
 void RobotPanel::onInterrupted(const RobotTrial& t) {
