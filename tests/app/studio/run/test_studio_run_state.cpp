@@ -32,11 +32,10 @@ private slots:
     void afterStopTheBarSaysStopped() {
         QTemporaryDir tmp;
         app::MainWindow w;
-        QVERIFY(w.openExperiment(writeExperiment(tmp, "e.experiment.json", 400), true));
         QSignalSpy gens(w.controller(), &app::LearnerController::generationFinished);
         const QString dir = tmp.filePath("run");
-        QVERIFY(w.startRun(dir));
-        QTRY_VERIFY_WITH_TIMEOUT(gens.count() >= 2, 60000);
+        startLongRun(w, tmp, dir, gens, 2);
+        if (QTest::currentTestFailed()) return;
         busy(800);  // generations finish meanwhile; their reports wait in the queue
         action(w, "Stop")->trigger();
         QTest::qWait(300);  // the reports on their way arrive
@@ -92,11 +91,10 @@ private slots:
     void continueContinuesWhatIsOnShow() {
         QTemporaryDir tmp;
         app::MainWindow w;
-        QVERIFY(w.openExperiment(writeExperiment(tmp, "e.experiment.json", 400), true));
         QSignalSpy gens(w.controller(), &app::LearnerController::generationFinished);
         const QString dir = tmp.filePath("run");
-        QVERIFY(w.startRun(dir));
-        QTRY_VERIFY_WITH_TIMEOUT(gens.count() >= 3, 60000);
+        startLongRun(w, tmp, dir, gens, 3);
+        if (QTest::currentTestFailed()) return;
         action(w, "Stop")->trigger();
         QTest::qWait(200);
         const OnDisk d = onDisk(dir);
@@ -159,6 +157,15 @@ private slots:
                  qPrintable(w.findChild<QLabel*>("runLink")->text()));
         action(w, "Stop")->trigger();
         QCOMPARE(statusWords(w), "Stopped before generation " + of(0, 4));
+    }
+
+private:
+    // A 400-generation run of the small experiment into dir, `generations` of them reported.
+    static void startLongRun(app::MainWindow& w, const QTemporaryDir& tmp, const QString& dir,
+                             QSignalSpy& gens, int generations) {
+        QVERIFY(w.openExperiment(writeExperiment(tmp, "e.experiment.json", 400), true));
+        QVERIFY(w.startRun(dir));
+        QTRY_VERIFY_WITH_TIMEOUT(gens.count() >= generations, 60000);
     }
 };
 
