@@ -9,6 +9,7 @@ add_library(samuel_core STATIC
   rules/rule_print.cpp
   rules/intervals.cpp
   learn/ga/interpreter.cpp
+  learn/ga/keep.cpp
   learn/measure/trials.cpp
   learn/measure/stats.cpp
   learn/measure/transfer.cpp

@@ -111,6 +111,10 @@ int runLoop(L& learner, core::RunDirectory& dir, const Opts& o, int last, Start 
                               : (std::to_string(int(100 * lastPoint + 0.5)) + " %").c_str(),
                 clock(elapsed).c_str(), clock(left).c_str());
             std::cerr << line << "\n";
+            // What run.log says when the watched curve has fallen below where it began.
+            const std::string below = RunDirectory::belowStartLine(
+                learner.curve(), learner.experiment().protocol.finalTrials);
+            if (rec->checkpoint && !below.empty()) std::cerr << "  " << below << "\n";
         }
     }
     const std::string line = finish();

@@ -26,11 +26,12 @@ const char* kPaperTip =
     "Schultz & Grefenstette's Figure 2: one learning curve of SAMUEL in NRL's Nomad 200 "
     "simulator, 72.5 % at generation 0 and 93.5 % at generation 50. The shaded band, when "
     "shown, is this experiment measured here over ten master seeds.";
+const QString kTitle = "Learning curve (Figure 2)";
 }  // namespace
 
 LearningCurveChart::LearningCurveChart(QWidget* parent) : QChartView(parent) {
     auto* chart = new QChart;
-    chart->setTitle("Learning curve (Figure 2)");
+    chart->setTitle(kTitle);
     chart->setToolTip(kPaperTip);
     chart->setMargins(QMargins(4, 4, 4, 4));
     chart->legend()->setAlignment(Qt::AlignBottom);
@@ -230,6 +231,10 @@ void LearningCurveChart::markIntervention(int generation) {
     redraw();
 }
 
+QString LearningCurveChart::belowStartNote() const {
+    return QString::fromStdString(core::RunDirectory::belowStartLine(curve_, testTrials_));
+}
+
 void LearningCurveChart::redraw() {
     batch_.stop();
     QList<QPointF> fig, best, mean;
@@ -256,6 +261,12 @@ void LearningCurveChart::redraw() {
     for (auto* m : chart()->legend()->markers(polish_)) m->setVisible(!polished.isEmpty());
     best_->replace(best);
     mean_->replace(mean);
+    // What run.log says when the point has fallen below generation 0's, under the title.
+    const QString below = belowStartNote();
+    chart()->setTitle(below.isEmpty()
+                          ? kTitle
+                          : kTitle + "<br><span style='color:#b00020; font-size:small'>" +
+                                QString(below).replace(" (", "<br>(") + "</span>");
     const double gx = std::max(generations_, 1);
     // Room of about half a point's marker at each end, so a mark at generation 0 or at the
     // last one is drawn whole; ticks stay on round generations.

@@ -27,6 +27,11 @@ public:
 
     /// Replaces the whole curve.
     void setCurve(const std::vector<core::GenerationRecord>& curve, int generations);
+    /// The trials of each Figure-2 point (protocol.final_trials), for the note below.
+    void setTestTrials(int n) { testTrials_ = n; }
+    /// When the last point is below generation 0's: by how much, with its interval (the
+    /// line run.log writes, RunDirectory::belowStartLine), shown under the title; else empty.
+    QString belowStartNote() const;
     /// Appends one record; redraws are coalesced on a short timer.
     void addRecord(const core::GenerationRecord& r, int generations);
     /// Shows or hides the paper's 72.5 % and 93.5 % reference lines.
@@ -79,6 +84,7 @@ private:
 
     std::vector<core::GenerationRecord> curve_;
     int generations_ = 50;
+    int testTrials_ = 200;
     bool overlay_ = true;
     bool showBaselines_ = true;
     bool showTransfer_ = true;

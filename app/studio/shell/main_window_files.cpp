@@ -180,6 +180,7 @@ void MainWindow::setExperiment(const core::Experiment& e, const QString& path) {
                            .arg(seedProblems_.size())));
     experimentLabel_->setToolTip(seedProblems_.join("\n"));
     setWindowModified(false);
+    chart_->setTestTrials(e.protocol.finalTrials);
     chart_->setCurve({}, e.ga.generations);
     chart_->setExpectation(findExpectation(e));
     composer_->setExperiment(e);

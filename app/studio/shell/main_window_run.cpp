@@ -84,6 +84,7 @@ bool MainWindow::startRun(const QString& outDir) {
     // A new run: nothing of a run on show before stays (no population, no champion to
     // deploy, no curve), and the room shows the seed until the run has a champion.
     runSession_ = controller_->session();
+    chart_->setTestTrials(experiment_.protocol.finalTrials);
     chart_->setCurve({}, experiment_.ga.generations);
     chart_->setInterventions({});
     haveUpdate_ = false;
@@ -133,6 +134,7 @@ bool MainWindow::openRun(const QString& dir, bool thenContinue, bool quiet) {
 void MainWindow::showPastRun(const PastRun& p, bool thenContinue) {
     if (isLive(run_)) return;  // a run started while the files were read
     setExperiment(p.run.experiment, {});
+    chart_->setTestTrials(p.run.experiment.protocol.finalTrials);
     chart_->setCurve(p.run.curve, p.run.experiment.ga.generations);
     chart_->setInterventions(p.run.interventionGenerations);
     if (p.last) {
@@ -185,6 +187,7 @@ void MainWindow::onResumed(const ResumedRun& r) {
         run_ = s;
         showRunDir(controller_->runDirectory());
     }
+    chart_->setTestTrials(r.experiment.protocol.finalTrials);
     chart_->setCurve(r.curve, r.experiment.ga.generations);
     chart_->setInterventions(r.interventionGenerations);
     setRunState(runstate::resumed(run_, r));

@@ -241,7 +241,11 @@ bool Generation::measurePoint(GenerationRecord& rec, const std::vector<int>& ord
     if (s_.generation % e_.protocol.every != 0 && s_.generation != e_.ga.generations) return true;
     std::vector<const RuleSet*> candidates;
     candidates.reserve(order.size());
-    for (int i : order) candidates.push_back(&s_.population[i].rules);
+    // With the best kept, the race has picked: its champion is the point's one candidate.
+    if (!s_.kept.empty())
+        candidates.push_back(&s_.kept.front().rules);
+    else
+        for (int i : order) candidates.push_back(&s_.population[i].rules);
     const auto point = measureFigure2(e_, candidates, threads_, cancel);
     if (!point) return false;
     const RuleSet& tested = *candidates[point->candidate];
@@ -258,7 +262,10 @@ bool Generation::measurePoint(GenerationRecord& rec, const std::vector<int>& ord
                                         .successRate();
         if (cancel && cancel->load()) return false;
     }
-    if (rec.test200SuccessRate > s_.champion.successRate) {
+    // With the best kept the run's champion is the race's, which changes only on evidence; a
+    // best point on the same test trials would pick the luckiest of a few alike.
+    const bool kept = !s_.kept.empty() && !sameController(tested, s_.champion.rules);
+    if (kept || (s_.kept.empty() && rec.test200SuccessRate > s_.champion.successRate)) {
         s_.champion.rules = tested;
         s_.champion.generation = s_.generation;
         s_.champion.successRate = rec.test200SuccessRate;
@@ -279,9 +286,13 @@ std::optional<Evolved> evolveGeneration(const Experiment& experiment, LearnerSta
     Generation g(experiment, state, threads);
     if (!g.evaluateGeneration(cancel)) return std::nullopt;
     state.ledger.observe(state.generation, state.population);
+    const auto kept = raceKept(experiment, state, threads, cancel);
+    if (!kept) return std::nullopt;
+    state.keptLine = kept->line;
     PolishStep polish;
     if (polishDue(experiment, state.generation)) {
-        // After the ledger (which judges SAMUEL's operators), before the point and breeding.
+        // After the ledger (which judges SAMUEL's operators) and the race, before the point
+        // and breeding.
         const auto step = polishFittest(experiment, state, threads, cancel);
         if (!step) return std::nullopt;
         polish = *step;
@@ -296,6 +307,7 @@ std::optional<Evolved> evolveGeneration(const Experiment& experiment, LearnerSta
             deriveSeed(experiment.masterSeed, Stream::Breeding, {std::uint64_t(state.generation)}));
         state.population = breed(state.population, experiment.ga, defaultAttributes(),
                                  state.generation + 1, state.baseline, rng);
+        reinjectKept(state.kept, state.population, experiment.ga.elitism);
         assignRuleIds(state);
     }
     rec.baseline = state.baseline;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/learn/ga/keep.h"
 #include "core/learn/ga/ledger.h"
 #include "core/learn/ga/population.h"
 #include "core/learn/ga/settings.h"
@@ -70,6 +71,9 @@ struct LearnerState {
     Ledger ledger;                         ///< the instruments (ledger.h)
     int nextRuleId = 1;
     long long episodes = 0;  ///< training episodes so far
+    std::vector<KeptEntry> kept;  ///< the best kept, champion first (keep.h; empty when off)
+    long long raced = 0;          ///< race layouts played so far
+    std::string keptLine;         ///< what the last race did, for run.log (not checkpointed)
 };
 
 /// Gives every rule of s's population without an identity the next one.

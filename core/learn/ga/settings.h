@@ -117,6 +117,19 @@ struct LamarckSettings {
     GeneLinking linking = GeneLinking::Equal;  ///< `link`: which numbers move as one
 };
 
+/// The best kept (issue #36; off unless `pool` > 0): a pool of rule sets raced on common
+/// training layouts every generation (keep.h). A challenger takes the champion's place only
+/// when it has beaten it on the same layouts with the evidence of a one-sided McNemar test at
+/// `confidence`; the champion is the Figure-2 pick and polish's, and every kept rule set is
+/// put back into the next population. Its episodes count in the run's.
+struct KeepSettings {
+    int pool = 0;              ///< rule sets kept (0: off, the paper's learner)
+    int challengers = 2;       ///< fittest new members entered each generation
+    int trials = 20;           ///< race layouts every kept rule set plays each generation
+    int firstTrials = 100;     ///< `first_trials`: race layouts of generation 0
+    double confidence = 0.95;  ///< of the test a challenger must pass
+};
+
 /// A whole experiment.
 struct Experiment {
     std::string name = "experiment";
@@ -133,6 +146,7 @@ struct Experiment {
     std::string transferProfileName;
     Profile transferProfile;
     LamarckSettings polish;
+    KeepSettings keep;
     std::vector<std::string> seedFiles;  ///< resolved paths of the seed rule sets
     /// How many of generation 0's automatically made variants each seed contributes, as
     /// shares (`seed_weights`, one per seed); empty: equal shares, in seed order.

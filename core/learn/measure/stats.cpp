@@ -1,4 +1,4 @@
-// Wilson, Newcombe (paired, method 10) and exact McNemar, for transfer measurements.
+// Wilson, Newcombe (paired and unpaired, method 10) and exact McNemar.
 #include "core/learn/measure/stats.h"
 
 #include <algorithm>
@@ -31,6 +31,15 @@ Interval newcombePaired(const PairedTable& t, double z) {
     const double diff = p1 - p2;
     return {std::max(-1.0, diff - std::sqrt(std::max(0.0, lower))),
             std::min(1.0, diff + std::sqrt(std::max(0.0, upper)))};
+}
+
+Interval newcombeUnpaired(int s1, int n1, int s2, int n2, double z) {
+    if (n1 <= 0 || n2 <= 0) return {-1, 1};
+    const double p1 = double(s1) / n1, p2 = double(s2) / n2;
+    const Interval w1 = wilson(s1, n1, z), w2 = wilson(s2, n2, z);
+    const double diff = p1 - p2;
+    return {std::max(-1.0, diff - std::hypot(p1 - w1.lo, w2.hi - p2)),
+            std::min(1.0, diff + std::hypot(w1.hi - p1, p2 - w2.lo))};
 }
 
 double mcnemarExact(int b, int c) {

@@ -1,7 +1,7 @@
 #pragma once
 /// Intervals and tests for success proportions (spec §8: transfer measured paired): Wilson's
-/// score interval, Newcombe's interval for a difference of paired proportions (his method 10,
-/// Statistics in Medicine 17, 1998) and McNemar's exact test.
+/// score interval, Newcombe's intervals for a difference of paired or independent proportions
+/// (his methods 10, Statistics in Medicine 17, 1998) and McNemar's exact test.
 
 namespace samuel::core {
 
@@ -32,6 +32,11 @@ struct PairedTable {
 /// Newcombe's method 10 interval for difference() (each rate's Wilson interval, combined
 /// with the pairs' phi correlation); [-1, 1] when the table is empty.
 Interval newcombePaired(const PairedTable& t, double z = kZ95);
+
+/// Newcombe's method 10 interval for p1 − p2 of two independent proportions (s1 of n1, s2 of
+/// n2): each rate's Wilson interval, combined; [-1, 1] when either is empty. On paired trials
+/// it is conservative (wider than newcombePaired).
+Interval newcombeUnpaired(int s1, int n1, int s2, int n2, double z = kZ95);
 
 /// Exact two-sided McNemar p-value: the binomial test of b against c with p = 1/2, on the
 /// discordant pairs only; 1 when there are none.

@@ -81,8 +81,37 @@ std::vector<int> membersToPolish(const Experiment& e, LearnerState& s, int threa
     return order;
 }
 
+namespace {
+
+// With the best kept, polish works on the kept champion: a win on polish's fresh trials makes
+// the polished rule set the champion (the old one stays kept, and must beat it to return).
+std::optional<PolishStep> polishKept(const Experiment& e, LearnerState& s, int threads,
+                                     const std::atomic<bool>* cancel) {
+    PolishStep step;
+    const KeptEntry& champion = s.kept.front();
+    const std::string input = printRuleSet(champion.rules);
+    const PolishResult r =
+        polishRuleText(input, e, polishSettings(e, s.generation, 0), threads, cancel);
+    if (r.cancelled) return std::nullopt;
+    step.polished = 1;
+    s.episodes +=
+        r.episodes + r.inputFresh.trials + (r.searched == input ? 0 : r.searchedFresh.trials);
+    if (!r.improved) return step;
+    ParseResult parsed = parseRuleSet(r.text);
+    if (!parsed.ok()) return step;  // polish returns only texts that parse
+    KeptEntry polished{std::move(parsed.ruleSet), s.generation, s.raced, {}};
+    polished.rules.name = champion.rules.name + "-polished";
+    polished.rules.origin = champion.rules.name + "; " + gainLine(r, s.generation);
+    s.kept.insert(s.kept.begin(), std::move(polished));
+    step.improved = 1;
+    return step;
+}
+
+}  // namespace
+
 std::optional<PolishStep> polishFittest(const Experiment& e, LearnerState& s, int threads,
                                         const std::atomic<bool>* cancel) {
+    if (e.keep.pool > 0 && !s.kept.empty()) return polishKept(e, s, threads, cancel);
     const std::vector<int> order = membersToPolish(e, s, threads, cancel);
     if (cancel && cancel->load()) return std::nullopt;
     PolishStep step;

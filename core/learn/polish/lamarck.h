@@ -25,7 +25,8 @@ struct PolishStep {
     int improved = 0;  ///< of them, those that took polished numbers
 };
 
-/// Polishes membersToPolish() of the evaluated state s. A member whose
+/// Polishes membersToPolish() of the evaluated state s, or with the best kept (keep.h) the
+/// kept champion, which a win replaces as champion. A member whose
 /// polished numbers beat it on polish's fresh trials takes them, and its fitness moves by
 /// the payoff gained there; its statistics, rule ids and name stay. The episodes spent join
 /// s.episodes. nullopt when cancelled (s is then to be dropped).

@@ -88,21 +88,24 @@ nlohmann::json Learner::checkpointJson() const {
                          {"ops", m.breeding.ops},
                          {"deleted", m.breeding.deleted},
                          {"parent_rules", printRuleSet(m.breeding.parentRules)}}}});
-    return {{"format", "samuel-checkpoint-1"},
-            {"experiment", experimentToJson(experiment_)},
-            {"generation", state_.generation},
-            {"baseline", state_.baseline},
-            {"next_rule_id", state_.nextRuleId},
-            {"ledger", state_.ledger.toJson()},
-            {"interventions", interventionsToJson(interventions_)},
-            {"population", pop},
-            {"curve", curveToJson(curve_)},
-            {"summaries", summariesToJson(state_.summaries)},
-            {"episodes", state_.episodes},
-            {"champion",
-             {{"generation", state_.champion.generation},
-              {"success_rate", state_.champion.successRate},
-              {"rules", printRuleSet(state_.champion.rules)}}}};
+    nlohmann::json j = {{"format", "samuel-checkpoint-1"},
+                        {"experiment", experimentToJson(experiment_)},
+                        {"generation", state_.generation},
+                        {"baseline", state_.baseline},
+                        {"next_rule_id", state_.nextRuleId},
+                        {"ledger", state_.ledger.toJson()},
+                        {"interventions", interventionsToJson(interventions_)},
+                        {"population", pop},
+                        {"curve", curveToJson(curve_)},
+                        {"summaries", summariesToJson(state_.summaries)},
+                        {"episodes", state_.episodes},
+                        {"champion",
+                         {{"generation", state_.champion.generation},
+                          {"success_rate", state_.champion.successRate},
+                          {"rules", printRuleSet(state_.champion.rules)}}}};
+    // Only a run that keeps its best has the key, so the paper's checkpoints read as before.
+    if (experiment_.keep.pool > 0) j["kept"] = keptToJson(state_.kept, state_.raced);
+    return j;
 }
 
 Experiment checkpointExperiment(const nlohmann::json& checkpoint, const std::string& format,
@@ -155,6 +158,7 @@ Learner Learner::fromCheckpoint(const nlohmann::json& j, int threads) {
         l.state_.champion.generation = c.at("generation");
         l.state_.champion.successRate = c.at("success_rate");
         l.state_.champion.rules = parseOrThrow(c.at("rules"), "champion");
+        if (j.contains("kept")) l.state_.kept = keptFromJson(j.at("kept"), l.state_.raced);
         return l;
     } catch (const nlohmann::json::exception& e) {
         throw std::runtime_error(std::string("checkpoint: ") + e.what());

@@ -1,13 +1,34 @@
 // A run's curve.csv: written every save, read back by the Studio and the scripts.
 #include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
+#include "core/learn/measure/stats.h"
 #include "core/learn/run/run_directory.h"
 #include "core/rules/rule_text.h"
 
 namespace samuel::core {
+
+std::string RunDirectory::belowStartLine(const std::vector<GenerationRecord>& curve,
+                                         int testTrials) {
+    if (curve.size() < 2 || !curve.front().checkpoint || !curve.back().checkpoint) return "";
+    const GenerationRecord &start = curve.front(), &now = curve.back();
+    const int s0 = int(std::lround(start.test200SuccessRate * testTrials));
+    const int s1 = int(std::lround(now.test200SuccessRate * testTrials));
+    if (s1 >= s0) return "";
+    const Interval d = newcombeUnpaired(s1, testTrials, s0, testTrials);
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "generation %d's point, %.1f %%, is %.1f points below generation %d's %.1f %% "
+                  "(95 %% interval of the difference %.1f to %.1f points, unpaired: "
+                  "conservative)",
+                  now.generation, 100.0 * s1 / testTrials, 100.0 * (s0 - s1) / testTrials,
+                  start.generation, 100.0 * s0 / testTrials, 100 * d.lo, 100 * d.hi);
+    return buf;
+}
 
 std::string RunDirectory::curveCsv(const std::vector<GenerationRecord>& curve) {
     std::string out =

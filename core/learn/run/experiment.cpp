@@ -242,6 +242,7 @@ Experiment experimentFromJson(const nlohmann::json& j, const std::filesystem::pa
     else
         e.transferProfileName.clear();
     readLamarck(r, e.polish);
+    readKeep(r, e.keep);
     readSeeds(r, baseDir, e);
     r.finish();
     return e;
@@ -259,6 +260,7 @@ nlohmann::json experimentToJson(const Experiment& e) {
     j["transfer_profile"] =
         e.transferProfileName.empty() ? nlohmann::json("") : profileToJson(e.transferProfile);
     if (e.polish.every > 0) j["polish"] = lamarckToJson(e.polish);
+    if (e.keep.pool > 0) j["keep"] = keepToJson(e.keep);
     j["seeds"] = e.seedFiles;
     if (!e.seedWeights.empty()) j["seed_weights"] = e.seedWeights;
     if (e.learner == LearnerKind::CmaesMlp) {

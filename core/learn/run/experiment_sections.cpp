@@ -1,4 +1,5 @@
-// The optional sections of an experiment: the reference learner's and the Lamarckian polish's.
+// The optional sections of an experiment: the reference learner's, the Lamarckian polish's and
+// the kept best's.
 #include "core/learn/run/experiment_sections.h"
 
 #include <nlohmann/json.hpp>
@@ -47,6 +48,16 @@ const KeyTable<LamarckSettings> kLamarckKeys = {
 };
 // clang-format on
 
+// clang-format off
+const KeyTable<KeepSettings> kKeepKeys = {
+    integerKey<KeepSettings>("pool", SAMUEL_FIELD(pool), 0, 1000),
+    integerKey<KeepSettings>("challengers", SAMUEL_FIELD(challengers), 1, 1000),
+    integerKey<KeepSettings>("trials", SAMUEL_FIELD(trials), 1, 100000),
+    integerKey<KeepSettings>("first_trials", SAMUEL_FIELD(firstTrials), 1, 1000000),
+    numberKey<KeepSettings>("confidence", SAMUEL_FIELD(confidence), 0.5, 0.999999),
+};
+// clang-format on
+
 }  // namespace
 
 void readReference(ConfigReader& parent, ReferenceSettings& s) {
@@ -68,6 +79,15 @@ void readLamarck(ConfigReader& parent, LamarckSettings& s) {
 
 nlohmann::json lamarckToJson(const LamarckSettings& s) {
     return writeKeys(kLamarckKeys, s);
+}
+
+void readKeep(ConfigReader& parent, KeepSettings& s) {
+    ConfigReader r(parent.object("keep"), "keep", parent.errors());
+    readKeys(r, kKeepKeys, s);
+}
+
+nlohmann::json keepToJson(const KeepSettings& s) {
+    return writeKeys(kKeepKeys, s);
 }
 
 }  // namespace samuel::core

@@ -1,6 +1,7 @@
 #pragma once
 /// The optional sections of an experiment file, each read and written by its key table:
-/// `reference` (the reference learner) and `polish` (SAMUEL's Lamarckian polish).
+/// `reference` (the reference learner), `polish` (SAMUEL's Lamarckian polish) and `keep` (the
+/// best kept, keep.h).
 #include <nlohmann/json_fwd.hpp>
 
 #include "core/learn/ga/settings.h"
@@ -17,5 +18,9 @@ nlohmann::json referenceToJson(const ReferenceSettings& s);
 void readLamarck(ConfigReader& parent, LamarckSettings& s);
 /// The `polish` section as written.
 nlohmann::json lamarckToJson(const LamarckSettings& s);
+/// Reads the `keep` section into s; problems go to parent's errors.
+void readKeep(ConfigReader& parent, KeepSettings& s);
+/// The `keep` section as written.
+nlohmann::json keepToJson(const KeepSettings& s);
 
 }  // namespace samuel::core

@@ -135,6 +135,10 @@ void RunDirectory::record(const Learner& learner, const GenerationRecord& rec, d
     const std::chrono::duration<double> since = std::chrono::steady_clock::now() - lastSave_;
     if (learner.finished() || since.count() >= saveInterval_) flush(learner);
     logGeneration(rec, elapsed);
+    if (!learner.state().keptLine.empty()) log(learner.state().keptLine);
+    const std::string below =
+        belowStartLine(learner.curve(), learner.experiment().protocol.finalTrials);
+    if (!below.empty()) log(below);
 }
 
 void RunDirectory::flush(const Learner& learner) {

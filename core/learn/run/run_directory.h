@@ -87,6 +87,12 @@ public:
 
     const std::filesystem::path& path() const { return dir_; }
 
+    /// When the curve's last row is a Figure-2 point below generation 0's, by how much:
+    /// "generation 25's point, 81.0 %, is 7.5 points below generation 0's 88.5 % (95 %
+    /// interval of the difference -14.1 to -0.9 points, unpaired: conservative)"; empty
+    /// otherwise. Both points were measured on `testTrials` trials.
+    static std::string belowStartLine(const std::vector<GenerationRecord>& curve, int testTrials);
+
     /// The curve as CSV text (header row first; checkpoint columns empty elsewhere).
     static std::string curveCsv(const std::vector<GenerationRecord>& curve);
     /// Reads curveCsv()'s text back, columns by name (files without `episodes` read 0).

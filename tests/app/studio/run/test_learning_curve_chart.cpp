@@ -54,6 +54,30 @@ private slots:
         QVERIFY(!chart.paperOverlay());
     }
 
+    void saysWhenTheCurveFellBelowItsStart() {
+        app::LearningCurveChart chart;
+        chart.resize(640, 420);
+        std::vector<core::GenerationRecord> curve(11);
+        for (int g = 0; g <= 10; ++g) {
+            curve[std::size_t(g)].generation = g;
+            curve[std::size_t(g)].checkpoint = g % 5 == 0;
+        }
+        curve[0].test200SuccessRate = 0.885;
+        curve[5].test200SuccessRate = 0.90;
+        curve[10].test200SuccessRate = 0.81;
+        chart.setTestTrials(200);
+        chart.setCurve(curve, 10);
+        // The line run.log writes, under the title, while the last point is below the start.
+        const QString note = chart.belowStartNote();
+        QVERIFY2(note.startsWith("generation 10's point, 81.0 %, is 7.5 points below"),
+                 qPrintable(note));
+        QVERIFY(chart.chart()->title().contains("7.5 points below generation 0"));
+        curve[10].test200SuccessRate = 0.89;
+        chart.setCurve(curve, 10);
+        QVERIFY(chart.belowStartNote().isEmpty());
+        QCOMPARE(chart.chart()->title(), QString("Learning curve (Figure 2)"));
+    }
+
     void drawsTheTransferLineAndThePolishMarks() {
         app::LearningCurveChart chart;
         chart.resize(900, 420);
