@@ -12,8 +12,7 @@
 namespace samuel::core {
 
 namespace {
-// The screening trials' phase in the training-layout stream (ga.screen_trials), and the salt
-// of each member's evidence sampling during credit in the breeding stream.
+// The screening trials' phase in the training stream, the salt of credit's evidence sampling.
 constexpr std::uint64_t kScreenPhase = 9;
 constexpr std::uint64_t kCreditDraw = 7;
 
@@ -39,8 +38,7 @@ private:
     bool screenChildren(const std::atomic<bool>* cancel);
     // Runs each member's primary parent on the member's trials of `phase` (the instrument).
     bool evaluateParents(int phase, const std::atomic<bool>* cancel);
-    // out[k] = fn(k) for every k < out.size() on the worker threads (and the job's other
-    // processes); false when cancel became true first.
+    // out[k] = fn(k) on the worker threads (and the job's processes); false when cancelled.
     template <class T, class Fn>
     bool cancellableFill(std::vector<T>& out, const std::atomic<bool>* cancel, Fn&& fn) {
         std::atomic<bool> cancelled{false};
@@ -241,7 +239,7 @@ bool Generation::measurePoint(GenerationRecord& rec, const std::vector<int>& ord
     if (s_.generation % e_.protocol.every != 0 && s_.generation != e_.ga.generations) return true;
     std::vector<const RuleSet*> candidates;
     candidates.reserve(order.size());
-    // With the best kept, the race has picked: its champion is the point's one candidate.
+    // With the best kept, the race's champion is the point's one candidate.
     if (!s_.kept.empty())
         candidates.push_back(&s_.kept.front().rules);
     else
@@ -262,8 +260,7 @@ bool Generation::measurePoint(GenerationRecord& rec, const std::vector<int>& ord
                                         .successRate();
         if (cancel && cancel->load()) return false;
     }
-    // With the best kept the run's champion is the race's, which changes only on evidence; a
-    // best point on the same test trials would pick the luckiest of a few alike.
+    // With the best kept the run's champion is the race's (the best point is a lucky one).
     const bool kept = !s_.kept.empty() && !sameController(tested, s_.champion.rules);
     if (kept || (s_.kept.empty() && rec.test200SuccessRate > s_.champion.successRate)) {
         s_.champion.rules = tested;
@@ -275,12 +272,6 @@ bool Generation::measurePoint(GenerationRecord& rec, const std::vector<int>& ord
 
 }  // namespace
 
-void assignRuleIds(LearnerState& s) {
-    for (Member& m : s.population)
-        for (Rule& r : m.rules.rules)
-            if (r.id == 0) r.id = s.nextRuleId++;
-}
-
 std::optional<Evolved> evolveGeneration(const Experiment& experiment, LearnerState state,
                                         int threads, const std::atomic<bool>* cancel) {
     Generation g(experiment, state, threads);
@@ -291,8 +282,7 @@ std::optional<Evolved> evolveGeneration(const Experiment& experiment, LearnerSta
     state.keptLine = kept->line;
     PolishStep polish;
     if (polishDue(experiment, state.generation)) {
-        // After the ledger (which judges SAMUEL's operators) and the race, before the point
-        // and breeding.
+        // After the ledger and the race, before the point and breeding.
         const auto step = polishFittest(experiment, state, threads, cancel);
         if (!step) return std::nullopt;
         polish = *step;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "core/learn/ga/generation.h"
 #include "core/learn/ga/operators.h"
 #include "core/learn/ga/selection.h"
 
@@ -190,6 +191,12 @@ std::vector<Member> initialPopulation(const std::vector<RuleSet>& seeds, const G
         pop.push_back(std::move(m));
     }
     return pop;
+}
+
+void assignRuleIds(LearnerState& s) {
+    for (Member& m : s.population)
+        for (Rule& r : m.rules.rules)
+            if (r.id == 0) r.id = s.nextRuleId++;
 }
 
 }  // namespace samuel::core
