@@ -70,7 +70,7 @@ struct LearnerState {
     std::vector<MemberSummary> summaries;  ///< the population as last evaluated, best first
     Ledger ledger;                         ///< the instruments (ledger.h)
     int nextRuleId = 1;
-    long long episodes = 0;  ///< training episodes so far
+    long long episodes = 0;       ///< training episodes so far
     std::vector<KeptEntry> kept;  ///< the best kept, champion first (keep.h; empty when off)
     long long raced = 0;          ///< race layouts played so far
     std::string keptLine;         ///< what the last race did, for run.log (not checkpointed)

@@ -45,9 +45,10 @@ bool beats(const KeptEntry& challenger, const KeptEntry& champion, double confid
 bool sameController(const RuleSet& a, const RuleSet& b);
 
 /// The race of the evaluated state s (when e.keep.pool > 0): the fittest members not yet kept
-/// enter (in the first race also every seed of the initial population), every kept rule set plays the generation's race layouts (their episodes join
-/// s.episodes), a challenger that beats the champion takes its place, and the pool is cut to
-/// its size by dropping those that fare worst against the champion. nullopt when cancelled.
+/// enter (in the first race also every seed of the initial population), every kept rule set plays
+/// the generation's race layouts (their episodes join s.episodes), a challenger that beats the
+/// champion takes its place, and the pool is cut to its size by dropping those that fare worst
+/// against the champion. nullopt when cancelled.
 std::optional<KeepStep> raceKept(const Experiment& e, LearnerState& s, int threads,
                                  const std::atomic<bool>* cancel);
 
