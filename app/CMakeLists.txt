@@ -6,6 +6,7 @@ add_executable(samuel
   cli/cmd_check.cpp
   cli/cmd_test.cpp
   cli/cmd_polish.cpp
+  cli/cmd_distill.cpp
   cli/cmd_learn.cpp
   cli/cmd_sweep.cpp
   cli/interrupt.cpp

@@ -57,6 +57,9 @@ add_library(samuel_core STATIC
   reference/mlp_policy.cpp
   reference/reference_learner.cpp
   reference/reference_run.cpp
+  distill/rule_tree.cpp
+  distill/distill.cpp
+  distill/distill_text.cpp
 )
 # One include root: every include names its layer (core/…, app/…, editor/…, simview/…).
 target_include_directories(samuel_core PUBLIC ${PROJECT_SOURCE_DIR})

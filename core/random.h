@@ -35,6 +35,7 @@ enum class Stream : std::uint64_t {
     Polish = 13,          ///< polish's layouts and ES seed, under its own seed (polish.h)
     LamarckianPolish = 14,  ///< the seed of each polish a run makes (experiment "polish")
     KeepRace = 15,          ///< the race layouts of the kept rule sets (experiment "keep")
+    Distill = 16,           ///< distill's rollouts, validation layouts and polish seed
 };
 
 /// Seed derived from a master seed and a path of counters; order matters.

@@ -23,7 +23,10 @@ Action addLearn(CLI::App& app);
 Action addPolish(CLI::App& app);
 /// `samuel bench`: measure throughput on this machine.
 Action addBench(CLI::App& app);
+/// `samuel sweep`: run a plan of experiments.
 Action addSweep(CLI::App& app);
+/// `samuel distill`: a policy as an editable rule set.
+Action addDistill(CLI::App& app);
 #ifdef SAMUEL_HAVE_ROBOTLINK
 /// `samuel deploy`: run a rule set on a robot over rosbridge (needs the Qt build).
 Action addDeploy(CLI::App& app);

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
     add(addPolish);
     add(addBench);
     add(addSweep);
+    add(addDistill);
 #ifdef SAMUEL_HAVE_ROBOTLINK
     add(addDeploy);
     add(addRobot);
