@@ -47,6 +47,8 @@ if(SAMUEL_WITH_QT)
     studio/measure/transfer_window_chart.cpp
     studio/edit/polish_dialog.cpp
     studio/edit/rule_editor_polish.cpp
+    studio/edit/distill_dialog.cpp
+    studio/edit/rule_editor_distill.cpp
     studio/shell/main_window_sweep.cpp
     studio/shell/main_window_transfer.cpp
     studio/shell/own_windows.cpp

@@ -32,6 +32,7 @@ nlohmann::json resultJson(const core::DistillResult& r, const DistillOpts& o) {
             {"chosen_round", r.chosenRound},
             {"validation_trials", o.s.validationTrials},
             {"validation_success", r.validation},
+            {"polish_ran", r.polishRan},
             {"polished", r.polished},
             {"final_success", r.polishedValidation},
             {"episodes", r.episodes},
@@ -66,7 +67,9 @@ int runDistill(DistillOpts& o) {
     std::cout << std::fixed << std::setprecision(1) << o.policy << ": " << r.rules.rules.size()
               << " rules from round " << r.chosenRound << ", " << 100 * r.validation << " % on "
               << o.s.validationTrials << " validation layouts, "
-              << (r.polished ? "polished to " : "after polish (kept) ")
+              << (!r.polishRan ? "not polished, "
+                  : r.polished ? "polished to "
+                               : "polish did not win, kept ")
               << 100 * r.polishedValidation << " %; " << r.episodes << " episodes -> " << o.out
               << "\n";
     return 0;

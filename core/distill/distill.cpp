@@ -161,6 +161,7 @@ std::string polishChosen(Context& c, const std::string& text, DistillResult& out
     auto report = [&](const PolishProgress& pp) {
         if (progress) progress({0, 0, 0, pp.best, 0, c.episodes + pp.episodes, "polish"});
     };
+    out.polishRan = true;
     const PolishResult r = polishRuleText(text, e, p, c.threads, c.cancel, report);
     c.episodes += r.episodes + 2LL * p.finalTrials;
     out.polished = r.improved;

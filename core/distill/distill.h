@@ -60,6 +60,7 @@ struct DistillResult {
     int chosenRound = 0;               ///< the round whose trees were kept (1-based)
     double validation = 0;             ///< the chosen set's success on the validation layouts
     double polishedValidation = 0;     ///< after polish (= validation when not polished)
+    bool polishRan = false;            ///< polish ran (the budget left it enough episodes)
     bool polished = false;             ///< polish's result won its comparison
     long long episodes = 0;            ///< every episode spent
     bool cancelled = false;

@@ -43,6 +43,12 @@ bool matchesAll(const Rule& r, const SensorState& s) {
     return true;
 }
 
+std::string polishNote(const DistillResult& r) {
+    if (!r.polishRan) return "not polished (the budget left too few episodes)";
+    return (r.polished ? "polished: " : "polish did not win, kept: ") +
+           percent(r.polishedValidation);
+}
+
 }  // namespace
 
 std::string distillHeader(const MlpPolicy& policy, const std::vector<Profile>& profiles,
@@ -59,8 +65,7 @@ std::string distillHeader(const MlpPolicy& policy, const std::vector<Profile>& p
         std::to_string(r.episodes) +
         " episodes in all. Success per round (the first is the policy):" + rounds + ". Round " +
         std::to_string(r.chosenRound) + "'s set: " + percent(r.validation) + " on " +
-        std::to_string(s.validationTrials) + " validation layouts; " +
-        (r.polished ? "polished: " : "after polish (kept): ") + percent(r.polishedValidation) + ".";
+        std::to_string(s.validationTrials) + " validation layouts; " + polishNote(r) + ".";
     if (r.cancelled) words += " Cancelled before the end.";
     words +=
         " Before each rule: the share of the states this set visits on the validation "

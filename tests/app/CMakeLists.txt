@@ -12,6 +12,7 @@ samuel_add_test(test_compare_learners studio/measure/test_compare_learners.cpp s
 samuel_add_test(test_sweep_window studio/measure/test_sweep_window.cpp samuel_app)
 samuel_add_test(test_transfer_window studio/measure/test_transfer_window.cpp samuel_app)
 samuel_add_test(test_polish_dialog studio/edit/test_polish_dialog.cpp samuel_app)
+samuel_add_test(test_distill_dialog studio/edit/test_distill_dialog.cpp samuel_app)
 samuel_add_test(test_experiment_dialog studio/edit/test_experiment_dialog.cpp samuel_app)
 samuel_add_test(test_studio_resume studio/run/test_studio_resume.cpp samuel_app)
 samuel_add_test(test_studio_status studio/run/test_studio_status.cpp samuel_app)

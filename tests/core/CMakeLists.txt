@@ -27,3 +27,4 @@ samuel_add_test(test_reference_learner reference/test_reference_learner.cpp samu
 samuel_add_test(test_reference_run learn/run/test_reference_run.cpp samuel_core)
 target_compile_definitions(test_reference_run PRIVATE SAMUEL_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 samuel_add_test(test_sweep sweep/test_sweep.cpp samuel_core)
+samuel_add_test(test_distill distill/test_distill.cpp samuel_core)

@@ -53,6 +53,7 @@ RuleEditorWindow::RuleEditorWindow(QWidget* parent) : QMainWindow(parent) {
         path_.clear();
         setUnsavedText(newRuleSetText(), "new");
     });
+    addDistillAction(file);
     file->addAction("&Open…", QKeySequence::Open, this, [this] {
         if (!maybeDiscard()) return;
         const QString p = QFileDialog::getOpenFileName(
@@ -67,8 +68,7 @@ RuleEditorWindow::RuleEditorWindow(QWidget* parent) : QMainWindow(parent) {
         if (!p.endsWith(".rules")) p += ".rules";
         saveAs(p);
     });
-    // QKeySequence::SaveAs has no binding on some desktops: Ctrl+Shift+S always, and the
-    // platform's keys too.
+    // Some desktops bind no QKeySequence::SaveAs: Ctrl+Shift+S always, and theirs.
     QList<QKeySequence> saveAsKeys{QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)};
     for (const QKeySequence& k : QKeySequence::keyBindings(QKeySequence::SaveAs))
         if (!saveAsKeys.contains(k)) saveAsKeys << k;

@@ -23,6 +23,7 @@ class RuleTextEditor;
 
 namespace samuel::app {
 
+class DistillDialog;
 class PolishDialog;
 class TestDrivePanel;
 
@@ -71,6 +72,9 @@ public:
     /// Opens Run -> Polish the numbers... on the current text (nullptr, said in the status bar,
     /// when the text has errors); a win arrives through applyPolish().
     PolishDialog* polishNumbers();
+    /// Opens File -> New from a policy...; its rule set arrives as a new unsaved text (asking
+    /// first when the current text has unsaved edits).
+    DistillDialog* newFromPolicy();
     /// Replaces `before` by the polished `after` as one undoable step and marks the changed
     /// numbers; refused (false, said) when the text is no longer `before`.
     bool applyPolish(const QString& before, const QString& after, const QString& summary);
@@ -102,6 +106,7 @@ protected:
 private:
     bool maybeDiscard();
     void addPolishAction(QMenu* run);
+    void addDistillAction(QMenu* file);
     core::Experiment currentExperiment() const;
     void updateTitle();
     void updateModified();
