@@ -124,7 +124,7 @@ std::pair<Candidate, double> chooseFinalist(Context& c, std::vector<Candidate> c
 // Polish's text back as rules, under the chosen set's name and origin.
 RuleSet parsedRules(const std::string& text, const RuleSet& before) {
     ParseResult p = parseRuleSet(text);
-    if (!p.ok()) throw std::logic_error("distill: polish wrote text that does not parse");
+    if (!p.ok()) throw std::logic_error("polish wrote text that does not parse");
     p.ruleSet.name = before.name;
     p.ruleSet.origin = before.origin;
     return p.ruleSet;
@@ -136,12 +136,12 @@ long long fixedCost(const DistillSettings& s) {
 }
 
 void check(const DistillSettings& s, std::size_t profiles) {
-    if (profiles == 0) throw std::invalid_argument("distill: no training profile");
-    if (s.rules < 2) throw std::invalid_argument("distill: the rule budget must be at least 2");
+    if (profiles == 0) throw std::invalid_argument("no training profile");
+    if (s.rules < 2) throw std::invalid_argument("the rule budget must be at least 2");
     if (s.rounds < 1 || s.roundTrials < 1 || s.validationTrials < 1 || s.finalists < 1)
-        throw std::invalid_argument("distill: rounds, trials and finalists must be positive");
+        throw std::invalid_argument("rounds, trials and finalists must be positive");
     if (s.episodes < fixedCost(s))
-        throw std::invalid_argument("distill: " + std::to_string(s.episodes) +
+        throw std::invalid_argument(std::to_string(s.episodes) +
                                     " episodes do not pay for the rounds and the validation (" +
                                     std::to_string(fixedCost(s)) + " needed)");
 }
@@ -190,7 +190,7 @@ DistillResult distillPolicy(const MlpPolicy& policy, const Experiment& e,
         if (progress) progress(out.rounds.back());
         candidates.push_back({round, fit(c, states), -1});
     }
-    if (candidates.empty()) throw std::runtime_error("distill: cancelled before the first round");
+    if (candidates.empty()) throw std::runtime_error("cancelled before the first round ended");
     auto [chosen, validation] = chooseFinalist(c, candidates);
     out.chosenRound = chosen.round;
     out.validation = validation;
