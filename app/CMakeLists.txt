@@ -41,6 +41,7 @@ if(SAMUEL_WITH_QT)
     studio/run/learning_curve_chart_references.cpp
     studio/common/chart_export.cpp
     studio/common/export_size_dialog.cpp
+    studio/common/job_dialog.cpp
     studio/measure/compare_learners_window.cpp
     studio/measure/sweep_window.cpp
     studio/measure/transfer_window.cpp

@@ -3,7 +3,6 @@
 #include "app/studio/edit/distill_dialog.h"
 
 #include <QComboBox>
-#include <QDialogButtonBox>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -13,8 +12,8 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
-#include <QVBoxLayout>
 
+#include "app/studio/common/job_dialog.h"
 #include "app/studio/common/window_size.h"
 #include "core/resources.h"
 #include "core/sim/profile.h"
@@ -39,12 +38,11 @@ QSpinBox* spinBox(int lo, int hi, int step, int value, const QString& suffix) {
 DistillDialog::DistillDialog(std::function<core::Experiment()> experiment, QWidget* parent)
     : QDialog(parent), experiment_(std::move(experiment)) {
     setWindowTitle("New rule set from a policy");
-    auto* intro = new QLabel(
+    const QString intro(
         "Reads a trained policy (*.policy.json, from the reference learner) into rules you can "
         "read and edit. The policy drives first, then each new rule set drives while the policy "
         "says what it would do (DAgger); rules are grown on the sensors' grids within the "
         "budget, the best round is chosen on common layouts and its numbers polished.");
-    intro->setWordWrap(true);
     policy_ = new QLineEdit(QString::fromStdString(
         core::resourcePath("policies/reference-virtual.policy.json").string()));
     auto* browse = new QPushButton("Choose…");
@@ -71,36 +69,17 @@ DistillDialog::DistillDialog(std::function<core::Experiment()> experiment, QWidg
     profile_->setToolTip(
         "Where the rollouts run; general spans what a real robot's world may "
         "differ in (docs/robot-transfer.md)");
-    bar_ = new QProgressBar;
-    bar_->setRange(0, 100);
-    status_ = new QLabel("Not started");
-    status_->setObjectName("distillStatus");
-    status_->setWordWrap(true);
-    startButton_ = new QPushButton("Distil");
-    cancelButton_ = new QPushButton("Cancel");
-    cancelButton_->setEnabled(false);
-    auto* close = new QPushButton("Close");
     auto* form = new QFormLayout;
     form->addRow("Policy", policyRow);
     form->addRow("Rule budget", rules_);
     form->addRow("Budget", episodes_);
     form->addRow("Training profile", profile_);
-    auto* buttons = new QDialogButtonBox;
-    buttons->addButton(startButton_, QDialogButtonBox::ActionRole);
-    buttons->addButton(cancelButton_, QDialogButtonBox::ActionRole);
-    buttons->addButton(close, QDialogButtonBox::RejectRole);
-    auto* layout = new QVBoxLayout(this);
-    layout->addWidget(intro);
-    layout->addLayout(form);
-    layout->addWidget(bar_);
-    layout->addWidget(status_);
-    layout->addWidget(buttons);
-    connect(startButton_, &QPushButton::clicked, this, &DistillDialog::start);
-    connect(cancelButton_, &QPushButton::clicked, this, &DistillDialog::cancel);
-    connect(close, &QPushButton::clicked, this, [this] {
-        cancel();
-        reject();
-    });
+    const JobDialogParts parts = layOutJobDialog(
+        this, intro, form, "Distil", "distillStatus", [this] { start(); }, [this] { cancel(); });
+    bar_ = parts.bar;
+    status_ = parts.status;
+    startButton_ = parts.start;
+    cancelButton_ = parts.cancel;
     fitToScreen(this, QSize(560, 340));
 }
 

@@ -2,14 +2,13 @@
 #include "app/studio/edit/polish_dialog.h"
 
 #include <QComboBox>
-#include <QDialogButtonBox>
 #include <QFormLayout>
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
-#include <QVBoxLayout>
 
+#include "app/studio/common/job_dialog.h"
 #include "app/studio/common/window_size.h"
 #include "core/sim/profile.h"
 
@@ -25,13 +24,12 @@ PolishDialog::PolishDialog(QString text, std::function<core::Experiment()> exper
                            QWidget* parent)
     : QDialog(parent), text_(std::move(text)), experiment_(std::move(experiment)) {
     setWindowTitle("Polish the numbers");
-    auto* intro = new QLabel(
+    const QString intro(
         "An evolution strategy (CMA-ES) moves the rule set's numbers — interval bounds and "
         "action values, linked numbers as one — on their grids; every candidate plays the same "
         "training layouts. At the end the result and your rule set play the same 1000 fresh "
         "trials, and your rule set is kept unless the result wins. Structure, order and "
         "comments stay as written.");
-    intro->setWordWrap(true);
     episodes_ = new QSpinBox;
     episodes_->setRange(1000, 2000000);
     episodes_->setSingleStep(10000);
@@ -55,36 +53,16 @@ PolishDialog::PolishDialog(QString text, std::function<core::Experiment()> exper
         "Mirror images: a left_ number with the same right_ number, and bearing and turn "
         "values that differ only in sign, move together, so a left-right symmetric rule set "
         "stays symmetric (docs/results.md#polish)");
-    bar_ = new QProgressBar;
-    bar_->setRange(0, 100);
-    bar_->setValue(0);
-    status_ = new QLabel("Not started");
-    status_->setObjectName("polishStatus");
-    status_->setWordWrap(true);
-    startButton_ = new QPushButton("Polish");
-    cancelButton_ = new QPushButton("Cancel");
-    cancelButton_->setEnabled(false);
-    auto* close = new QPushButton("Close");
     auto* form = new QFormLayout;
     form->addRow("Budget", episodes_);
     form->addRow("Training profile", profile_);
     form->addRow("Linked numbers", link_);
-    auto* buttons = new QDialogButtonBox;
-    buttons->addButton(startButton_, QDialogButtonBox::ActionRole);
-    buttons->addButton(cancelButton_, QDialogButtonBox::ActionRole);
-    buttons->addButton(close, QDialogButtonBox::RejectRole);
-    auto* layout = new QVBoxLayout(this);
-    layout->addWidget(intro);
-    layout->addLayout(form);
-    layout->addWidget(bar_);
-    layout->addWidget(status_);
-    layout->addWidget(buttons);
-    connect(startButton_, &QPushButton::clicked, this, &PolishDialog::start);
-    connect(cancelButton_, &QPushButton::clicked, this, &PolishDialog::cancel);
-    connect(close, &QPushButton::clicked, this, [this] {
-        cancel();
-        reject();
-    });
+    const JobDialogParts parts = layOutJobDialog(
+        this, intro, form, "Polish", "polishStatus", [this] { start(); }, [this] { cancel(); });
+    bar_ = parts.bar;
+    status_ = parts.status;
+    startButton_ = parts.start;
+    cancelButton_ = parts.cancel;
     fitToScreen(this, QSize(520, 320));
 }
 
