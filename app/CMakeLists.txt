@@ -91,7 +91,8 @@ if(SAMUEL_WITH_QT)
   target_link_libraries(samuel_robotlink PUBLIC samuel_core Qt6::Core Qt6::WebSockets
                         PRIVATE samuel_warnings)
   # `samuel deploy` speaks the robot link, so it exists in the Qt build only.
-  target_sources(samuel PRIVATE cli/cmd_deploy.cpp cli/deploy_operator.cpp cli/cmd_robot.cpp)
+  target_sources(samuel PRIVATE cli/cmd_deploy.cpp cli/deploy_operator.cpp cli/deploy_series.cpp
+                         cli/cmd_robot.cpp)
   target_link_libraries(samuel PRIVATE samuel_robotlink)
   target_compile_definitions(samuel PRIVATE SAMUEL_HAVE_ROBOTLINK)
   add_executable(samuel-robotd robotd/main.cpp)
