@@ -56,9 +56,11 @@ if(SAMUEL_WITH_QT)
     studio/run/population_model.cpp
     studio/run/instruments_panel.cpp
     studio/edit/rule_editor_window.cpp
+    studio/edit/rule_editor_menus.cpp
     studio/robot/robot_panel.cpp
     studio/robot/robot_panel_series.cpp
     studio/robot/robot_panel_operator.cpp
+    studio/robot/robot_panel_layout.cpp
     studio/robot/robot_operator_bar.cpp
     studio/edit/test_drive_panel.cpp
     studio/edit/seed_composer.cpp
@@ -91,7 +93,8 @@ if(SAMUEL_WITH_QT)
   target_link_libraries(samuel_robotlink PUBLIC samuel_core Qt6::Core Qt6::WebSockets
                         PRIVATE samuel_warnings)
   # `samuel deploy` speaks the robot link, so it exists in the Qt build only.
-  target_sources(samuel PRIVATE cli/cmd_deploy.cpp cli/deploy_operator.cpp cli/deploy_series.cpp
+  target_sources(samuel PRIVATE cli/deploy/cmd_deploy.cpp cli/deploy/deploy_operator.cpp
+                         cli/deploy/deploy_series.cpp
                          cli/cmd_robot.cpp)
   target_link_libraries(samuel PRIVATE samuel_robotlink)
   target_compile_definitions(samuel PRIVATE SAMUEL_HAVE_ROBOTLINK)

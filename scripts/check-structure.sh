@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The structure's checkable facts (issue #14), as a test: no source file over 15 KB; no function
-# in core/ over 60 lines (universal-ctags measures them); population.h and learner.h do not
+# in core/ over 60 lines nor in app/ over 80 (universal-ctags measures them); population.h and learner.h do not
 # include experiment.h (the learner does not depend on the file format); one include root, so
 # every project include names its layer (core/, app/, editor/, simview/, tests/); the Studio's
 # rooms depend one way (a room uses common/ and itself; only shell/ uses the rooms); no folder
@@ -21,6 +21,12 @@ done < <(ctags --fields=+ne --c++-kinds=f -o - -R core 2>/dev/null |
          awk -F'\t' '{l=""; e=""; for (i = 4; i <= NF; i++) { if ($i ~ /^line:/) l = substr($i, 6);
                      if ($i ~ /^end:/) e = substr($i, 5) }
                      if (l != "" && e != "" && e - l + 1 > 60) print e - l + 1, $2, $1}')
+while read -r lines file name; do
+  echo "too long: $name in $file ($lines lines, at most 80)"; status=1
+done < <(ctags --fields=+ne --c++-kinds=f -o - -R app 2>/dev/null |
+         awk -F'\t' '{l=""; e=""; for (i = 4; i <= NF; i++) { if ($i ~ /^line:/) l = substr($i, 6);
+                     if ($i ~ /^end:/) e = substr($i, 5) }
+                     if (l != "" && e != "" && e - l + 1 > 80) print e - l + 1, $2, $1}')
 for h in core/learn/ga/population.h core/learn/ga/learner.h; do
   if grep -q '#include "core/learn/run/experiment.h"' "$h"; then echo "$h includes experiment.h"; status=1; fi
 done
@@ -40,5 +46,5 @@ while read -r n dir; do
 done < <(find app core -type d | while read -r d; do
            echo "$(find "$d" -maxdepth 1 \( -name '*.cpp' -o -name '*.h' \) | wc -l) $d"; done |
          awk '$1 > 24')
-[[ $status -eq 0 ]] && echo "check-structure: files under 15 KB, core functions under 60 lines, learner apart from the file format, one include root, the Studio's rooms one way, app/ and core/ folders of at most 24 sources"
+[[ $status -eq 0 ]] && echo "check-structure: files under 15 KB, core functions under 60 lines, app functions under 80, learner apart from the file format, one include root, the Studio's rooms one way, app/ and core/ folders of at most 24 sources"
 exit $status

@@ -115,20 +115,7 @@ void RobotServer::onText(QWebSocket* client, const QString& text) {
         return;
     }
     const core::robot::Frame& f = *decoded.value;
-    if (!secret_.isEmpty() && !authenticated_.contains(client)) {
-        // Nothing but `auth` until the client proves it knows the secret.
-        if (f.op == "auth" && authenticate(f.args)) {
-            authenticated_.insert(client);
-            emit logLine("client authenticated");
-            return;
-        }
-        emit logLine(f.op == "auth"
-                         ? "refused a bad auth; closing"
-                         : "refused '" + QString::fromStdString(f.op) + "' before auth; closing");
-        send(client, {{"op", "status"}, {"level", "error"}, {"msg", "authentication required"}});
-        client->close(QWebSocketProtocol::CloseCodePolicyViolated, "authentication required");
-        return;
-    }
+    if (!admitted(client, f)) return;
     if (f.op == "auth") return;  // an open server has nothing to check
     if (f.op == "subscribe") {
         if (generic() && refusedSubscription(f)) return;
@@ -138,72 +125,101 @@ void RobotServer::onText(QWebSocket* client, const QString& text) {
     } else if (f.op == "advertise" || f.op == "unadvertise") {
         // Nothing to set up: the topics are set when the server starts.
     } else if (f.op == "publish") {
-        if (f.topic == topics_.cmdVel) {
-            const auto a = core::robot::decodeTwist(f.msg, task_);
-            if (a.ok()) {
-                // The command reaches the wheels after the link's delay, or is lost (the
-                // e-stop does neither: it is the base's own).
-                if (lost()) return;
-                const core::Action cmd = *a.value;
-                const int ms = linkDelayMs();
-                if (ms <= 0)
-                    robot_.command(cmd);
-                else
-                    QTimer::singleShot(ms, this, [this, cmd] { robot_.command(cmd); });
-            } else
-                emit logLine("refused /cmd_vel: " + QString::fromStdString(a.error));
-        } else if (!generic() && f.topic == topics_.estop) {
-            const auto b = core::robot::decodeBool(f.msg);
-            if (b.ok() && *b.value) {
-                robot_.engageEstop();
-                emit logLine("e-stop engaged (latched)");
-            }
-        } else {
-            emit logLine("ignored a publish on " + QString::fromStdString(f.topic));
-        }
+        onPublish(f);
     } else if (f.op == "call_service") {
-        if (f.service == "/rosapi/topics" || f.service == "/rosapi/services")
-            return answerRosapi(client, f);
-        if (generic()) return answerNoSuchService(client, f);
-        if (f.service == "/samuel/start_trial") {
-            std::uint64_t seed = 0;
-            if (f.args.is_object() && f.args.contains("layout_seed") &&
-                f.args.at("layout_seed").is_number_unsigned())
-                seed = f.args.at("layout_seed").get<std::uint64_t>();
-            else if (f.args.is_object() && f.args.contains("layout_seed")) {
-                answer(client, f, false, {{"error", "layout_seed must be a whole number >= 0"}});
-                return;
-            }
-            robot_.startTrial(seed);
-            sinceSensors_ = 0;
-            sinceOdom_ = 0;
-            emit logLine(QString("trial started on layout %1").arg(seed));
-            // The start's stamp: a host tells this trial's readings from ones still on the wire.
-            json started = {{"layout_seed", seed}};
-            core::robot::setStamp(started, clock_);
-            started["stamp"] = started["header"]["stamp"];
-            started.erase("header");
-            answer(client, f, true, started);
-            publishSensors(true);
-        } else if (f.service == "/samuel/trial_status") {
-            const core::robot::TrialStatus s = robot_.status();
-            answer(client, f, true,
-                   {{"running", s.running},
-                    {"outcome", s.running ? "running" : outcomeText(s.outcome)},
-                    {"elapsed", s.elapsed},
-                    {"distance_m", s.distance * 0.0254},
-                    {"layout_seed", s.layoutSeed},
-                    {"steps", s.steps}});
-        } else if (f.service == "/samuel/clear_estop") {
-            robot_.clearEstop();
-            emit logLine("e-stop cleared");
-            answer(client, f, true, json::object());
-        } else {
-            answer(client, f, false, {{"error", "unknown service " + f.service}});
-        }
+        onServiceCall(client, f);
     } else {
         send(client, {{"op", "status"}, {"level", "warning"}, {"msg", "unsupported op " + f.op}});
     }
+}
+
+bool RobotServer::admitted(QWebSocket* client, const core::robot::Frame& f) {
+    if (secret_.isEmpty() || authenticated_.contains(client)) return true;
+    // Nothing but `auth` until the client proves it knows the secret.
+    if (f.op == "auth" && authenticate(f.args)) {
+        authenticated_.insert(client);
+        emit logLine("client authenticated");
+        return false;
+    }
+    emit logLine(f.op == "auth"
+                     ? "refused a bad auth; closing"
+                     : "refused '" + QString::fromStdString(f.op) + "' before auth; closing");
+    send(client, {{"op", "status"}, {"level", "error"}, {"msg", "authentication required"}});
+    client->close(QWebSocketProtocol::CloseCodePolicyViolated, "authentication required");
+    return false;
+}
+
+void RobotServer::onPublish(const core::robot::Frame& f) {
+    if (f.topic == topics_.cmdVel) {
+        const auto a = core::robot::decodeTwist(f.msg, task_);
+        if (!a.ok()) {
+            emit logLine("refused /cmd_vel: " + QString::fromStdString(a.error));
+            return;
+        }
+        // The command reaches the wheels after the link's delay, or is lost (the e-stop does
+        // neither: it is the base's own).
+        if (lost()) return;
+        const core::Action cmd = *a.value;
+        const int ms = linkDelayMs();
+        if (ms <= 0)
+            robot_.command(cmd);
+        else
+            QTimer::singleShot(ms, this, [this, cmd] { robot_.command(cmd); });
+    } else if (!generic() && f.topic == topics_.estop) {
+        const auto b = core::robot::decodeBool(f.msg);
+        if (b.ok() && *b.value) {
+            robot_.engageEstop();
+            emit logLine("e-stop engaged (latched)");
+        }
+    } else {
+        emit logLine("ignored a publish on " + QString::fromStdString(f.topic));
+    }
+}
+
+void RobotServer::onServiceCall(QWebSocket* client, const core::robot::Frame& f) {
+    if (f.service == "/rosapi/topics" || f.service == "/rosapi/services")
+        return answerRosapi(client, f);
+    if (generic()) return answerNoSuchService(client, f);
+    if (f.service == "/samuel/start_trial") {
+        startTrialService(client, f);
+    } else if (f.service == "/samuel/trial_status") {
+        const core::robot::TrialStatus s = robot_.status();
+        answer(client, f, true,
+               {{"running", s.running},
+                {"outcome", s.running ? "running" : outcomeText(s.outcome)},
+                {"elapsed", s.elapsed},
+                {"distance_m", s.distance * 0.0254},
+                {"layout_seed", s.layoutSeed},
+                {"steps", s.steps}});
+    } else if (f.service == "/samuel/clear_estop") {
+        robot_.clearEstop();
+        emit logLine("e-stop cleared");
+        answer(client, f, true, json::object());
+    } else {
+        answer(client, f, false, {{"error", "unknown service " + f.service}});
+    }
+}
+
+void RobotServer::startTrialService(QWebSocket* client, const core::robot::Frame& f) {
+    std::uint64_t seed = 0;
+    if (f.args.is_object() && f.args.contains("layout_seed") &&
+        f.args.at("layout_seed").is_number_unsigned())
+        seed = f.args.at("layout_seed").get<std::uint64_t>();
+    else if (f.args.is_object() && f.args.contains("layout_seed")) {
+        answer(client, f, false, {{"error", "layout_seed must be a whole number >= 0"}});
+        return;
+    }
+    robot_.startTrial(seed);
+    sinceSensors_ = 0;
+    sinceOdom_ = 0;
+    emit logLine(QString("trial started on layout %1").arg(seed));
+    // The start's stamp: a host tells this trial's readings from ones still on the wire.
+    json started = {{"layout_seed", seed}};
+    core::robot::setStamp(started, clock_);
+    started["stamp"] = started["header"]["stamp"];
+    started.erase("header");
+    answer(client, f, true, started);
+    publishSensors(true);
 }
 
 bool RobotServer::authenticate(const nlohmann::json& j) {

@@ -65,6 +65,11 @@ signals:
 private:
     void onConnection();
     void onText(QWebSocket* client, const QString& text);
+    // onText's steps: whether the client may speak yet (auth), a publish, a service call.
+    bool admitted(QWebSocket* client, const core::robot::Frame& f);
+    void onPublish(const core::robot::Frame& f);
+    void onServiceCall(QWebSocket* client, const core::robot::Frame& f);
+    void startTrialService(QWebSocket* client, const core::robot::Frame& f);
     void tick();
     // The rings and the bumper (one burst, the sonar last: it closes the burst); with the
     // odometry too when `withOdometry`.

@@ -66,6 +66,12 @@ ExperimentDialog::ExperimentDialog(const core::Experiment& e, std::filesystem::p
                                    QWidget* parent)
     : QDialog(parent), original_(e), edited_(e), baseDir_(std::move(baseDir)) {
     setWindowTitle("Experiment settings");
+    makeFields(e);
+    layOut();
+}
+
+// One field per setting, each holding e's value.
+void ExperimentDialog::makeFields(const core::Experiment& e) {
     name_ = new QLineEdit(QString::fromStdString(e.name));
     seed_ = new QLineEdit(QString::number(e.masterSeed));
     seed_->setValidator(new QRegularExpressionValidator(QRegularExpression("[0-9]{1,19}"), seed_));
@@ -106,7 +112,9 @@ ExperimentDialog::ExperimentDialog(const core::Experiment& e, std::filesystem::p
     every_->setSuffix(" generations");
     finalTrials_ = spin(1, 1000000, e.protocol.finalTrials,
                         "Test trials behind each Figure-2 point (paper: 200)");
+}
 
+void ExperimentDialog::layOut() {
     auto group = [](const QString& title,
                     std::initializer_list<std::pair<QString, QWidget*>> rows) {
         auto* g = new QGroupBox(title);

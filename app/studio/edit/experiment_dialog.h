@@ -39,6 +39,8 @@ public:
     void accept() override;
 
 private:
+    void makeFields(const core::Experiment& e);
+    void layOut();
     core::Experiment original_, edited_;
     std::filesystem::path baseDir_;
     QLineEdit* name_;

@@ -105,6 +105,11 @@ protected:
 
 private:
     bool maybeDiscard();
+    // The menus, in menu-bar order (rule_editor_menus.cpp).
+    void buildFileMenu();
+    void buildEditMenu();  // and Rules
+    void buildRunMenu();
+    void buildViewAndHelpMenus();
     void addPolishAction(QMenu* run);
     void addDistillAction(QMenu* file);
     core::Experiment currentExperiment() const;

@@ -63,6 +63,15 @@ TestDrivePanel::TestDrivePanel(std::function<core::Experiment()> experiment, QWi
     timer_ = new QTimer(this);
     timer_->setInterval(120);
 
+    layOut();
+    connectSignals();
+    stop_->setEnabled(false);
+    slider_->setEnabled(false);
+    play_->setEnabled(false);
+}
+
+// The trials and their buttons over the table of trials beside the replay.
+void TestDrivePanel::layOut() {
     auto* top = new QHBoxLayout;
     top->addWidget(new QLabel("Trials"));
     top->addWidget(trials_);
@@ -86,7 +95,9 @@ TestDrivePanel::TestDrivePanel(std::function<core::Experiment()> experiment, QWi
     layout->addLayout(top);
     layout->addWidget(summary_);
     layout->addWidget(split, 1);
+}
 
+void TestDrivePanel::connectSignals() {
     connect(run_, &QPushButton::clicked, this, &TestDrivePanel::runRequested);
     connect(stop_, &QPushButton::clicked, this, &TestDrivePanel::cancel);
     connect(table_, &QTableWidget::currentCellChanged, this, [this](int row) {
@@ -110,9 +121,6 @@ TestDrivePanel::TestDrivePanel(std::function<core::Experiment()> experiment, QWi
         }
         slider_->setValue(slider_->value() + 1);
     });
-    stop_->setEnabled(false);
-    slider_->setEnabled(false);
-    play_->setEnabled(false);
 }
 
 TestDrivePanel::~TestDrivePanel() = default;

@@ -64,6 +64,8 @@ signals:
     void runRequested();
 
 private:
+    void layOut();
+    void connectSignals();
     void onResult(int generation, int t, const core::EpisodeResult& r);
     void updateSummary();
 

@@ -169,13 +169,16 @@ int CompareLearnersWindow::pointCount() const {
     return n;
 }
 
-void CompareLearnersWindow::redraw() {
-    auto* chart = new QChart;
-    chart->setTitle("Figure 2 by learner");
-    chart->legend()->setAlignment(Qt::AlignBottom);
-    chart->setMargins(QMargins(4, 4, 4, 4));
-    QAbstractAxis* x = nullptr;
-    double lo = 1e300, hi = 0;
+namespace {
+void attachTo(QChart* chart, QXYSeries* s, QAbstractAxis* x, QAbstractAxis* y) {
+    chart->addSeries(s);
+    s->attachAxis(x);
+    s->attachAxis(y);
+}
+}  // namespace
+
+QAbstractAxis* CompareLearnersWindow::makeXAxis(double& lo, double& hi) const {
+    lo = 1e300, hi = 0;
     for (const auto& r : runs_)
         for (const auto& g : r.curve) {
             const double v =
@@ -191,71 +194,77 @@ void CompareLearnersWindow::redraw() {
         log->setRange(std::pow(10, std::floor(std::log10(lo))),
                       std::pow(10, std::ceil(std::log10(hi))));
         log->setMinorTickCount(8);
-        x = log;
-    } else {
-        auto* lin = new QValueAxis;
-        lin->setLabelFormat("%d");
-        lin->setTitleText("Generation");
-        // Ticks at round generations (0, 10, 20, …), never 12 or 37.
-        const double step = hi <= 10 ? 1 : hi <= 25 ? 5 : hi <= 100 ? 10 : hi <= 250 ? 25 : 50;
-        lin->setRange(0, std::ceil(hi / step) * step);
-        lin->setTickType(QValueAxis::TicksDynamic);
-        lin->setTickAnchor(0);
-        lin->setTickInterval(step);
-        x = lin;
+        return log;
     }
+    auto* lin = new QValueAxis;
+    lin->setLabelFormat("%d");
+    lin->setTitleText("Generation");
+    // Ticks at round generations (0, 10, 20, …), never 12 or 37.
+    const double step = hi <= 10 ? 1 : hi <= 25 ? 5 : hi <= 100 ? 10 : hi <= 250 ? 25 : 50;
+    lin->setRange(0, std::ceil(hi / step) * step);
+    lin->setTickType(QValueAxis::TicksDynamic);
+    lin->setTickAnchor(0);
+    lin->setTickInterval(step);
+    return lin;
+}
+
+// Run i's Figure-2 points on the chart, and its line in the list.
+void CompareLearnersWindow::addRun(QChart* chart, std::size_t i, QAbstractAxis* x,
+                                   QAbstractAxis* y) {
+    const ComparedRun& r = runs_[i];
+    const QColor c = kColors[i % std::size(kColors)];
+    auto* line = new QLineSeries;
+    // Two runs of one experiment and learner are told apart by their master seeds.
+    const bool twin = std::count_if(runs_.begin(), runs_.end(), [&](const ComparedRun& o) {
+                          return o.shortLabel == r.shortLabel;
+                      }) > 1;
+    line->setName(twin ? QString("%1 · seed %2").arg(r.shortLabel).arg(r.masterSeed)
+                       : r.shortLabel);
+    line->setPen(QPen(c, 2.2));
+    auto* dots = new QScatterSeries;
+    dots->setMarkerSize(6);
+    dots->setColor(c);
+    dots->setBorderColor(Qt::white);
+    for (const auto& g : r.curve) {
+        if (!g.checkpoint) continue;
+        const double v = axis_ == Axis::Episodes ? double(std::max(1LL, g.episodes)) : g.generation;
+        line->append(v, 100 * g.test200SuccessRate);
+        dots->append(v, 100 * g.test200SuccessRate);
+    }
+    attachTo(chart, line, x, y);
+    attachTo(chart, dots, x, y);
+    QString text = r.label + "\n" + QDir::toNativeSeparators(QFileInfo(r.dir).fileName());
+    if (r.freshRate >= 0)
+        text += QString(" · champion %1 % on fresh trials").arg(100 * r.freshRate, 0, 'f', 1);
+    auto* item = new QListWidgetItem(text, list_);
+    item->setForeground(c);
+    item->setToolTip(r.dir);
+    for (QLegendMarker* m : chart->legend()->markers(dots)) m->setVisible(false);
+}
+
+void CompareLearnersWindow::redraw() {
+    auto* chart = new QChart;
+    chart->setTitle("Figure 2 by learner");
+    chart->legend()->setAlignment(Qt::AlignBottom);
+    chart->setMargins(QMargins(4, 4, 4, 4));
+    double lo = 0, hi = 0;
+    QAbstractAxis* x = makeXAxis(lo, hi);
     auto* y = new QValueAxis;
     y->setRange(0, 100);
     y->setTitleText("Success on the test trials (%)");
     y->setLabelFormat("%d");
     chart->addAxis(x, Qt::AlignBottom);
     chart->addAxis(y, Qt::AlignLeft);
-    auto attach = [&](QXYSeries* s) {
-        chart->addSeries(s);
-        s->attachAxis(x);
-        s->attachAxis(y);
-    };
     hint_->setText(hintText());
     list_->clear();
-    for (std::size_t i = 0; i < runs_.size(); ++i) {
-        const ComparedRun& r = runs_[i];
-        const QColor c = kColors[i % std::size(kColors)];
-        auto* line = new QLineSeries;
-        // Two runs of one experiment and learner are told apart by their master seeds.
-        const bool twin = std::count_if(runs_.begin(), runs_.end(), [&](const ComparedRun& o) {
-                              return o.shortLabel == r.shortLabel;
-                          }) > 1;
-        line->setName(twin ? QString("%1 · seed %2").arg(r.shortLabel).arg(r.masterSeed)
-                           : r.shortLabel);
-        line->setPen(QPen(c, 2.2));
-        auto* dots = new QScatterSeries;
-        dots->setMarkerSize(6);
-        dots->setColor(c);
-        dots->setBorderColor(Qt::white);
-        for (const auto& g : r.curve) {
-            if (!g.checkpoint) continue;
-            const double v =
-                axis_ == Axis::Episodes ? double(std::max(1LL, g.episodes)) : g.generation;
-            line->append(v, 100 * g.test200SuccessRate);
-            dots->append(v, 100 * g.test200SuccessRate);
-        }
-        attach(line);
-        attach(dots);
-        QString text = r.label + "\n" + QDir::toNativeSeparators(QFileInfo(r.dir).fileName());
-        if (r.freshRate >= 0)
-            text += QString(" · champion %1 % on fresh trials").arg(100 * r.freshRate, 0, 'f', 1);
-        auto* item = new QListWidgetItem(text, list_);
-        item->setForeground(c);
-        item->setToolTip(r.dir);
-        for (QLegendMarker* m : chart->legend()->markers(dots)) m->setVisible(false);
-    }
+    for (std::size_t i = 0; i < runs_.size(); ++i) addRun(chart, i, x, y);
     for (auto [level, label] : {std::pair{72.5, "Paper 72.5 %"}, std::pair{93.5, "Paper 93.5 %"}}) {
         auto* ref = new QLineSeries;
         ref->setName(label);
         ref->setPen(QPen(QColor(90, 90, 90, 140), 1.2, Qt::DashLine));
         ref->append(axis_ == Axis::Episodes ? std::pow(10, std::floor(std::log10(lo))) : 0, level);
         ref->append(axis_ == Axis::Episodes ? std::pow(10, std::ceil(std::log10(hi))) : hi, level);
-        attach(ref);
+        attachTo(chart, ref, x, y);
     }
     QChart* old = view_->chart();
     view_->setChart(chart);

@@ -8,6 +8,8 @@
 
 #include "core/learn/ga/learner.h"
 
+class QAbstractAxis;
+class QChart;
 class QChartView;
 class QComboBox;
 class QListWidget;
@@ -56,6 +58,9 @@ private:
     // What the hint under the list says of the test trials, for the runs shown.
     QString hintText() const;
     void redraw();
+    // The x axis (episodes, logarithmic, or generations) over every run's range [lo, hi].
+    QAbstractAxis* makeXAxis(double& lo, double& hi) const;
+    void addRun(QChart* chart, std::size_t i, QAbstractAxis* x, QAbstractAxis* y);
     void chooseRuns();
     void chooseExport();
 

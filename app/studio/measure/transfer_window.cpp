@@ -49,20 +49,7 @@ TransferWindow::TransferWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
     subject_->setWordWrap(true);
     auto* subjectButton = new QPushButton("Subject…");
     subjectButton->setObjectName("transferSubjectButton");
-    profileList_ = new QListWidget;
-    profileList_->setObjectName("transferProfiles");
-    profileList_->setDragDropMode(QAbstractItemView::InternalMove);
-    profileList_->setToolTip(
-        "Ticked profiles are measured in this order (drag to reorder); the "
-        "first is what the others are compared with");
-    profileList_->setMaximumHeight(110);
-    for (const QString& name : shippedProfiles()) {
-        auto* item = new QListWidgetItem(name, profileList_);
-        item->setData(Qt::UserRole, name);
-        item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
-        item->setCheckState(name == "paper" || name == "reality" ? Qt::Checked : Qt::Unchecked);
-    }
-    auto* addProfile = new QPushButton("Add profile file…");
+    QVBoxLayout* profileBox = makeProfileList();
     trials_ = new QSpinBox;
     trials_->setMaximumWidth(140);
     trials_->setRange(10, 100000);
@@ -94,9 +81,6 @@ TransferWindow::TransferWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
     auto* form = new QFormLayout;
     form->addRow("Trials per profile", trials_);
     form->addRow("Master seed", seed_);
-    auto* profileBox = new QVBoxLayout;
-    profileBox->addWidget(profileList_);
-    profileBox->addWidget(addProfile);
     auto* top = new QHBoxLayout;
     auto* left = new QVBoxLayout;
     auto* subjectRow = new QHBoxLayout;
@@ -123,7 +107,6 @@ TransferWindow::TransferWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
     layout->addWidget(split, 1);
 
     connect(subjectButton, &QPushButton::clicked, this, &TransferWindow::chooseSubject);
-    connect(addProfile, &QPushButton::clicked, this, &TransferWindow::addProfileFile);
     connect(measureButton_, &QPushButton::clicked, this, [this] {
         if (!busy_) return measure();
         cancelJob();
@@ -132,6 +115,29 @@ TransferWindow::TransferWindow(QWidget* parent) : QWidget(parent, Qt::Window) {
     connect(exportButton, &QPushButton::clicked, this, &TransferWindow::chooseExport);
     fitToScreen(this, QSize(980, 760));
     redraw();
+}
+
+// The profiles to measure, ticked and in order, and a button to add one from a file.
+QVBoxLayout* TransferWindow::makeProfileList() {
+    profileList_ = new QListWidget;
+    profileList_->setObjectName("transferProfiles");
+    profileList_->setDragDropMode(QAbstractItemView::InternalMove);
+    profileList_->setToolTip(
+        "Ticked profiles are measured in this order (drag to reorder); the "
+        "first is what the others are compared with");
+    profileList_->setMaximumHeight(110);
+    for (const QString& name : shippedProfiles()) {
+        auto* item = new QListWidgetItem(name, profileList_);
+        item->setData(Qt::UserRole, name);
+        item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
+        item->setCheckState(name == "paper" || name == "reality" ? Qt::Checked : Qt::Unchecked);
+    }
+    auto* addProfile = new QPushButton("Add profile file…");
+    auto* profileBox = new QVBoxLayout;
+    profileBox->addWidget(profileList_);
+    profileBox->addWidget(addProfile);
+    connect(addProfile, &QPushButton::clicked, this, &TransferWindow::addProfileFile);
+    return profileBox;
 }
 
 TransferWindow::~TransferWindow() {

@@ -23,6 +23,7 @@ class QProgressBar;
 class QPushButton;
 class QSpinBox;
 class QTableWidget;
+class QVBoxLayout;
 
 namespace samuel::app {
 
@@ -71,6 +72,7 @@ signals:
     void measured();
 
 private:
+    QVBoxLayout* makeProfileList();
     // Stops a measurement under way; what it still reports is dropped.
     void cancelJob();
     void setSubject(core::PlayTrial play, const core::Experiment& e, const QString& label);

@@ -29,6 +29,45 @@ namespace samuel::app {
 
 EpisodePlayer::EpisodePlayer(QWidget* parent) : QWidget(parent) {
     room_ = new simview::RoomView;
+    makeRuleTable();
+    sensors_ = new SensorPanel;
+
+    title_ = new QLabel("No rule set");
+    QFont tf = title_->font();
+    tf.setBold(true);
+    title_->setFont(tf);
+    outcome_ = new QLabel;
+    outcome_->setWordWrap(true);
+    outcome_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+
+    QHBoxLayout* top = makeWatchRow();
+    bar_ = new PlaybackBar;
+    auto* left = new QWidget;
+    auto* leftLayout = new QVBoxLayout(left);
+    leftLayout->setContentsMargins(0, 0, 0, 0);
+    leftLayout->addLayout(top);
+    leftLayout->addWidget(room_, 1);
+    leftLayout->addWidget(bar_);
+
+    QWidget* right = makeRightPane();
+    auto* split = new QSplitter;
+    split->setObjectName("playerSplit");
+    split->addWidget(left);
+    split->addWidget(right);
+    split->setStretchFactor(0, 5);
+    split->setStretchFactor(1, 4);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    layout->addWidget(split);
+
+    connect(bar_, &PlaybackBar::ticked, this, &EpisodePlayer::tick);
+    connect(bar_, &PlaybackBar::playRequested, this, &EpisodePlayer::play);
+    connect(bar_, &PlaybackBar::stepRequested, this, [this](int k) {
+        if (k != step_) showStep(k);
+    });
+}
+
+void EpisodePlayer::makeRuleTable() {
     ruleModel_ = new editor::RuleSetModel(this);
     ruleTable_ = new QTableView;
     ruleTable_->setObjectName("watchedRules");
@@ -70,17 +109,10 @@ EpisodePlayer::EpisodePlayer(QWidget* parent) : QWidget(parent) {
                        [edit, row] { edit(row); });
         menu.exec(ruleTable_->viewport()->mapToGlobal(at));
     });
+}
 
-    sensors_ = new SensorPanel;
-
-    title_ = new QLabel("No rule set");
-    QFont tf = title_->font();
-    tf.setBold(true);
-    title_->setFont(tf);
-    outcome_ = new QLabel;
-    outcome_->setWordWrap(true);
-    outcome_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-
+// What to watch, which trial, and what the room shows.
+QHBoxLayout* EpisodePlayer::makeWatchRow() {
     watchBox_ = new QComboBox;
     for (const WatchTarget::Choice& c : WatchTarget::choices()) watchBox_->addItem(c.label);
     seedBox_ = new QSpinBox;
@@ -92,7 +124,6 @@ EpisodePlayer::EpisodePlayer(QWidget* parent) : QWidget(parent) {
     auto* newTrial = new QToolButton;
     newTrial->setText("Next trial");
 
-    bar_ = new PlaybackBar;
     auto* sonar = new QCheckBox("Sonar");
     auto* ir = new QCheckBox("IR");
     auto* path = new QCheckBox("Path");
@@ -107,14 +138,24 @@ EpisodePlayer::EpisodePlayer(QWidget* parent) : QWidget(parent) {
     top->addWidget(sonar);
     top->addWidget(ir);
     top->addWidget(path);
+    connect(seedBox_, &QSpinBox::valueChanged, this, [this] { rerun(); });
+    connect(newTrial, &QToolButton::clicked, this,
+            [this] { seedBox_->setValue(seedBox_->value() + 1); });
+    connect(watchBox_, &QComboBox::activated, this, [this](int i) {
+        const auto& choices = WatchTarget::choices();
+        if (i >= int(choices.size()) && policyChoice_)  // the policy item, once there
+            watchPolicy(policyChoice_->first, policyChoice_->second);
+        else if (i >= 0 && i < int(choices.size()))
+            emit watchRequested(choices[std::size_t(i)].target);
+    });
+    connect(sonar, &QCheckBox::toggled, room_, &simview::RoomView::setShowSonar);
+    connect(ir, &QCheckBox::toggled, room_, &simview::RoomView::setShowIr);
+    connect(path, &QCheckBox::toggled, room_, &simview::RoomView::setShowPath);
+    return top;
+}
 
-    auto* left = new QWidget;
-    auto* leftLayout = new QVBoxLayout(left);
-    leftLayout->setContentsMargins(0, 0, 0, 0);
-    leftLayout->addLayout(top);
-    leftLayout->addWidget(room_, 1);
-    leftLayout->addWidget(bar_);
-
+// The watched rule set: its title, the outcome, the sensors and the rules.
+QWidget* EpisodePlayer::makeRightPane() {
     auto* right = new QWidget;
     auto* rightLayout = new QVBoxLayout(right);
     rightLayout->setContentsMargins(0, 0, 0, 0);
@@ -138,35 +179,7 @@ EpisodePlayer::EpisodePlayer(QWidget* parent) : QWidget(parent) {
     rightSplit->setSizes({sensors_->wholeHeight(), 10 * sensors_->wholeHeight()});
     rightLayout->addWidget(rightSplit, 1);
     right->setMinimumWidth(380);
-
-    auto* split = new QSplitter;
-    split->setObjectName("playerSplit");
-    split->addWidget(left);
-    split->addWidget(right);
-    split->setStretchFactor(0, 5);
-    split->setStretchFactor(1, 4);
-    auto* layout = new QVBoxLayout(this);
-    layout->setContentsMargins(4, 4, 4, 4);
-    layout->addWidget(split);
-
-    connect(bar_, &PlaybackBar::ticked, this, &EpisodePlayer::tick);
-    connect(bar_, &PlaybackBar::playRequested, this, &EpisodePlayer::play);
-    connect(bar_, &PlaybackBar::stepRequested, this, [this](int k) {
-        if (k != step_) showStep(k);
-    });
-    connect(seedBox_, &QSpinBox::valueChanged, this, [this] { rerun(); });
-    connect(newTrial, &QToolButton::clicked, this,
-            [this] { seedBox_->setValue(seedBox_->value() + 1); });
-    connect(watchBox_, &QComboBox::activated, this, [this](int i) {
-        const auto& choices = WatchTarget::choices();
-        if (i >= int(choices.size()) && policyChoice_)  // the policy item, once there
-            watchPolicy(policyChoice_->first, policyChoice_->second);
-        else if (i >= 0 && i < int(choices.size()))
-            emit watchRequested(choices[std::size_t(i)].target);
-    });
-    connect(sonar, &QCheckBox::toggled, room_, &simview::RoomView::setShowSonar);
-    connect(ir, &QCheckBox::toggled, room_, &simview::RoomView::setShowIr);
-    connect(path, &QCheckBox::toggled, room_, &simview::RoomView::setShowPath);
+    return right;
 }
 
 void EpisodePlayer::setExperiment(const core::Experiment& e) {

@@ -20,6 +20,7 @@ class QTableView;
 class QTableWidget;
 class QComboBox;
 class QCheckBox;
+class QHBoxLayout;
 
 namespace samuel::simview {
 class RoomView;
@@ -71,6 +72,10 @@ signals:
     void editRequested(const samuel::core::RuleSet& rs, const QString& who, int rule);
 
 private:
+    // The constructor's parts.
+    void makeRuleTable();
+    QHBoxLayout* makeWatchRow();
+    QWidget* makeRightPane();
     void rerun();
     void tick();
 

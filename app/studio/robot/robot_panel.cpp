@@ -36,6 +36,16 @@ RobotPanel::RobotPanel(const core::Task& task, QWidget* parent)
       client_(new RobotClient(task, this)),
       task_(task),
       simProfile_(core::loadProfile("reality")) {
+    makeWidgets();
+    const auto [topicsBox, topicsToggle] = makeTopicFields();
+    setUpOperator();
+    layOut(topicsBox, topicsToggle);
+    connectSignals();
+    setDeployable(std::nullopt);
+    updateState();
+}
+
+void RobotPanel::makeWidgets() {
     url_ = new QLineEdit(QSettings().value("robot/url", "ws://127.0.0.1:9090").toString());
     url_->setToolTip("The robot's rosbridge WebSocket (samuel-robotd, or rosbridge on a robot)");
     secret_ = new QLineEdit(QSettings().value("robot/secret").toString());
@@ -88,69 +98,9 @@ RobotPanel::RobotPanel(const core::Task& task, QWidget* parent)
         "The robot as it reports itself: odometry pose, sonar and IR, on the layout of the "
         "current trial");
     room_->setSnapshot(simview::snapshotOfLayout(task_, {}));
+}
 
-    // Topic names, for a robot whose topics live under a namespace; remembered.
-    auto* topicsBox = new QWidget;
-    auto* topicsForm = new QFormLayout(topicsBox);
-    topicsForm->setContentsMargins(0, 0, 0, 0);
-    const core::robot::Topics defaults;
-    for (std::string_view key : core::robot::topicKeys()) {
-        const QString k = QString::fromUtf8(key.data(), qsizetype(key.size()));
-        const QString fallback = QString::fromStdString(*core::robot::topicOf(defaults, key));
-        auto* edit = new QLineEdit(QSettings().value("robot/topic/" + k, fallback).toString());
-        edit->setObjectName("topic_" + k);
-        edit->setPlaceholderText(fallback);
-        topicsForm->addRow(k, edit);
-        topicFields_.emplace_back(std::string(key), edit);
-    }
-    topicsBox->setVisible(false);
-    auto* topicsToggle = new QToolButton;
-    topicsToggle->setText("Topics");
-    topicsToggle->setCheckable(true);
-    topicsToggle->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
-    topicsToggle->setArrowType(Qt::RightArrow);
-    topicsToggle->setToolTip("The link's topic names (docs/robot-protocol.md)");
-    connect(topicsToggle, &QToolButton::toggled, this, [topicsBox, topicsToggle](bool on) {
-        topicsBox->setVisible(on);
-        topicsToggle->setArrowType(on ? Qt::DownArrow : Qt::RightArrow);
-    });
-
-    setUpOperator();
-    auto* form = new QFormLayout;
-    auto* urlRow = new QHBoxLayout;
-    urlRow->addWidget(url_, 1);
-    urlRow->addWidget(connect_);
-    form->addRow("Robot", urlRow);
-    auto* fileRow = new QHBoxLayout;
-    fileRow->addWidget(robotFile_, 1);
-    fileRow->addWidget(probe_);
-    form->addRow("Robot file", fileRow);
-    form->addRow("Secret", secret_);
-    form->addRow(topicsToggle, topicsBox);
-    topicsRow_ = topicsToggle;
-    form->addRow("State", state_);
-    form->addRow("Latency", latency_);
-    form->addRow("Sensors", sensors_);
-    auto* deployRow = new QHBoxLayout;
-    deployRow->addWidget(new QLabel("Trials"));
-    deployRow->addWidget(trials_);
-    deployRow->addWidget(deploy_, 1);
-    deployRow->addWidget(resume_, 1);
-    auto* layout = new QVBoxLayout(this);
-    layout->addLayout(form);
-    layout->addWidget(sends_);
-    layout->addLayout(deployRow);
-    layout->addWidget(eachChampion_);
-    layout->addWidget(stop_);
-    layout->addWidget(operator_);
-    layout->addWidget(tally_);
-    layout->addWidget(room_, 2);
-    roomNote_ = new QLabel;
-    roomNote_->setObjectName("robotRoomNote");
-    roomNote_->setWordWrap(true);
-    layout->addWidget(roomNote_);
-    layout->addWidget(log_, 1);
-
+void RobotPanel::connectSignals() {
     auto* esc = new QShortcut(QKeySequence(Qt::Key_Escape), this);
     esc->setContext(Qt::WindowShortcut);
     connect(esc, &QShortcut::activated, this, &RobotPanel::stopRobot);
@@ -191,8 +141,6 @@ RobotPanel::RobotPanel(const core::Task& task, QWidget* parent)
     });
     connect(client_, &RobotClient::trialFinished, this, &RobotPanel::onTrial);
     connect(client_, &RobotClient::trialInterrupted, this, &RobotPanel::onInterrupted);
-    setDeployable(std::nullopt);
-    updateState();
 }
 
 void RobotPanel::updateSensors() {

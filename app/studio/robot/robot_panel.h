@@ -7,6 +7,7 @@
 #include <QWidget>
 #include <functional>
 #include <optional>
+#include <utility>
 
 #include "app/robot/deploy_record.h"
 #include "core/rules/rule_set.h"
@@ -20,6 +21,7 @@ class QLineEdit;
 class QListWidget;
 class QPushButton;
 class QSpinBox;
+class QToolButton;
 
 namespace samuel::simview {
 class RoomView;
@@ -132,6 +134,12 @@ private:
     void correctLast(const QString& outcome);
     void exportRoom();
     void setUpOperator();
+    // The constructor's steps: the widgets, the topic fields (a box and its toggle), the
+    // layout, and the signals.
+    void makeWidgets();
+    std::pair<QWidget*, QToolButton*> makeTopicFields();
+    void layOut(QWidget* topicsBox, QToolButton* topicsToggle);
+    void connectSignals();
     // Probe: asks the robot's rosapi what it offers, writes the guessed robot file, chooses it.
     void probeRobot();
 

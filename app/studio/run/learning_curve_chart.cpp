@@ -35,6 +35,21 @@ LearningCurveChart::LearningCurveChart(QWidget* parent) : QChartView(parent) {
     chart->setToolTip(kPaperTip);
     chart->setMargins(QMargins(4, 4, 4, 4));
     chart->legend()->setAlignment(Qt::AlignBottom);
+    makeSeries();
+    addToChart(chart);
+    connect(chart, &QChart::plotAreaChanged, this, [this] { placeReferenceLabels(); });
+    setChart(chart);
+    setRenderHint(QPainter::Antialiasing);
+    setMinimumSize(320, 180);
+
+    connectHovers();
+    batch_.setSingleShot(true);
+    batch_.setInterval(40);
+    connect(&batch_, &QTimer::timeout, this, &LearningCurveChart::redraw);
+    redraw();
+}
+
+void LearningCurveChart::makeSeries() {
     // Short legend names: the chart shares the window's width with the population table.
     fig2_ = chartLine("Figure 2: success (%)", QColor(30, 90, 200), 2.6);
     fig2_->setProperty("shortName", "Fig. 2 %");
@@ -74,6 +89,10 @@ LearningCurveChart::LearningCurveChart(QWidget* parent) : QChartView(parent) {
     edits_->setMarkerSize(9);
     edits_->setColor(QColor(200, 40, 120));
     edits_->setBorderColor(Qt::white);
+}
+
+// The series on their axes; the legend shows the lines, not their marks or the references.
+void LearningCurveChart::addToChart(QChart* chart) {
     for (QAbstractSeries* s : std::initializer_list<QAbstractSeries*>{
              expectedBand_, expectedMedian_, fig2_, fig2Points_, reality_, best_, mean_,
              paperStart_, paperBest_, edits_, polish_})
@@ -114,11 +133,9 @@ LearningCurveChart::LearningCurveChart(QWidget* parent) : QChartView(parent) {
         {paperBest_, referenceLabel(chart, paperBest_, "paper, gen. 50: 93.5 %", kPaperTip)});
     referenceLabels_.push_back(
         {paperStart_, referenceLabel(chart, paperStart_, "paper, gen. 0: 72.5 %", kPaperTip)});
-    connect(chart, &QChart::plotAreaChanged, this, [this] { placeReferenceLabels(); });
-    setChart(chart);
-    setRenderHint(QPainter::Antialiasing);
-    setMinimumSize(320, 180);
+}
 
+void LearningCurveChart::connectHovers() {
     auto hover = [this](const QString& what) {
         return [this, what](const QPointF& p, bool state) {
             if (state)
@@ -152,11 +169,6 @@ LearningCurveChart::LearningCurveChart(QWidget* parent) : QChartView(parent) {
         else
             QToolTip::hideText();
     });
-
-    batch_.setSingleShot(true);
-    batch_.setInterval(40);
-    connect(&batch_, &QTimer::timeout, this, &LearningCurveChart::redraw);
-    redraw();
 }
 
 void LearningCurveChart::setCurve(const std::vector<core::GenerationRecord>& curve,

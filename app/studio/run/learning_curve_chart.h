@@ -76,6 +76,10 @@ protected:
     void resizeEvent(QResizeEvent* e) override;
 
 private:
+    // The constructor's parts.
+    void makeSeries();
+    void addToChart(QChart* chart);
+    void connectHovers();
     void redraw();
     void updateLegendNames();
     // The reference lines carry their names at their right ends, pushed apart so that lines a

@@ -138,6 +138,40 @@ MainWindow::~MainWindow() {
 void MainWindow::buildLayout() {
     player_ = new EpisodePlayer;
     chart_ = new LearningCurveChart;
+    QWidget* popBox = buildPopulationView();
+    // The instruments sit beside the population: what the operators did to it.
+    instruments_ = new InstrumentsPanel;
+    // The seeds the experiment starts from, beside what became of them.
+    composer_ = new SeedComposer;
+    connect(composer_, &SeedComposer::seedsEdited, this, &MainWindow::setSeeds);
+    connect(composer_, &SeedComposer::openInEditor, this,
+            [this](const QString& p) { openRuleEditor(p); });
+    connect(composer_, &SeedComposer::newSeedRequested, this, [this] { openRuleEditor(); });
+    auto* tabs = new QTabWidget;
+    tabs->setObjectName("populationTabs");
+    tabs->addTab(popBox, "Population");
+    tabs->addTab(instruments_, "Instruments");
+    tabs->addTab(composer_, "Seeds");
+    auto* bottom = new QSplitter(Qt::Horizontal);
+    bottom->setObjectName("bottomSplit");
+    bottom->addWidget(chart_);
+    bottom->addWidget(tabs);
+    bottom->setStretchFactor(0, 1);
+    bottom->setStretchFactor(1, 1);
+    auto* main = new QSplitter(Qt::Vertical);
+    main->setObjectName("mainSplit");
+    main->addWidget(player_);
+    main->addWidget(bottom);
+    main->setStretchFactor(0, 3);
+    main->setStretchFactor(1, 2);
+    setCentralWidget(main);
+    buildRobotDock();
+    buildStatusBar();
+    // The preferred size, but never more than the screen offers (a saved geometry wins).
+    fitToScreen(this, QSize(1500, 950));
+}
+
+QWidget* MainWindow::buildPopulationView() {
     population_ = new PopulationModel(this);
     populationView_ = new QTableView;
     populationView_->setModel(population_);
@@ -182,34 +216,10 @@ void MainWindow::buildLayout() {
         new QLabel("<b>Population</b> — last evaluated generation; choose a row to watch it");
     popLayout->addWidget(popTitle);
     popLayout->addWidget(populationView_);
+    return popBox;
+}
 
-    // The instruments sit beside the population: what the operators did to it.
-    instruments_ = new InstrumentsPanel;
-    // The seeds the experiment starts from, beside what became of them.
-    composer_ = new SeedComposer;
-    connect(composer_, &SeedComposer::seedsEdited, this, &MainWindow::setSeeds);
-    connect(composer_, &SeedComposer::openInEditor, this,
-            [this](const QString& p) { openRuleEditor(p); });
-    connect(composer_, &SeedComposer::newSeedRequested, this, [this] { openRuleEditor(); });
-    auto* tabs = new QTabWidget;
-    tabs->setObjectName("populationTabs");
-    tabs->addTab(popBox, "Population");
-    tabs->addTab(instruments_, "Instruments");
-    tabs->addTab(composer_, "Seeds");
-    auto* bottom = new QSplitter(Qt::Horizontal);
-    bottom->setObjectName("bottomSplit");
-    bottom->addWidget(chart_);
-    bottom->addWidget(tabs);
-    bottom->setStretchFactor(0, 1);
-    bottom->setStretchFactor(1, 1);
-    auto* main = new QSplitter(Qt::Vertical);
-    main->setObjectName("mainSplit");
-    main->addWidget(player_);
-    main->addWidget(bottom);
-    main->setStretchFactor(0, 3);
-    main->setStretchFactor(1, 2);
-    setCentralWidget(main);
-
+void MainWindow::buildRobotDock() {
     // The robot: connect, deploy the champion, tally, stop (docs/robot-protocol.md).
     // It deploys what updateDeployable() names: the champion on show, or nothing.
     robot_ = new RobotPanel(experiment_.task);
@@ -252,7 +262,9 @@ void MainWindow::buildLayout() {
         escWhere();
     });
     if (viewMenu_) viewMenu_->addAction(robotDockAct_);
+}
 
+void MainWindow::buildStatusBar() {
     generationLabel_ = new QLabel("Ready");
     generationLabel_->setObjectName("generationLabel");
     progress_ = new QProgressBar;
@@ -268,8 +280,6 @@ void MainWindow::buildLayout() {
     statusBar()->addPermanentWidget(generationLabel_);
     statusBar()->addPermanentWidget(progress_);
     statusBar()->addPermanentWidget(timeLabel_);
-    // The preferred size, but never more than the screen offers (a saved geometry wins).
-    fitToScreen(this, QSize(1500, 950));
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {

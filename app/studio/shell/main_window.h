@@ -141,9 +141,17 @@ private:
     QAction* addSettingToggle(QMenu* menu, const QString& text, const QString& name,
                               const QString& key, const QString& tip,
                               const std::function<void(bool)>& apply);
-    void buildActions();
+    void buildActions();  // the menus and the toolbar, in this order:
+    void buildFileMenu();
+    void addRunFileActions(QMenu* file);  // seeds, runs, policies, sweeps, export, quit
+    void buildRunMenu();
+    void buildViewMenu();
+    void buildRunToolbar();
     void buildHelpMenu();  // main_window_help.cpp
     void buildLayout();
+    QWidget* buildPopulationView();  // the population's table, with its title
+    void buildRobotDock();
+    void buildStatusBar();
     void setExperiment(const core::Experiment& e, const QString& path);
     // Draws the run's state in the status bar, the actions, the title and the robot panel:
     // the one place that writes them.

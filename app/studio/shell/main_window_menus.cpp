@@ -70,6 +70,14 @@ QAction* MainWindow::addSettingToggle(QMenu* menu, const QString& text, const QS
 }
 
 void MainWindow::buildActions() {
+    buildFileMenu();
+    buildRunMenu();
+    buildViewMenu();
+    buildHelpMenu();
+    buildRunToolbar();
+}
+
+void MainWindow::buildFileMenu() {
     QMenu* file = menuBar()->addMenu("&File");
     newAct_ = file->addAction("&New experiment (paper defaults)", this, [this] {
         if (!openExperiment(paperExperimentPath())) setExperiment(core::Experiment{}, {});
@@ -110,6 +118,10 @@ void MainWindow::buildActions() {
         }
         saveRuleSetAs(last_.champion.rules, QString("champion-g%1").arg(last_.champion.generation));
     });
+    addRunFileActions(file);
+}
+
+void MainWindow::addRunFileActions(QMenu* file) {
     file->addSeparator();
     seedsAct_ = file->addAction("Add &seed rule sets…", this, &MainWindow::chooseSeeds);
     openRunAct_ = file->addAction("Open r&un…", this, [this] {
@@ -146,7 +158,9 @@ void MainWindow::buildActions() {
     exportCsvAct_ = file->addAction("Export curve data (CSV)…", this, &MainWindow::exportCsv);
     file->addSeparator();
     file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
+}
 
+void MainWindow::buildRunMenu() {
     QMenu* run = menuBar()->addMenu("&Run");
     startAct_ = run->addAction("&Start", QKeySequence(Qt::Key_F5), this, [this] { startRun(); });
     startAct_->setToolTip("Start a new run of the experiment, into a new run directory");
@@ -202,7 +216,9 @@ void MainWindow::buildActions() {
     continueAct_->setObjectName("continueRunAction");
     continueAct_->setToolTip(
         "Go on running the stopped or opened run from its checkpoint, in its own directory");
+}
 
+void MainWindow::buildViewMenu() {
     QMenu* view = menuBar()->addMenu("&View");
     overlayAct_ = view->addAction("Paper's reference figures on the chart");
     overlayAct_->setCheckable(true);
@@ -233,9 +249,9 @@ void MainWindow::buildActions() {
     regions->setCheckable(true);
     connect(regions, &QAction::toggled, this,
             [this](bool on) { player_->roomView()->setShowRegions(on); });
+}
 
-    buildHelpMenu();
-
+void MainWindow::buildRunToolbar() {
     QToolBar* bar = addToolBar("Run");
     bar->setObjectName("runToolbar");
     bar->setToolButtonStyle(Qt::ToolButtonTextOnly);

@@ -52,49 +52,8 @@ UserGuideWindow::UserGuideWindow(QWidget* parent)
     setWindowFlag(Qt::Window);
     setWindowTitle("User guide");  // Qt adds " — Samuel Studio"
     setObjectName("userGuide");
-
-    browser_ = new QTextBrowser;
-    browser_->setObjectName("guideText");
-    // Links are followed here: the docs in this window, web addresses on the desktop.
-    browser_->setOpenLinks(false);
-    browser_->document()->setDocumentMargin(14);
-    // The current match keeps its colour while the Find field has the focus.
-    QPalette pal = browser_->palette();
-    pal.setColor(QPalette::Inactive, QPalette::Highlight,
-                 pal.color(QPalette::Active, QPalette::Highlight));
-    pal.setColor(QPalette::Inactive, QPalette::HighlightedText,
-                 pal.color(QPalette::Active, QPalette::HighlightedText));
-    browser_->setPalette(pal);
-
-    back_ = button("Back", QStyle::SP_ArrowBack, "Back (Alt+Left)", this);
-    forward_ = button("Forward", QStyle::SP_ArrowForward, "Forward (Alt+Right)", this);
-    auto* home = button("Guide", QStyle::SP_DirHomeIcon, "The user guide's first page", this);
-    back_->setEnabled(false);
-    forward_->setEnabled(false);
-    findField_ = new QLineEdit;
-    findField_->setObjectName("guideFind");
-    findField_->setPlaceholderText("Find in this page (Ctrl+F)");
-    findField_->setClearButtonEnabled(true);
-    findField_->setMinimumWidth(160);
-    auto* prev = button("Previous", QStyle::SP_ArrowUp, "Previous match (Shift+F3)", this);
-    auto* next = button("Next", QStyle::SP_ArrowDown, "Next match (F3, Enter)", this);
-    message_ = new QLabel;
-    message_->setObjectName("guideMessage");
-    message_->setTextInteractionFlags(Qt::TextSelectableByMouse);  // a web address can be copied
-    message_->setWordWrap(true);
-    // Its line is always there: a message appearing must not shrink the page under a match.
-    message_->setMinimumHeight(message_->fontMetrics().height() + 4);
-
-    auto* bar = new QHBoxLayout;
-    bar->setContentsMargins(4, 4, 4, 0);
-    bar->addWidget(back_);
-    bar->addWidget(forward_);
-    bar->addWidget(home);
-    bar->addStretch(1);
-    bar->addWidget(new QLabel("Find:"));
-    bar->addWidget(findField_, 2);
-    bar->addWidget(prev);
-    bar->addWidget(next);
+    makeBrowser();
+    QHBoxLayout* bar = makeBar();
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 4);
     layout->addLayout(bar);
@@ -113,10 +72,62 @@ UserGuideWindow::UserGuideWindow(QWidget* parent)
     connect(browser_, &QTextBrowser::sourceChanged, this, &UserGuideWindow::afterLoad);
     connect(back_, &QToolButton::clicked, browser_, &QTextBrowser::backward);
     connect(forward_, &QToolButton::clicked, browser_, &QTextBrowser::forward);
+    addShortcuts();
+    say({}, false);
+    browser_->setFocus();  // the page scrolls with the keys from the start
+    fitToScreen(this, QSize(920, 680));
+}
+
+void UserGuideWindow::makeBrowser() {
+    browser_ = new QTextBrowser;
+    browser_->setObjectName("guideText");
+    // Links are followed here: the docs in this window, web addresses on the desktop.
+    browser_->setOpenLinks(false);
+    browser_->document()->setDocumentMargin(14);
+    // The current match keeps its colour while the Find field has the focus.
+    QPalette pal = browser_->palette();
+    pal.setColor(QPalette::Inactive, QPalette::Highlight,
+                 pal.color(QPalette::Active, QPalette::Highlight));
+    pal.setColor(QPalette::Inactive, QPalette::HighlightedText,
+                 pal.color(QPalette::Active, QPalette::HighlightedText));
+    browser_->setPalette(pal);
+}
+
+// Back, Forward, Guide and the Find field with its buttons; the message line under the page.
+QHBoxLayout* UserGuideWindow::makeBar() {
+    back_ = button("Back", QStyle::SP_ArrowBack, "Back (Alt+Left)", this);
+    forward_ = button("Forward", QStyle::SP_ArrowForward, "Forward (Alt+Right)", this);
+    auto* home = button("Guide", QStyle::SP_DirHomeIcon, "The user guide's first page", this);
+    back_->setEnabled(false);
+    forward_->setEnabled(false);
+    findField_ = new QLineEdit;
+    findField_->setObjectName("guideFind");
+    findField_->setPlaceholderText("Find in this page (Ctrl+F)");
+    findField_->setClearButtonEnabled(true);
+    findField_->setMinimumWidth(160);
+    auto* prev = button("Previous", QStyle::SP_ArrowUp, "Previous match (Shift+F3)", this);
+    auto* next = button("Next", QStyle::SP_ArrowDown, "Next match (F3, Enter)", this);
+    message_ = new QLabel;
+    message_->setObjectName("guideMessage");
+    message_->setTextInteractionFlags(Qt::TextSelectableByMouse);  // a web address can be copied
+    message_->setWordWrap(true);
+    // Always a line high: a message must not shrink the page.
+    message_->setMinimumHeight(message_->fontMetrics().height() + 4);
+
+    auto* bar = new QHBoxLayout;
+    bar->setContentsMargins(4, 4, 4, 0);
+    bar->addWidget(back_);
+    bar->addWidget(forward_);
+    bar->addWidget(home);
+    bar->addStretch(1);
+    bar->addWidget(new QLabel("Find:"));
+    bar->addWidget(findField_, 2);
+    bar->addWidget(prev);
+    bar->addWidget(next);
     connect(home, &QToolButton::clicked, this, [this] {
         if (home_.isValid()) browser_->setSource(home_, QTextDocument::MarkdownResource);
     });
-    // Typing searches from the top of the page; Enter and F3 go on to the next match.
+    // Typing searches from the page's top; Enter and F3 go to the next match.
     connect(findField_, &QLineEdit::textEdited, this, [this](const QString& t) {
         browser_->moveCursor(QTextCursor::Start);
         find(t);
@@ -124,8 +135,11 @@ UserGuideWindow::UserGuideWindow(QWidget* parent)
     connect(findField_, &QLineEdit::returnPressed, this, [this] { find(findField_->text()); });
     connect(next, &QToolButton::clicked, this, [this] { find(findField_->text()); });
     connect(prev, &QToolButton::clicked, this, [this] { find(findField_->text(), true); });
+    return bar;
+}
 
-    // Each key says what it does (Help → Keyboard shortcuts lists them from here).
+// Each key says what it does (Help → Keyboard shortcuts lists them from here).
+void UserGuideWindow::addShortcuts() {
     auto shortcut = [this](const QKeySequence& key, const QString& what, auto slot) {
         if (key.isEmpty()) return;
         auto* s = new QShortcut(key, this);
@@ -143,9 +157,6 @@ UserGuideWindow::UserGuideWindow(QWidget* parent)
     shortcut(QKeySequence(Qt::ALT | Qt::Key_Left), "Back", [this] { browser_->backward(); });
     shortcut(QKeySequence(Qt::ALT | Qt::Key_Right), "Forward", [this] { browser_->forward(); });
     shortcut(QKeySequence::Close, "Close the guide", [this] { close(); });
-    say({}, false);
-    browser_->setFocus();  // the page scrolls with the keys from the start
-    fitToScreen(this, QSize(920, 680));
 }
 
 UserGuideWindow* UserGuideWindow::showFor(QWidget* parent) {

@@ -10,6 +10,7 @@
 #include <QWidget>
 #include <functional>
 
+class QHBoxLayout;
 class QLabel;
 class QLineEdit;
 class QTextBrowser;
@@ -57,6 +58,10 @@ protected:
     void resizeEvent(QResizeEvent* event) override;
 
 private:
+    // The constructor's parts.
+    void makeBrowser();
+    QHBoxLayout* makeBar();
+    void addShortcuts();
     void say(const QString& text, bool problem);
     void afterLoad();
     /// Scales screenshots wider than the page down to its width (they stay sharp when enlarged

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli/commands.h"
-#include "app/cli/deploy_series.h"
+#include "app/cli/deploy/deploy_series.h"
 #include "app/robot/deploy_record.h"
 #include "app/robot/robot_client.h"
 #include "core/learn/measure/trials.h"

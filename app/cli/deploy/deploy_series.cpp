@@ -1,5 +1,5 @@
 // samuel deploy's series: each trial started, judged, told and followed by the next.
-#include "app/cli/deploy_series.h"
+#include "app/cli/deploy/deploy_series.h"
 
 #include <QCoreApplication>
 #include <iostream>

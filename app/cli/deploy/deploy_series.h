@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "app/cli/deploy_operator.h"
+#include "app/cli/deploy/deploy_operator.h"
 #include "app/robot/robot_client.h"
 
 namespace samuel::app::cli {

@@ -1,5 +1,5 @@
 // The operator of a deploy: a person at the terminal or a program over JSON lines.
-#include "app/cli/deploy_operator.h"
+#include "app/cli/deploy/deploy_operator.h"
 
 #include <cstdio>
 #include <iostream>
