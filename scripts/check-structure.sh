@@ -4,7 +4,7 @@
 # include experiment.h (the learner does not depend on the file format); one include root, so
 # every project include names its layer (core/, app/, editor/, simview/, tests/); the Studio's
 # rooms depend one way (a room uses common/ and itself; only shell/ uses the rooms); no folder
-# under app/ or core/ holds more than 24 source files.
+# under app/ or core/ holds more than 22 source files.
 #   scripts/check-structure.sh [ROOT]
 set -euo pipefail
 root="${1:-$(dirname "$0")/..}"
@@ -42,9 +42,9 @@ while read -r file inc; do
 done < <(grep -rHoE '#include "app/studio/[a-z_]+/[a-z_]+\.h"' app/studio |
          sed -E 's/:#include "(.*)"/ \1/')
 while read -r n dir; do
-  echo "too many source files: $dir ($n, at most 24)"; status=1
+  echo "too many source files: $dir ($n, at most 22)"; status=1
 done < <(find app core -type d | while read -r d; do
            echo "$(find "$d" -maxdepth 1 \( -name '*.cpp' -o -name '*.h' \) | wc -l) $d"; done |
-         awk '$1 > 24')
-[[ $status -eq 0 ]] && echo "check-structure: files under 15 KB, core functions under 60 lines, app functions under 80, learner apart from the file format, one include root, the Studio's rooms one way, app/ and core/ folders of at most 24 sources"
+         awk '$1 > 22')
+[[ $status -eq 0 ]] && echo "check-structure: files under 15 KB, core functions under 60 lines, app functions under 80, learner apart from the file format, one include root, the Studio's rooms one way, app/ and core/ folders of at most 22 sources"
 exit $status
