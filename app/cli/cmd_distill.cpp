@@ -65,13 +65,17 @@ int runDistill(DistillOpts& o) {
         return 0;
     }
     std::cout << std::fixed << std::setprecision(1) << o.policy << ": " << r.rules.rules.size()
-              << " rules from round " << r.chosenRound << ", " << 100 * r.validation << " % on "
-              << o.s.validationTrials << " validation layouts, "
-              << (!r.polishRan ? "not polished, "
-                  : r.polished ? "polished to "
-                               : "polish did not win, kept ")
-              << 100 * r.polishedValidation << " %; " << r.episodes << " episodes -> " << o.out
-              << "\n";
+              << " rules from round " << r.chosenRound << ", ";
+    if (r.validation < 0)
+        std::cout << "not validated (cancelled)";
+    else
+        std::cout << 100 * r.validation << " % on " << o.s.validationTrials
+                  << " validation layouts, "
+                  << (!r.polishRan ? "not polished, "
+                      : r.polished ? "polished to "
+                                   : "polish did not win, kept ")
+                  << 100 * r.polishedValidation << " %";
+    std::cout << "; " << r.episodes << " episodes -> " << o.out << "\n";
     return 0;
 }
 }  // namespace

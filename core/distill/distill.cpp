@@ -17,10 +17,14 @@ std::string describe(const DistillRound& r) {
         std::snprintf(
             buf, sizeof buf, "round %d/%d: %s, %.1f %% success on its rollouts", r.round, r.rounds,
             r.rules ? (std::to_string(r.rules) + " rules").c_str() : "the policy", 100 * r.success);
+    else if (r.stage == "polish")
+        std::snprintf(buf, sizeof buf, "polish: best candidate %.1f %% on its training trials",
+                      100 * r.success);
     else
         std::snprintf(buf, sizeof buf, "%s: %.1f %% success", r.stage.c_str(), 100 * r.success);
-    return std::string(buf) + "; " + std::to_string(r.states) + " states, " +
-           std::to_string(r.episodes) + " episodes";
+    std::string line = buf;
+    if (r.stage != "polish") line += "; " + std::to_string(r.states) + " states";
+    return line + (r.stage != "polish" ? ", " : "; ") + std::to_string(r.episodes) + " episodes";
 }
 
 namespace {
@@ -70,8 +74,10 @@ Rollouts rollOut(Context& c, const RuleSet* rules, std::uint64_t family, std::ui
                  int n) {
     std::vector<std::vector<LabelledState>> perTrial(static_cast<std::size_t>(n));
     std::vector<EpisodeResult> results(perTrial.size());
+    std::vector<std::uint8_t> ran(perTrial.size(), 0);  // a cancel skips the trials left
     parallelFor(perTrial.size(), c.threads, [&](std::size_t t) {
         if (c.stopped()) return;
+        ran[t] = 1;
         PolicyController teacher(c.policy);
         std::optional<Interpreter> interpreter;
         if (rules) interpreter.emplace(*rules, c.e.ga.interpreter);
@@ -86,10 +92,11 @@ Rollouts rollOut(Context& c, const RuleSet* rules, std::uint64_t family, std::ui
     });
     Rollouts out;
     for (std::size_t t = 0; t < perTrial.size(); ++t) {
+        if (!ran[t]) continue;
         out.summary.add(results[t]);
         out.states.insert(out.states.end(), perTrial[t].begin(), perTrial[t].end());
+        ++c.episodes;
     }
-    c.episodes += n;
     return out;
 }
 
@@ -193,13 +200,13 @@ DistillResult distillPolicy(const MlpPolicy& policy, const Experiment& e,
     if (candidates.empty()) throw std::runtime_error("cancelled before the first round ended");
     auto [chosen, validation] = chooseFinalist(c, candidates);
     out.chosenRound = chosen.round;
-    out.validation = validation;
+    out.validation = c.stopped() ? -1 : validation;  // a cancel cut the comparison short
     if (progress) progress({0, 0, 0, validation, states.size(), c.episodes, "validation"});
     RuleSet rs = chosen.rules;
     rs.name = "distilled-" + policy.name;
     rs.origin = "distilled from " + policy.name;
     if (!c.stopped()) rs = parsedRules(polishChosen(c, printRuleSet(rs), out, progress), rs);
-    out.polishedValidation = validation;
+    out.polishedValidation = out.validation;
     // The final set on the validation layouts: its figure and the states its comments count
     // (when cancelled, the states gathered so far).
     if (!c.stopped()) {

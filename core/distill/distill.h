@@ -58,11 +58,12 @@ struct DistillResult {
     RuleSet rules;                     ///< the same, parsed
     std::vector<DistillRound> rounds;  ///< each round's rollouts
     int chosenRound = 0;               ///< the round whose trees were kept (1-based)
-    double validation = 0;             ///< the chosen set's success on the validation layouts
-    double polishedValidation = 0;     ///< after polish (= validation when not polished)
-    bool polishRan = false;            ///< polish ran (the budget left it enough episodes)
-    bool polished = false;             ///< polish's result won its comparison
-    long long episodes = 0;            ///< every episode spent
+    /// The chosen set's success on the validation layouts; -1 when a cancel came first.
+    double validation = 0;
+    double polishedValidation = 0;  ///< the final set's (= validation when not polished)
+    bool polishRan = false;         ///< polish ran (the budget left it enough episodes)
+    bool polished = false;          ///< polish's result won its comparison
+    long long episodes = 0;         ///< every episode spent
     bool cancelled = false;
 };
 

@@ -57,16 +57,20 @@ std::string distillHeader(const MlpPolicy& policy, const std::vector<Profile>& p
     for (const Profile& p : profiles) names += (names.empty() ? "" : ", ") + p.name;
     std::string rounds;
     for (const DistillRound& d : r.rounds) rounds += " " + percent(d.success);
-    std::string words =
-        "Distilled from the policy \"" + policy.name + "\" by samuel distill: at most " +
-        std::to_string(s.rules) + " rules, grown on the attribute grid from the states of " +
-        std::to_string(r.rounds.size()) + " rounds of " + std::to_string(s.roundTrials) +
-        " rollouts (DAgger) under " + names + ", seed " + std::to_string(s.seed) + ", " +
-        std::to_string(r.episodes) +
-        " episodes in all. Success per round (the first is the policy):" + rounds + ". Round " +
-        std::to_string(r.chosenRound) + "'s set: " + percent(r.validation) + " on " +
-        std::to_string(s.validationTrials) + " validation layouts; " + polishNote(r) + ".";
-    if (r.cancelled) words += " Cancelled before the end.";
+    std::string words = "Distilled from the policy \"" + policy.name +
+                        "\" by samuel distill: at most " + std::to_string(s.rules) +
+                        " rules, grown on the attribute grid from the states of " +
+                        std::to_string(r.rounds.size()) + " rounds of " +
+                        std::to_string(s.roundTrials) + " rollouts (DAgger) under " + names +
+                        ", seed " + std::to_string(s.seed) + ", " + std::to_string(r.episodes) +
+                        " episodes in all. Success per round (the first is the policy):" + rounds +
+                        ". Round " + std::to_string(r.chosenRound) + "'s set";
+    if (r.validation < 0)
+        words += ", not validated: cancelled before the end.";
+    else
+        words += ": " + percent(r.validation) + " on " + std::to_string(s.validationTrials) +
+                 " validation layouts; " + polishNote(r) + "." +
+                 (r.cancelled ? " Cancelled before the end." : "");
     words +=
         " Before each rule: the share of the states this set visits on the validation "
         "layouts where it sets its action, the policy's mean value there, and how often the policy "

@@ -307,5 +307,45 @@ PY
     has "$tmp/int.json" '"cancelled": true'
     "$samuel" check "$tmp/int.rules" > /dev/null || fail "the interrupted result does not check"
     exit 0 ;;
+  distill)
+    # A policy into rules: the same file for 1 and 2 threads, `samuel check` clean, within the
+    # rule budget, every episode within the budget; bad input said, nothing written; Ctrl-C
+    # writes the set so far.
+    pol="$res/policies/reference-virtual.policy.json"
+    for t in 1 2; do
+      "$samuel" distill --policy "$pol" --out "$tmp/d$t.rules" --rules 20 --rounds 3 --round-trials 20 \
+        --validation 20 --episodes 1500 --seed 3 --threads $t --json > "$tmp/d$t.json" 2> "$tmp/d$t.err" ||
+        fail "distill failed: $(cat "$tmp/d$t.err")"
+    done
+    cmp -s "$tmp/d1.rules" "$tmp/d2.rules" || fail "1 and 2 threads differ"
+    sed 's/d[12]\.rules/dN.rules/' "$tmp/d1.json" > "$tmp/d1n.json"
+    sed 's/d[12]\.rules/dN.rules/' "$tmp/d2.json" > "$tmp/d2n.json"
+    cmp -s "$tmp/d1n.json" "$tmp/d2n.json" || fail "1 and 2 threads report differently"
+    "$samuel" check "$tmp/d1.rules" > "$tmp/check.txt" || fail "the distilled set does not check"
+    has "$tmp/check.txt" "ok"
+    [[ "$(grep -c '^IF' "$tmp/d1.rules")" -le 20 ]] || fail "over the rule budget"
+    [[ "$(grep -c '% of the states' "$tmp/d1.rules")" == "$(grep -c '^IF' "$tmp/d1.rules")" ]] ||
+      fail "a rule without its comment"
+    has "$tmp/d1.rules" 'ruleset "distilled-reference-virtual"'
+    has "$tmp/d1.err" "round 1/3: the policy"
+    has "$tmp/d1.err" "round 3/3: 20 rules"
+    python3 -c "import json,sys; j=json.load(open(sys.argv[1])); sys.exit(0 if 0 < j['episodes'] <= 1500 and len(j['rounds']) == 3 else 1)" \
+      "$tmp/d1.json" || fail "episodes or rounds wrong: $(cat "$tmp/d1.json")"
+    # Bad input: a clear error, exit 1, no file.
+    echo '{"format": "samuel-policy"' > "$tmp/bad.policy.json"
+    if "$samuel" distill --policy "$tmp/bad.policy.json" --out "$tmp/bad.rules" 2> "$tmp/bad.err"; then
+      fail "a bad policy passed"; fi
+    has "$tmp/bad.err" "bad.policy.json:2:1"
+    [[ ! -e "$tmp/bad.rules" ]] || fail "a failed distill wrote its file"
+    if "$samuel" distill --policy "$pol" --out "$tmp/bad.rules" --episodes 100 2> "$tmp/bud.err"; then
+      fail "too small a budget passed"; fi
+    has "$tmp/bud.err" "needed"
+    # Ctrl-C: the best set so far, said to be cut short.
+    "$samuel" distill --policy "$pol" --out "$tmp/int.rules" --rounds 1000 --round-trials 20 \
+      --episodes 100000000 --threads 1 --json > "$tmp/int.json" 2> /dev/null & pid=$!
+    sleep 3; kill -INT "$pid"; wait "$pid" || fail "interrupted distill failed"
+    has "$tmp/int.json" '"cancelled": true'
+    "$samuel" check "$tmp/int.rules" > /dev/null || fail "the interrupted result does not check"
+    exit 0 ;;
   *) fail "unknown test $test" ;;
 esac

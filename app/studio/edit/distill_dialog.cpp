@@ -173,10 +173,14 @@ void DistillDialog::onFinished(const core::DistillResult& r, const QString& erro
         return;
     }
     result_ = r;
-    const QString line = QString("%1 rules, %2 on %3 validation layouts (%4 episodes%5)")
+    const QString figure = r.polishedValidation < 0
+                               ? QString("not validated")
+                               : QString("%1 on %2 validation layouts")
+                                     .arg(pct(r.polishedValidation))
+                                     .arg(core::DistillSettings{}.validationTrials);
+    const QString line = QString("%1 rules, %2 (%3 episodes%4)")
                              .arg(r.rules.rules.size())
-                             .arg(pct(r.polishedValidation))
-                             .arg(core::DistillSettings{}.validationTrials)
+                             .arg(figure)
                              .arg(r.episodes)
                              .arg(r.cancelled ? ", stopped early" : "");
     status_->setText("Distilled: " + line + ". It is open in the editor, not yet saved.");

@@ -181,7 +181,10 @@ private slots:
                           [&](const DistillRound& d) { cancel = d.round >= 1 || cancel; });
         QVERIFY(r.cancelled);
         QVERIFY(parseRuleSet(r.text).ok());
-        QVERIFY(r.text.find("Cancelled") != std::string::npos);
+        // The header's words, unwrapped from its comment lines.
+        const QString header = QString::fromStdString(r.text).replace("\n# ", " ");
+        QVERIFY(header.contains("not validated: cancelled before the end"));
+        QVERIFY(r.validation < 0);  // never measured, never shown as 0 %
     }
 };
 
