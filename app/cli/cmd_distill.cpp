@@ -86,7 +86,8 @@ Action addDistill(CLI::App& app) {
     auto o = std::make_shared<DistillOpts>();
     cmd->add_option("--policy", o->policy, "Policy file to distil")->required();
     cmd->add_option("--out", o->out, "Where to write the rule set")->required();
-    cmd->add_option("--rules", o->s.rules, "At most this many rules")->check(CLI::Range(2, 10000));
+    cmd->add_option("--rules", o->s.tree.rules, "At most this many rules")
+        ->check(CLI::Range(2, 10000));
     cmd->add_option("--episodes", o->s.episodes,
                     "Every episode: rollouts, validation, polish, the comments' pass")
         ->check(CLI::Range(1LL, 1000000000LL));
@@ -103,13 +104,13 @@ Action addDistill(CLI::App& app) {
         ->check(CLI::Range(1, 1000000));
     cmd->add_option("--validation", o->s.validationTrials, "Common layouts of the comparisons")
         ->check(CLI::Range(1, 1000000));
-    cmd->add_option("--min-states", o->s.minWeight, "The smallest leaf, in states");
-    cmd->add_option("--speed-weight", o->s.speedWeight,
+    cmd->add_option("--min-states", o->s.tree.minWeight, "The smallest leaf, in states");
+    cmd->add_option("--speed-weight", o->s.tree.speedWeight,
                     "A speed error's cost against a turn error's (each over its range)");
     cmd->add_option("--crash-weight", o->s.crashWeight,
                     "Weight of the states just before a rollout's collision");
     cmd->add_option("--crash-steps", o->s.crashSteps, "How many decisions before it");
-    cmd->add_flag("--joint", o->s.joint, "Rules that set both actions, from one tree");
+    cmd->add_flag("--joint", o->s.tree.joint, "Rules that set both actions, from one tree");
     cmd->add_flag("--no-polish", o->noPolish, "Do not polish the chosen rule set");
     cmd->add_flag("--json", o->json, "Print one JSON object");
     return [o]() { return runDistill(*o); };

@@ -101,7 +101,7 @@ Rollouts rollOut(Context& c, const RuleSet* rules, std::uint64_t family, std::ui
 }
 
 RuleSet fit(const Context& c, const std::vector<LabelledState>& states) {
-    return rulesOf(growRules(states, {c.s.rules, c.s.minWeight, c.s.speedWeight, c.s.joint}));
+    return rulesOf(growRules(states, c.s.tree));
 }
 
 struct Candidate {
@@ -144,7 +144,7 @@ long long fixedCost(const DistillSettings& s) {
 
 void check(const DistillSettings& s, std::size_t profiles) {
     if (profiles == 0) throw std::invalid_argument("no training profile");
-    if (s.rules < 2) throw std::invalid_argument("the rule budget must be at least 2");
+    if (s.tree.rules < 2) throw std::invalid_argument("the rule budget must be at least 2");
     if (s.rounds < 1 || s.roundTrials < 1 || s.validationTrials < 1 || s.finalists < 1)
         throw std::invalid_argument("rounds, trials and finalists must be positive");
     if (s.episodes < fixedCost(s))

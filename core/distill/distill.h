@@ -20,15 +20,12 @@ namespace samuel::core {
 
 /// How to distil.
 struct DistillSettings {
-    int rules = 100;             ///< the rule budget
+    RuleTreeSettings tree;       ///< the rule budget and how the trees grow
     long long episodes = 40000;  ///< every episode: rollouts, validation, polish, annotation
     int roundTrials = 300;       ///< rollouts per round
     int rounds = 12;             ///< rounds of DAgger (the first rolls the policy out)
     int validationTrials = 500;  ///< common layouts the rounds' best are compared on
     int finalists = 3;           ///< rounds compared on the validation layouts
-    double minWeight = 20;       ///< the trees' smallest leaf, in states
-    double speedWeight = 1;      ///< a speed error's cost against a turn error's
-    bool joint = false;          ///< rules that set both actions (one tree), not one each
     /// The states of a rollout's last `crashSteps` decisions before a collision weigh this
     /// much (the others 1): where a choice mattered, as VIPER weights by what a state risks.
     double crashWeight = 5;

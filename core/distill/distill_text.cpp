@@ -58,7 +58,7 @@ std::string distillHeader(const MlpPolicy& policy, const std::vector<Profile>& p
     std::string rounds;
     for (const DistillRound& d : r.rounds) rounds += " " + percent(d.success);
     std::string words = "Distilled from the policy \"" + policy.name +
-                        "\" by samuel distill: at most " + std::to_string(s.rules) +
+                        "\" by samuel distill: at most " + std::to_string(s.tree.rules) +
                         " rules, grown on the attribute grid from the states of " +
                         std::to_string(r.rounds.size()) + " rounds of " +
                         std::to_string(s.roundTrials) + " rollouts (DAgger) under " + names +

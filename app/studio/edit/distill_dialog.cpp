@@ -55,7 +55,7 @@ DistillDialog::DistillDialog(std::function<core::Experiment()> experiment, QWidg
     policyRow->addWidget(policy_, 1);
     policyRow->addWidget(browse);
     core::DistillSettings defaults;
-    rules_ = spinBox(2, 1000, 10, defaults.rules, " rules");
+    rules_ = spinBox(2, 1000, 10, defaults.tree.rules, " rules");
     rules_->setToolTip("At most this many rules, speed and turn together");
     episodes_ = spinBox(int(core::DistillSettings{}.episodes / 4), 2000000, 10000,
                         int(defaults.episodes), " episodes");
@@ -118,7 +118,7 @@ bool DistillDialog::start() {
     }
     policy.name = QFileInfo(path).fileName().section('.', 0, 0).toStdString();
     core::DistillSettings s;
-    s.rules = rules_->value();
+    s.tree.rules = rules_->value();
     s.episodes = episodes_->value();
     cancel_ = false;
     done_ = false;

@@ -63,13 +63,13 @@ int matching(const RuleSet& rs, const SensorState& s, Act a) {
 
 DistillSettings small() {
     DistillSettings s;
-    s.rules = 16;
+    s.tree.rules = 16;
     s.rounds = 3;
     s.roundTrials = 24;
     s.validationTrials = 24;
     s.finalists = 2;
     s.episodes = 3 * 24 + 3 * 24 + 2 * 24 + 2400;  // rounds, validation, polish's comparison, 2400
-    s.minWeight = 10;
+    s.tree.minWeight = 10;
     s.seed = 5;
     return s;
 }
@@ -154,7 +154,7 @@ private slots:
         const ParseResult p = parseRuleSet(r.text);
         QVERIFY(p.ok());
         QCOMPARE(p.ruleSet.rules.size(), r.rules.rules.size());
-        QVERIFY(int(r.rules.rules.size()) <= s.rules);
+        QVERIFY(int(r.rules.rules.size()) <= s.tree.rules);
         QCOMPARE(r.rules.name, std::string("distilled-") + policy().name);
         QCOMPARE(int(QString::fromStdString(r.text).count("% of the states")),
                  int(r.rules.rules.size()));
